@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(anisogran VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
+
+# Release by default: every number in this project comes from optimised code.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ANISOGRAN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ANISOGRAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(ANISOGRAN_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
+
+# All dependencies are Debian packages installed by scripts/setup.sh.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+set(ANISOGRAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(ANISOGRAN_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+if(ANISOGRAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ANISOGRAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,39 @@
+// A table of named double columns (a time series, a probe sweep, a fit table).
+// Written to HDF5 as one dataset per column under a group, with a "unit"
+// attribute each, plus the provenance attributes; or to CSV for a person.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/state.hpp"
+
+namespace anisogran {
+
+inline constexpr int kSeriesFormatVersion = 1;
+
+struct Series {
+  std::vector<std::string> names;   // column order
+  std::vector<std::string> units;   // "1" for non-dimensional, SI otherwise
+  std::vector<std::vector<double>> columns;
+  std::map<std::string, std::string> attributes;  // free text metadata (e.g. "mode": "isotropic")
+
+  // Throws Error if the name is empty, taken, contains '/', ',' or a control
+  // character (it names an HDF5 dataset and a CSV header field), or if rows exist.
+  void add_column(const std::string& name, const std::string& unit);
+  // Appends one row; values in column order. Throws Error on size mismatch or non-finite values.
+  void append_row(const std::vector<double>& row);
+  std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
+  // Column by name; throws Error naming the missing column.
+  const std::vector<double>& column(const std::string& name) const;
+  bool has_column(const std::string& name) const;
+};
+
+// HDF5: file root carries provenance attributes and format = "series";
+// group /series/<name> holds each column. Atomic like write_state.
+void write_series_hdf5(const std::string& path, const Series& series, const Provenance& provenance);
+Series read_series_hdf5(const std::string& path);
+void write_series_csv(const std::string& path, const Series& series);
+
+}  // namespace anisogran

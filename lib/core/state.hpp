@@ -1,0 +1,49 @@
+// In-memory packing state: the content of a packing-state file (docs/format.md).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/box.hpp"
+#include "core/types.hpp"
+
+namespace anisogran {
+
+struct Particles {
+  std::vector<std::int64_t> id;
+  std::vector<double> radius;    // m
+  std::vector<double> mass;      // kg
+  std::vector<Vec3> position;    // m, wrapped into the box
+  std::vector<Vec3> velocity;    // m/s
+
+  std::size_t size() const { return radius.size(); }
+  void resize(std::size_t n) {
+    id.resize(n);
+    radius.resize(n);
+    mass.resize(n);
+    position.resize(n);
+    velocity.resize(n);
+  }
+};
+
+// Root attributes describing where a file came from (see core/provenance.hpp).
+struct Provenance {
+  std::string tool;
+  std::string tool_version;
+  std::string command_line;
+  std::string created;  // UTC, ISO 8601
+  std::map<std::string, std::string> parent_sha256;  // input path -> SHA-256 hex
+};
+
+struct PackingState {
+  PeriodicBox box;
+  Particles particles;
+  std::string scene_yaml;   // the scene, verbatim, so that a state is self-describing
+  std::int64_t step = 0;
+  double time = 0.0;        // s
+  Provenance provenance;    // filled on read; set by write_state's caller through make_provenance
+};
+
+}  // namespace anisogran

@@ -1,0 +1,27 @@
+// One contact between particles i and j as the measures see it (section 2.2).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace anisogran {
+
+struct Contact {
+  std::int32_t i = 0, j = 0;  // particle indices
+  Vec3 branch;                // l^c = r_i - r_j through the nearest periodic image, m
+  double overlap = 0;         // delta > 0, m
+  double normal_force = 0;    // f^n on i along n = branch/|branch|, N (positive: repulsive)
+};
+
+using ContactList = std::vector<Contact>;
+
+// Checks on a contact that the measures rely on; `index` (its place in the list) is named in the
+// Error thrown.
+// |l^c|, m. Throws unless the branch vector is finite and non-zero (n = l/|l| must exist).
+double branch_length(const Contact& contact, std::size_t index);
+// Throws unless i and j are two different particle indices in [0, particle_count).
+void check_contact_particles(const Contact& contact, std::size_t index, std::size_t particle_count);
+
+}  // namespace anisogran

@@ -1,0 +1,36 @@
+# Each test_*.cpp is one GoogleTest executable, registered with CTest:
+#   tests/lib/<module>/  one part of the library, against closed-form cases and conservation
+#                        laws; links only that module (anisogran_<module>) and what it needs
+#   tests/tools/         each tool's executable: outputs, errors, exit codes
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(anisogran_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+target_include_directories(anisogran_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(anisogran_test_support PUBLIC GTest::gtest)
+target_compile_definitions(anisogran_test_support PUBLIC
+  ANISOGRAN_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  ANISOGRAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(anisogran_test source library)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${library} anisogran_test_support GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${ANISOGRAN_WARNINGS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+foreach(module core scene packing measures engine probes model)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${module}/test_*.cpp)
+  foreach(source ${sources})
+    anisogran_test(${source} anisogran_${module})
+  endforeach()
+endforeach()
+
+file(GLOB tool_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_*.cpp)
+foreach(source ${tool_tests})
+  anisogran_test(${source} anisogran)
+  get_filename_component(name ${source} NAME_WE)
+  add_dependencies(${name} ${ANISOGRAN_TOOL_NAMES})  # tool tests run bin/<tool> (often several)
+endforeach()
