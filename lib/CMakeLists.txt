@@ -5,6 +5,8 @@
 #   scene/     contact laws and effects a scene lists                (section 2, Eq. contactmodel)
 #   measures/  coordination, stress, fabric, invariants              (sections 2.1-2.3)
 #   engine/    neighbour search, force loop, integrator, deforming box, relaxation (sections 2-3)
+#   protocols/ the test procedures of section 3: compression, relaxation, undrained shear,
+#              with series recording and progress reports
 #   probes/    strain probes and linear-response moduli              (section 4)
 #   model/     moduli relations, incremental model, fitting          (sections 4.3 and 5)
 function(anisogran_module name)
@@ -32,8 +34,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 target_sources(anisogran_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_scene.cpp)
 anisogran_module(measures anisogran_scene)
 anisogran_module(engine anisogran_measures)
-anisogran_module(probes anisogran_engine)
-anisogran_module(packing anisogran_scene)
+anisogran_module(protocols anisogran_engine)
+anisogran_module(probes anisogran_protocols)
+anisogran_module(packing anisogran_measures)
 anisogran_module(model anisogran_core)
 
 add_library(anisogran INTERFACE)

@@ -24,7 +24,8 @@ struct PeriodicBox {
   Vec3 wrap(Vec3 p) const {
     for (int a = 0; a < 3; ++a) {
       p[a] -= lengths[a] * std::floor(p[a] / lengths[a]);
-      if (p[a] >= lengths[a]) p[a] = 0.0;  // floor round-off at the upper face
+      if (p[a] < 0.0) p[a] += lengths[a];   // p/L rounded up to an integer
+      if (p[a] >= lengths[a]) p[a] = 0.0;  // round-off at the upper face
     }
     return p;
   }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/types.hpp"
@@ -18,10 +19,25 @@ struct Contact {
 using ContactList = std::vector<Contact>;
 
 // Checks on a contact that the measures rely on; `index` (its place in the list) is named in the
-// Error thrown.
+// Error thrown. Inline because they run once per contact in every measure.
+[[noreturn]] void throw_degenerate_branch(const Contact& contact, std::size_t index);
+[[noreturn]] void throw_bad_particles(const Contact& contact, std::size_t index,
+                                      std::size_t particle_count);
+
 // |l^c|, m. Throws unless the branch vector is finite and non-zero (n = l/|l| must exist).
-double branch_length(const Contact& contact, std::size_t index);
+inline double branch_length(const Contact& contact, std::size_t index) {
+  const double length = contact.branch.norm();
+  if (!(length > 0.0 && length <= std::numeric_limits<double>::max()))
+    throw_degenerate_branch(contact, index);
+  return length;
+}
+
 // Throws unless i and j are two different particle indices in [0, particle_count).
-void check_contact_particles(const Contact& contact, std::size_t index, std::size_t particle_count);
+inline void check_contact_particles(const Contact& contact, std::size_t index,
+                                    std::size_t particle_count) {
+  const auto n = static_cast<std::int64_t>(particle_count);
+  if (contact.i < 0 || contact.i >= n || contact.j < 0 || contact.j >= n || contact.i == contact.j)
+    throw_bad_particles(contact, index, particle_count);
+}
 
 }  // namespace anisogran

@@ -6,15 +6,13 @@
 #include <numeric>
 #include <sstream>
 
+#include "measures/packing.hpp"
 #include "packing/random.hpp"
 
 namespace anisogran {
 
 namespace {
 
-double sphere_volume(double radius) {
-  return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
-}
 
 void require(bool condition, const std::string& option, double value, const std::string& expected) {
   if (condition) return;

@@ -1,0 +1,83 @@
+#include "core/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <sstream>
+
+#include "core/types.hpp"
+
+namespace anisogran {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string temporary_path_for(const std::string& path) {
+  std::random_device device;
+  std::ostringstream name;
+  name << path << ".tmp-" << ::getpid() << "-" << std::hex << device() << device();
+  return name.str();
+}
+
+// fsync so that the rename cannot be made durable before the data are.
+void flush_to_disk(const std::string& path) {
+  const int descriptor = ::open(path.c_str(), O_RDONLY);
+  if (descriptor < 0)
+    throw Error("cannot reopen '" + path + "' to flush it: " + std::strerror(errno));
+  const int status = ::fsync(descriptor);
+  const int saved_errno = errno;
+  ::close(descriptor);
+  if (status != 0)
+    throw Error("cannot flush '" + path + "' to disk: " + std::strerror(saved_errno));
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path,
+                           const std::function<void(const std::string& temporary_path)>& write) {
+  const fs::path folder = fs::path(path).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder))
+    throw Error(path + ": cannot write: folder '" + folder.string() + "' does not exist");
+  if (fs::is_directory(path)) throw Error(path + ": cannot write: it is a folder");
+
+  const std::string temporary = temporary_path_for(path);
+  try {
+    write(temporary);
+    flush_to_disk(temporary);
+    std::error_code error;
+    fs::rename(temporary, path, error);
+    if (error)
+      throw Error(path + ": cannot rename the temporary '" + temporary +
+                  "' to it: " + error.message());
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+  // The rename itself is durable once the folder's entry is on disk. A failure
+  // here leaves a complete file in place, so it is not reported.
+  const int descriptor = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (descriptor >= 0) {
+    ::fsync(descriptor);
+    ::close(descriptor);
+  }
+}
+
+void refuse_to_overwrite_inputs(const std::string& path, const std::vector<std::string>& inputs) {
+  std::error_code error;
+  const fs::path target = fs::weakly_canonical(path, error);
+  if (error) throw Error(path + ": cannot resolve the output path: " + error.message());
+  for (const auto& input : inputs) {
+    const fs::path source = fs::weakly_canonical(input, error);
+    if (!error && source == target)
+      throw Error(path + ": refusing to write: it is the input file '" + input +
+                  "' (choose another output path)");
+  }
+}
+
+}  // namespace anisogran

@@ -1,0 +1,25 @@
+#include "measures/energy.hpp"
+
+#include <string>
+
+namespace anisogran {
+
+double kinetic_energy(const Particles& particles) {
+  if (particles.mass.size() != particles.size() || particles.velocity.size() != particles.size())
+    throw Error("kinetic energy: " + std::to_string(particles.mass.size()) + " masses and " +
+                std::to_string(particles.velocity.size()) +
+                " velocities; expected one per particle (" + std::to_string(particles.size()) +
+                ")");
+  double twice = 0;
+  for (std::size_t p = 0; p < particles.size(); ++p)
+    twice += particles.mass[p] * particles.velocity[p].squaredNorm();
+  return 0.5 * twice;
+}
+
+double elastic_energy(const ContactList& contacts, const LinearSpringDashpot& law) {
+  double sum = 0;
+  for (const Contact& contact : contacts) sum += contact.overlap * contact.overlap;
+  return 0.5 * law.stiffness * sum;
+}
+
+}  // namespace anisogran

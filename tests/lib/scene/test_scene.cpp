@@ -1,0 +1,218 @@
+// Scenes: the paper's time scales (section 2), the contact duration and
+// restitution against a direct integration of one collision, and every way a
+// scene file can be wrong.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "scene/scene.hpp"
+#include "support/test_support.hpp"
+
+namespace anisogran {
+namespace {
+
+constexpr double kDensity = 2000.0;  // rho, kg/m^3
+
+double sphere_mass(double radius) {
+  return kDensity * 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3);
+}
+
+Scene paper() { return load_scene(testing::source_path("config/scenes/paper.yaml")); }
+
+TEST(Scene, PaperFileHasThePaperParameters) {
+  const Scene scene = paper();
+  EXPECT_EQ(scene.name, "paper");
+  EXPECT_EQ(scene.normal.stiffness, 1e8);
+  EXPECT_EQ(scene.normal.damping, 1.0);
+  ASSERT_TRUE(scene.background_damping.has_value());
+  EXPECT_EQ(*scene.background_damping, 0.1);
+  EXPECT_FALSE(scene.gravity.has_value());
+  EXPECT_EQ(scene.time_step_fraction, 0.02);
+  std::ifstream in(testing::source_path("config/scenes/paper.yaml"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(scene.yaml, text);
+}
+
+// Section 2: average pair (<r> = 1 mm) and smallest pair (r_min = 0.5 mm for w = 3).
+TEST(Scene, PaperTimeScales) {
+  const Scene scene = paper();
+  const double average = reduced_mass(sphere_mass(1e-3), sphere_mass(1e-3));
+  // The paper prints m_avg = 8.377 [ug]; rho 4/3 pi r^3 is 8.377 mg (the unit is
+  // a misprint), and only 8.377e-6 kg gives the paper's t_c.
+  EXPECT_NEAR(sphere_mass(1e-3), 8.377e-6, 0.005 * 8.377e-6);
+  EXPECT_NEAR(contact_duration(scene.normal, average), 0.6431e-6, 0.005 * 0.6431e-6);
+  EXPECT_NEAR(restitution_coefficient(scene.normal, average), 0.926, 0.005 * 0.926);
+  const double smallest = reduced_mass(sphere_mass(0.5e-3), sphere_mass(0.5e-3));
+  EXPECT_NEAR(contact_duration(scene.normal, smallest), 0.2279e-6, 0.005 * 0.2279e-6);
+  EXPECT_NEAR(restitution_coefficient(scene.normal, smallest), 0.804, 0.005 * 0.804);
+  EXPECT_NEAR(time_step(scene, sphere_mass(0.5e-3)), 4.56e-9, 0.005 * 4.56e-9);
+}
+
+TEST(Scene, ReducedMass) {
+  EXPECT_DOUBLE_EQ(reduced_mass(2.0, 2.0), 1.0);
+  EXPECT_DOUBLE_EQ(reduced_mass(1.0, 3.0), 0.75);
+}
+
+// One collision, m' x'' = -k x - gamma x' with x the overlap, integrated with
+// RK4 from first touch (x = 0, x' = v0) until the overlap is gone: its duration
+// is t_c and the ratio of separation to approach speeds is e.
+TEST(Scene, ContactDurationAndRestitutionMatchOneIntegratedCollision) {
+  const LinearSpringDashpot law{1e8, 1.0};
+  const double mass = reduced_mass(sphere_mass(0.7e-3), sphere_mass(1.3e-3));
+  const double expected_duration = contact_duration(law, mass);
+  const double dt = expected_duration / 200000.0;
+  const auto acceleration = [&](double x, double v) {
+    return (-law.stiffness * x - law.damping * v) / mass;
+  };
+  double x = 0.0, v = 1.0, t = 0.0;
+  for (;;) {
+    const double k1x = v, k1v = acceleration(x, v);
+    const double k2x = v + 0.5 * dt * k1v, k2v = acceleration(x + 0.5 * dt * k1x, k2x);
+    const double k3x = v + 0.5 * dt * k2v, k3v = acceleration(x + 0.5 * dt * k2x, k3x);
+    const double k4x = v + dt * k3v, k4v = acceleration(x + dt * k3x, k4x);
+    const double x_next = x + dt / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double v_next = v + dt / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (x_next < 0.0) {  // overlap ends inside this step: interpolate linearly
+      const double fraction = x / (x - x_next);
+      t += fraction * dt;
+      v += fraction * (v_next - v);
+      break;
+    }
+    x = x_next;
+    v = v_next;
+    t += dt;
+  }
+  EXPECT_NEAR(t, expected_duration, 1e-5 * expected_duration);
+  EXPECT_NEAR(-v, restitution_coefficient(law, mass), 1e-5);
+}
+
+TEST(Scene, UndampedSceneIsElastic) {
+  const Scene scene = load_scene(testing::source_path("config/scenes/undamped.yaml"));
+  EXPECT_EQ(scene.normal.damping, 0.0);
+  EXPECT_FALSE(scene.background_damping.has_value());
+  const double mass = 1e-6;
+  EXPECT_EQ(restitution_coefficient(scene.normal, mass), 1.0);
+  EXPECT_DOUBLE_EQ(contact_duration(scene.normal, mass),
+                   std::numbers::pi * std::sqrt(mass / scene.normal.stiffness));
+}
+
+TEST(Scene, GravitySceneAddsGravity) {
+  const Scene scene = load_scene(testing::source_path("config/scenes/gravity.yaml"));
+  ASSERT_TRUE(scene.gravity.has_value());
+  EXPECT_EQ(*scene.gravity, Vec3(0.0, 0.0, -9.81));
+  EXPECT_EQ(scene.normal.stiffness, paper().normal.stiffness);
+}
+
+TEST(Scene, OverdampedPairIsAnError) {
+  const LinearSpringDashpot law{1.0, 10.0};
+  try {
+    contact_duration(law, 1.0);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("overdamped"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(time_step(paper(), 0.0), Error);
+}
+
+// ---- bad scene files
+
+const char* const kValid = R"(name: t
+contact:
+  normal:
+    law: linear_spring_dashpot
+    stiffness: 1.0e8
+    damping: 1.0
+background_damping: 0.1
+time_step:
+  fraction_of_contact_duration: 0.02
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+void expect_rejected(const std::string& yaml, const std::string& part) {
+  try {
+    parse_scene(yaml, "bad.yaml");
+    ADD_FAILURE() << "accepted:\n" << yaml;
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("bad.yaml: ", 0), 0u) << message;
+    EXPECT_NE(message.find(part), std::string::npos)
+        << "message: " << message << "\nexpected to contain: " << part;
+  }
+}
+
+TEST(SceneFile, ValidTextParses) {
+  const Scene scene = parse_scene(kValid, "good.yaml");
+  EXPECT_EQ(scene.name, "t");
+  EXPECT_EQ(scene.yaml, kValid);
+}
+
+TEST(SceneFile, UnknownKeysAreNamed) {
+  expect_rejected(std::string(kValid) + "friction: 0.5\n", "unknown key 'friction'");
+  expect_rejected(replaced(kValid, "    damping: 1.0\n", "    damping: 1.0\n    dampng: 2\n"),
+                  "unknown key 'contact.normal.dampng' (expected one of: law, stiffness, damping)");
+  expect_rejected(replaced(kValid, "  normal:\n", "  tangential: {}\n  normal:\n"),
+                  "unknown key 'contact.tangential'");
+  expect_rejected(replaced(kValid, "  fraction_of_contact_duration: 0.02\n",
+                           "  fraction_of_contact_duration: 0.02\n  fixed: 1e-9\n"),
+                  "unknown key 'time_step.fixed'");
+  expect_rejected(std::string(kValid) + "name: again\n", "key 'name' appears twice");
+}
+
+TEST(SceneFile, MissingParametersAreNamed) {
+  expect_rejected(replaced(kValid, "    stiffness: 1.0e8\n", ""),
+                  "missing required key 'contact.normal.stiffness'");
+  expect_rejected(replaced(kValid, "    damping: 1.0\n", ""),
+                  "missing required key 'contact.normal.damping'");
+  expect_rejected(replaced(kValid, "    law: linear_spring_dashpot\n", ""),
+                  "missing required key 'contact.normal.law'");
+  expect_rejected(replaced(kValid, "name: t\n", ""), "missing required key 'name'");
+  expect_rejected(replaced(kValid, "time_step:\n  fraction_of_contact_duration: 0.02\n", ""),
+                  "missing required key 'time_step'");
+}
+
+TEST(SceneFile, NonPhysicalValuesAreNamedWithTheirRange) {
+  expect_rejected(replaced(kValid, "stiffness: 1.0e8", "stiffness: 0"),
+                  "contact.normal.stiffness = 0: expected k > 0 kg/s^2");
+  expect_rejected(replaced(kValid, "stiffness: 1.0e8", "stiffness: -1e8"),
+                  "contact.normal.stiffness = -1e8: expected k > 0");
+  expect_rejected(replaced(kValid, "damping: 1.0", "damping: -0.5"),
+                  "contact.normal.damping = -0.5: expected gamma >= 0 kg/s");
+  expect_rejected(replaced(kValid, "background_damping: 0.1", "background_damping: -0.1"),
+                  "background_damping = -0.1: expected gamma_b >= 0 kg/s");
+  expect_rejected(replaced(kValid, "duration: 0.02", "duration: 0"),
+                  "time_step.fraction_of_contact_duration = 0: expected a value in (0, 0.2]");
+  expect_rejected(replaced(kValid, "duration: 0.02", "duration: 0.3"),
+                  "time_step.fraction_of_contact_duration = 0.3: expected a value in (0, 0.2]");
+  expect_rejected(
+      replaced(kValid, "law: linear_spring_dashpot", "law: hertz"),
+      "contact.normal.law = hertz: unknown contact law (expected linear_spring_dashpot)");
+  expect_rejected(replaced(kValid, "stiffness: 1.0e8", "stiffness: stiff"),
+                  "contact.normal.stiffness = stiff: expected a number");
+  expect_rejected(replaced(kValid, "stiffness: 1.0e8", "stiffness: .inf"),
+                  "contact.normal.stiffness = .inf: expected a finite number");
+  expect_rejected(std::string(kValid) + "gravity: [0, .nan, -9.81]\n",
+                  "gravity[1] = .nan: expected a finite number");
+  expect_rejected(std::string(kValid) + "gravity: [0, -9.81]\n",
+                  "'gravity' must be a list of three numbers");
+}
+
+TEST(SceneFile, MalformedYamlAndMissingFile) {
+  expect_rejected("name: [unclosed\n", "not valid YAML");
+  expect_rejected("- a list\n", "the scene must be a mapping");
+  try {
+    load_scene("/nonexistent/scene.yaml");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace anisogran
