@@ -21,7 +21,7 @@ function(anisogran_test source library)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(module core scene packing measures engine probes model)
+foreach(module core scene packing measures engine protocols probes model)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${module}/test_*.cpp)
   foreach(source ${sources})
     anisogran_test(${source} anisogran_${module})
@@ -34,3 +34,12 @@ foreach(source ${tool_tests})
   get_filename_component(name ${source} NAME_WE)
   add_dependencies(${name} ${ANISOGRAN_TOOL_NAMES})  # tool tests run bin/<tool> (often several)
 endforeach()
+
+# --- workflow smoke test (owner: workflow; tests/workflow/smoke.sh) ------------------------------
+# Runs the whole Snakemake DAG on config/tiny.yaml into a temporary folder and checks every
+# output; exit 77 (skipped) while a tool is not built.
+add_test(NAME workflow_smoke
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(workflow_smoke PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+                     RUN_SERIAL TRUE LABELS workflow)
+# --- end of workflow smoke test ------------------------------------------------------------------

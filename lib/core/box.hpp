@@ -8,8 +8,8 @@
 namespace anisogran {
 
 struct PeriodicBox {
-  Vec3 lengths = Vec3::Ones();       // m
-  Vec3 strain = Vec3::Zero();        // accumulated true strain per axis, compression positive
+  Vec3 lengths = Vec3::Ones();  // m
+  Vec3 strain = Vec3::Zero();   // accumulated true strain per axis, compression positive
 
   double volume() const { return lengths.prod(); }
 
@@ -24,7 +24,7 @@ struct PeriodicBox {
   Vec3 wrap(Vec3 p) const {
     for (int a = 0; a < 3; ++a) {
       p[a] -= lengths[a] * std::floor(p[a] / lengths[a]);
-      if (p[a] < 0.0) p[a] += lengths[a];   // p/L rounded up to an integer
+      if (p[a] < 0.0) p[a] += lengths[a];  // p/L rounded up to an integer
       if (p[a] >= lengths[a]) p[a] = 0.0;  // round-off at the upper face
     }
     return p;

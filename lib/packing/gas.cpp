@@ -13,7 +13,6 @@ namespace anisogran {
 
 namespace {
 
-
 void require(bool condition, const std::string& option, double value, const std::string& expected) {
   if (condition) return;
   std::ostringstream message;

@@ -1,0 +1,35 @@
+// A series of measurements taken along a run: each row is lib/measures' measurement of the
+// simulation's current state (the same code as the `measure` tool), plus the run's own columns.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/series.hpp"
+#include "engine/simulation.hpp"
+#include "measures/measure.hpp"
+
+namespace anisogran {
+
+class SeriesRecorder {
+ public:
+  // extra_columns: (name, unit) of columns the caller appends to each row, after the
+  // measurement's columns.
+  explicit SeriesRecorder(std::vector<std::pair<std::string, std::string>> extra_columns = {});
+
+  // Measures the simulation now and appends a row; returns the measurement.
+  Measurement record(const Simulation& simulation, const std::vector<double>& extra_values = {});
+
+  Series& series() { return series_; }
+  const Series& series() const { return series_; }
+
+ private:
+  std::size_t extra_count_;
+  Series series_;
+};
+
+// The measurement of the simulation's current state, without recording it.
+Measurement measure_simulation(const Simulation& simulation);
+
+}  // namespace anisogran

@@ -1,0 +1,126 @@
+#include "protocols/shear.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "measures/invariants.hpp"
+#include "protocols/progress.hpp"
+#include "protocols/recorder.hpp"
+
+namespace anisogran {
+
+namespace {
+
+double path_deviatoric_strain(const Vec3& box_strain) {
+  return deviatoric_magnitude(Mat3(box_strain.asDiagonal()));
+}
+
+struct Stop {
+  double deviatoric_strain;
+  int leg;
+  bool snapshot;
+};
+
+// The path cut at every snapshot, in travel order; each snapshot is taken the first time the
+// path reaches it.
+std::vector<Stop> plan_stops(double start, const ShearOptions& options) {
+  std::vector<double> pending = options.snapshot_strains;
+  std::vector<Stop> stops;
+  double from = start;
+  for (std::size_t leg = 0; leg < options.turning_points.size(); ++leg) {
+    const double to = options.turning_points[leg];
+    if (to == from) {
+      std::ostringstream message;
+      message << "shear: turning point " << leg + 1 << " (eps_dev = " << to
+              << ") repeats the previous one: every leg must have a length";
+      throw Error(message.str());
+    }
+    const double direction = to > from ? 1.0 : -1.0;
+    std::vector<double> on_leg;
+    for (auto it = pending.begin(); it != pending.end();) {
+      if (direction * (*it - from) > 0 && direction * (to - *it) >= 0) {
+        on_leg.push_back(*it);
+        it = pending.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    std::sort(on_leg.begin(), on_leg.end(),
+              [&](double a, double b) { return direction * a < direction * b; });
+    for (double s : on_leg)
+      if (s != to) stops.push_back({s, static_cast<int>(leg), true});
+    const bool snapshot_at_turn = std::find(on_leg.begin(), on_leg.end(), to) != on_leg.end();
+    stops.push_back({to, static_cast<int>(leg), snapshot_at_turn});
+    from = to;
+  }
+  if (!pending.empty()) {
+    std::ostringstream message;
+    message << "shear: --snapshot at eps_dev = " << pending.front()
+            << " is never reached by the path from eps_dev = " << start;
+    throw Error(message.str());
+  }
+  return stops;
+}
+
+}  // namespace
+
+ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
+                            const ShearOptions& options, const ShearSnapshotCallback& on_snapshot) {
+  if (!(options.strain_rate > 0) || !std::isfinite(options.strain_rate)) {
+    std::ostringstream message;
+    message << "shear: --rate " << options.strain_rate << " must be a positive strain rate [1/s]";
+    throw Error(message.str());
+  }
+  if (options.turning_points.empty()) throw Error("shear: the path has no turning point (--to)");
+  const double start = path_deviatoric_strain(initial.box.strain);
+  const std::vector<Stop> stops = plan_stops(start, options);
+
+  Simulation simulation(initial, scene, options.simulation);
+  double path_length = 0;
+  double previous = start;
+  for (const Stop& stop : stops) {
+    path_length += std::abs(stop.deviatoric_strain - previous);
+    previous = stop.deviatoric_strain;
+  }
+  // d eps_dev/dt = sqrt(2) eps_dot on this path.
+  const double deviatoric_rate = std::sqrt(2.0) * options.strain_rate;
+  const auto total_steps =
+      static_cast<std::int64_t>(std::ceil(path_length / deviatoric_rate / simulation.time_step()));
+  const std::int64_t interval = options.series_interval > 0
+                                    ? options.series_interval
+                                    : std::max<std::int64_t>(1, total_steps / 400);
+
+  SeriesRecorder recorder({std::pair<std::string, std::string>{"leg", "1"}});
+  recorder.series().attributes["strain_rate"] = std::to_string(options.strain_rate);
+  recorder.series().attributes["path"] = "undrained pure shear, E_dot = rate diag(-1,+1,0)";
+  int leg = 0;
+  recorder.record(simulation, {0.0});
+  Progress progress("shear", total_steps, options.quiet);
+  const std::int64_t first_step = simulation.step();
+  simulation.set_observer(interval, [&](const Simulation& running) {
+    const Measurement m = recorder.record(running, {static_cast<double>(leg)});
+    std::ostringstream detail;
+    detail << "eps_dev = " << m.deviatoric_strain << ", s_dev = " << m.stress_ratio;
+    progress.update(running.step() - first_step, detail.str());
+  });
+
+  const Vec3 loading_rate(-options.strain_rate, options.strain_rate, 0.0);
+  for (const Stop& stop : stops) {
+    leg = stop.leg;
+    const double now = path_deviatoric_strain(simulation.box().strain);
+    const double increment = stop.deviatoric_strain - now;
+    if (std::abs(increment) > 1e-15) {
+      const Vec3 rate = increment > 0 ? loading_rate : Vec3(-loading_rate);
+      // eps_yy grows by increment / sqrt(2); the engine ends the segment on it exactly.
+      simulation.set_strain_path(StrainPath().then_until(rate, 1, increment / std::sqrt(2.0)));
+      simulation.advance_path();
+    }
+    if (stop.snapshot && on_snapshot) on_snapshot(stop.deviatoric_strain, simulation.state());
+  }
+  recorder.record(simulation, {static_cast<double>(leg)});
+  simulation.set_observer(0, {});
+  return {simulation.state(), recorder.series()};
+}
+
+}  // namespace anisogran

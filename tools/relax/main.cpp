@@ -1,0 +1,40 @@
+// relax: hold the box and run until mechanical equilibrium (engine/relax.hpp) or a step limit.
+//   relax --in sheared.h5 --out relaxed.h5 [--relax-method fire] [--require-equilibrium]
+#include <iostream>
+
+#include "core/cli.hpp"
+#include "core/provenance.hpp"
+#include "core/state_io.hpp"
+#include "engine/relax.hpp"
+#include "protocols/command_line.hpp"
+#include "scene/scene_of_state.hpp"
+
+int main(int argc, char** argv) {
+  using namespace anisogran;
+  CLI::App app{
+      "Relax a packing in a fixed box until E_kin/E_el and max|f_i|/<f^n> are below\n"
+      "their tolerances (checked every --check-interval steps) or --max-relax-steps.",
+      "relax"};
+  CommonOptions common;
+  RelaxCommandLine relax_line;
+  bool require_equilibrium = false;
+  add_common_options(app, common, Needs::in | Needs::out | Needs::scene);
+  add_relax_options(app, relax_line);
+  app.add_flag("--require-equilibrium", require_equilibrium,
+               "fail (exit 1, no output) when the step limit stops the run");
+  return run_tool_main(app, argc, argv, [&] {
+    const PackingState initial = read_state(common.in);
+    const Scene scene = scene_of_state(common.scene, initial, common.in);
+    Simulation simulation(initial, scene);
+    const RelaxResult result = relax(simulation, relax_line.method(), relax_line.criteria);
+    if (result.stopped_by == RelaxStop::step_limit && require_equilibrium)
+      throw Error(common.in + ": no equilibrium: " + describe(result));
+    std::vector<std::string> inputs{common.in};
+    if (!common.scene.empty()) inputs.push_back(common.scene);
+    PackingState relaxed = simulation.state();
+    relaxed.provenance = make_provenance("relax", argc, argv, inputs);
+    write_state(common.out, relaxed);
+    // The outcome is always reported (stdout, machine-readable), --quiet or not.
+    std::cout << "relax: " << to_string(relax_line.method()) << ": " << describe(result) << "\n";
+  });
+}
