@@ -1,0 +1,646 @@
+#include "model/calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/types.hpp"
+
+namespace anisogran::model {
+
+namespace {
+
+using Eigen::VectorXd;
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<double> checked_column(const SourcedSeries& s, const std::string& name) {
+  const Series& series = s.series;
+  const auto it = std::find(series.names.begin(), series.names.end(), name);
+  if (it == series.names.end()) {
+    std::string present;
+    for (const auto& n : series.names) present += (present.empty() ? "" : ", ") + n;
+    throw Error(s.source + ": missing column '" + name + "' (the file has: " + present + ")");
+  }
+  const auto index = static_cast<std::size_t>(it - series.names.begin());
+  const std::string unit = index < series.units.size() ? series.units[index] : "";
+  if (unit != "1")
+    throw Error(s.source + ": column '" + name + "' has unit '" + unit +
+                "', expected '1' (non-dimensional; stresses and moduli scaled by k*)");
+  const std::vector<double>& values = series.columns[index];
+  for (std::size_t row = 0; row < values.size(); ++row)
+    if (!std::isfinite(values[row]))
+      throw Error(s.source + ": column '" + name + "' row " + std::to_string(row) +
+                  " is not finite (" + format_number(values[row]) + ")");
+  return values;
+}
+
+namespace {
+
+VectorXd pick(const std::vector<double>& values, const std::vector<std::size_t>& rows) {
+  VectorXd out(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) out[static_cast<Eigen::Index>(i)] = values[rows[i]];
+  return out;
+}
+
+void require_several_volume_fractions(const VectorXd& nu, const std::string& what) {
+  if (nu.size() > 0 && nu.maxCoeff() - nu.minCoeff() <= 1e-6)
+    throw Error(
+        what + ": all " + std::to_string(nu.size()) + " points are at one volume fraction (" +
+        format_number(nu[0]) +
+        "), which cannot determine a dependence on nu; give data at several volume fractions");
+}
+
+// Initial guess for a model that is linear in some parameters once the others
+// are fixed: the grid candidate whose linear sub-problem has the least residual.
+template <typename Candidates, typename Evaluate>
+auto best_candidate(const Candidates& candidates, Evaluate evaluate) {
+  double best_rss = std::numeric_limits<double>::infinity();
+  VectorXd best;
+  for (const auto& candidate : candidates) {
+    auto [parameters, rss] = evaluate(candidate);
+    if (std::isfinite(rss) && parameters.allFinite() && rss < best_rss) {
+      best_rss = rss;
+      best = parameters;
+    }
+  }
+  return best;
+}
+
+std::vector<double> linear_grid(double low, double high, int n) {
+  std::vector<double> grid;
+  for (int i = 0; i < n; ++i) grid.push_back(low + (high - low) * i / (n - 1));
+  return grid;
+}
+
+std::vector<double> log_grid(double low, double high, int n) {
+  std::vector<double> grid;
+  for (int i = 0; i < n; ++i) grid.push_back(low * std::pow(high / low, double(i) / (n - 1)));
+  return grid;
+}
+
+// Returns rows from the unloading branch when the series holds one: the
+// "branch" attribute says so, or the volume fraction rises to a maximum and
+// falls after it (a loading and an unloading branch in one file).
+std::vector<std::size_t> unloading_rows(const SourcedSeries& s, const std::vector<double>& nu,
+                                        std::string& description) {
+  std::vector<std::size_t> rows;
+  const auto branch = s.series.attributes.find("branch");
+  const std::size_t peak =
+      static_cast<std::size_t>(std::max_element(nu.begin(), nu.end()) - nu.begin());
+  const bool labelled = branch != s.series.attributes.end() &&
+                        (branch->second == "unloading" || branch->second == "loading");
+  const std::size_t first = (!labelled && peak + 1 < nu.size()) ? peak : 0;
+  for (std::size_t i = first; i < nu.size(); ++i) rows.push_back(i);
+  description =
+      s.source +
+      (first > 0 ? " rows " + std::to_string(first) + ".." + std::to_string(nu.size() - 1) +
+                       " (unloading: after the maximum volume fraction)"
+                 : std::string(labelled ? " (branch: " + branch->second + ")" : " (all rows)"));
+  return rows;
+}
+
+struct CompressionData {
+  VectorXd nu, pressure, coordination, rattlers, fabric;
+  std::string description;
+};
+
+CompressionData read_compression(const SourcedSeries& s) {
+  const auto nu = checked_column(s, "volume_fraction");
+  const auto pressure = checked_column(s, "scaled_pressure");
+  const auto coordination = checked_column(s, "corrected_coordination_number");
+  const auto rattlers = checked_column(s, "rattler_fraction");
+  const auto fabric = checked_column(s, "isotropic_fabric");
+  std::string description;
+  std::vector<std::size_t> rows;
+  // Only jammed states carry the relations: P* > 0 and a load-bearing network.
+  for (std::size_t i : unloading_rows(s, nu, description))
+    if (pressure[i] > 0 && coordination[i] > 0 && rattlers[i] < 1) rows.push_back(i);
+  CompressionData data{pick(nu, rows),
+                       pick(pressure, rows),
+                       pick(coordination, rows),
+                       pick(rattlers, rows),
+                       pick(fabric, rows),
+                       description + ", " + std::to_string(rows.size()) + " jammed rows (P* > 0)"};
+  require_several_volume_fractions(data.nu, s.source + " (compression)");
+  return data;
+}
+
+VectorXd rows_where(const VectorXd& values, const std::vector<bool>& keep) {
+  std::vector<double> out;
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    if (keep[static_cast<std::size_t>(i)]) out.push_back(values[i]);
+  return Eigen::Map<VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
+}
+
+// Relative weights 1/(s^2 y^2) for a block whose scatter grows with its value
+// (C*, phi_r, P* span decades along the branch); s^2 from a first, unweighted
+// fit of the block alone, so that blocks of different quantities can share one fit.
+VectorXd relative_weights(const VectorXd& y, const FitResult& alone) {
+  const double floor = 1e-3 * y.cwiseAbs().maxCoeff();
+  const VectorXd residual_scale = y.cwiseAbs().cwiseMax(floor);
+  double mean_square =
+      (alone.chi2 / static_cast<double>(alone.dof)) / residual_scale.array().square().mean();
+  if (!(mean_square > 0)) mean_square = 1.0;  // exact data: any common scale will do
+  return (1.0 / (mean_square * residual_scale.array().square())).matrix();
+}
+
+CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOptions& options,
+                                     Calibration& calibration) {
+  const CompressionData d = read_compression(s);
+  CompressionRelations relations;
+
+  // Eq. (Fveqn) is linear in g3.
+  if (options.g3) {
+    relations.g3 = *options.g3;
+    calibration.notes.push_back("g3 = " + format_number(*options.g3) + " given (--g3), not fitted");
+  } else {
+    const VectorXd x = d.nu.array() * d.coordination.array() * (1.0 - d.rattlers.array());
+    NamedFit fit{"isotropic_fabric_scale",
+                 "Eq. (Fveqn)",
+                 d.description,
+                 fit_proportional(s.source + ": F_v vs nu C* (1 - phi_r)", "g3", x, d.fabric),
+                 {}};
+    relations.g3 = fit.result["g3"];
+    calibration.fits.push_back(fit);
+  }
+  const double g3 = relations.g3;
+  const Eigen::Index n = d.nu.size();
+
+  // The three relations share nu_c; each is first fitted alone (P* determines
+  // nu_c, where it vanishes), then all together so that the uncertainty of
+  // nu_c enters the errors of C0, C1, alpha, phi_c, phi_v.
+  const auto pressure_model = [&](double p0, double gamma_p, double nu_c) {
+    VectorXd out(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      out[i] = compression_pressure({p0, gamma_p, nu_c, g3}, d.fabric[i], d.nu[i]);
+    return out;
+  };
+  const auto coordination_model = [&](double c0, double c1, double alpha, double nu_c) {
+    CompressionRelations c{nu_c, c0, c1, alpha, 0, 0, g3};
+    VectorXd out(n);
+    for (Eigen::Index i = 0; i < n; ++i) out[i] = corrected_coordination_number(c, d.nu[i]);
+    return out;
+  };
+  const auto rattler_model = [&](double phi_c, double phi_v, double nu_c) {
+    CompressionRelations c{nu_c, 0, 0, 0, phi_c, phi_v, g3};
+    VectorXd out(n);
+    for (Eigen::Index i = 0; i < n; ++i) out[i] = rattler_fraction(c, d.nu[i]);
+    return out;
+  };
+
+  const VectorXd pressure_start =
+      best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), [&](double nu_c) {
+        Eigen::MatrixXd design(n, 2);
+        for (Eigen::Index i = 0; i < n; ++i) {
+          const double x = strain_from_jamming(d.nu[i], nu_c);
+          const double scale = d.fabric[i] / (g3 * nu_c);
+          design(i, 0) = scale * x;
+          design(i, 1) = -scale * x * x;
+        }
+        const LinearSolution linear = solve_linear(design, d.pressure);
+        const double p0 = linear.coefficients[0];
+        return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
+                         linear.rss};
+      });
+  const FitResult pressure_alone =
+      fit_nonlinear({s.source + ": P* vs nu on the compression branch",
+                     {"p0", "gamma_p", "nu_c"},
+                     pressure_start,
+                     d.pressure,
+                     {},
+                     [&](const VectorXd& p) { return pressure_model(p[0], p[1], p[2]); }});
+  const double nu_c = pressure_alone["nu_c"];
+  const VectorXd y = d.nu.array() / nu_c - 1.0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(y[i] > 0))
+      throw Error(s.source + ": jammed row at volume fraction " + format_number(d.nu[i]) +
+                  " lies below the fitted jamming point nu_c = " + format_number(nu_c) +
+                  "; the compression relations are defined above it");
+
+  const VectorXd coordination_start = best_candidate(log_grid(0.05, 2.0, 40), [&](double alpha) {
+    Eigen::MatrixXd design(n, 2);
+    design.col(0).setOnes();
+    design.col(1) = y.array().pow(alpha);
+    const LinearSolution linear = solve_linear(design, d.coordination);
+    return std::pair{
+        VectorXd(Eigen::Vector3d(linear.coefficients[0], linear.coefficients[1], alpha)),
+        linear.rss};
+  });
+  const FitResult coordination_alone = fit_nonlinear(
+      {s.source + ": C* vs nu",
+       {"C0", "C1", "alpha"},
+       coordination_start,
+       d.coordination,
+       {},
+       [&](const VectorXd& p) { return coordination_model(p[0], p[1], p[2], nu_c); }});
+
+  // Start from the straight line ln phi_r = ln phi_c - phi_v y (rows with phi_r > 0).
+  std::vector<bool> positive(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) positive[static_cast<std::size_t>(i)] = d.rattlers[i] > 0;
+  const VectorXd y_positive = rows_where(y, positive);
+  Eigen::Vector2d rattler_start(d.rattlers.maxCoeff(), 0.0);
+  if (y_positive.size() >= 2) {
+    Eigen::MatrixXd design(y_positive.size(), 2);
+    design.col(0).setOnes();
+    design.col(1) = -y_positive;
+    const LinearSolution linear =
+        solve_linear(design, VectorXd(rows_where(d.rattlers, positive).array().log()));
+    rattler_start = Eigen::Vector2d(std::exp(linear.coefficients[0]), linear.coefficients[1]);
+  }
+  const FitResult rattler_alone =
+      fit_nonlinear({s.source + ": phi_r vs nu",
+                     {"phi_c", "phi_v"},
+                     rattler_start,
+                     d.rattlers,
+                     {},
+                     [&](const VectorXd& p) { return rattler_model(p[0], p[1], nu_c); }});
+
+  VectorXd stacked(3 * n), weights(3 * n), start(8);
+  stacked << d.pressure, d.coordination, d.rattlers;
+  weights << relative_weights(d.pressure, pressure_alone),
+      relative_weights(d.coordination, coordination_alone),
+      relative_weights(d.rattlers, rattler_alone);
+  start << pressure_alone.value, coordination_alone.value, rattler_alone.value;
+  NamedFit fit{"compression_branch",
+               "P* = p0 F_v/(g3 nu_c) x (1 - gamma_p x) (integral of Eq. (B)); "
+               "C* = C0 + C1 (nu/nu_c - 1)^alpha; phi_r = phi_c exp(-phi_v (nu/nu_c - 1))",
+               d.description,
+               fit_nonlinear({s.source + ": P*, C*, phi_r vs nu on the compression branch",
+                              {"p0", "gamma_p", "nu_c", "C0", "C1", "alpha", "phi_c", "phi_v"},
+                              start,
+                              stacked,
+                              weights,
+                              [&](const VectorXd& p) {
+                                VectorXd out(3 * n);
+                                out << pressure_model(p[0], p[1], p[2]),
+                                    coordination_model(p[3], p[4], p[5], p[2]),
+                                    rattler_model(p[6], p[7], p[2]);
+                                return out;
+                              }}),
+               {}};
+  const FitResult& r = fit.result;
+  relations.jamming_volume_fraction = r["nu_c"];
+  relations.coordination_at_jamming = r["C0"];
+  relations.coordination_growth = r["C1"];
+  relations.coordination_exponent = r["alpha"];
+  relations.rattlers_at_jamming = r["phi_c"];
+  relations.rattler_decay = r["phi_v"];
+  calibration.fits.push_back(fit);
+  return relations;
+}
+struct ModuliData {
+  VectorXd strain, nu, fabric, deviatoric_fabric, deviatoric_stress, bulk, first, second, shear;
+  std::string description;
+};
+
+ModuliData read_moduli(const std::vector<SourcedSeries>& tables) {
+  std::vector<double> strain, nu, fabric, deviatoric_fabric, deviatoric_stress, bulk, first, second,
+      shear;
+  std::string description;
+  for (const auto& table : tables) {
+    const auto append = [&](std::vector<double>& to, const std::string& name) {
+      const auto values = checked_column(table, name);
+      to.insert(to.end(), values.begin(), values.end());
+    };
+    append(strain, "deviatoric_strain");
+    append(nu, "volume_fraction");
+    append(fabric, "isotropic_fabric");
+    append(deviatoric_fabric, "deviatoric_fabric");
+    append(deviatoric_stress, "scaled_deviatoric_stress");
+    append(bulk, "bulk_modulus");
+    append(first, "first_anisotropy_modulus");
+    append(second, "second_anisotropy_modulus");
+    append(shear, "octahedral_shear_modulus");
+    description += (description.empty() ? "" : ", ") + table.source;
+  }
+  for (std::size_t i = 0; i < bulk.size(); ++i)
+    if (!(bulk[i] > 0))
+      throw Error("moduli tables (" + description + "): row " + std::to_string(i) +
+                  " has bulk_modulus " + format_number(bulk[i]) +
+                  ", expected > 0 (a jammed state); the ratios A/B, G/B need it");
+  const auto v = [](std::vector<double>& values) {
+    return VectorXd(Eigen::Map<VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+  };
+  return {v(strain),
+          v(nu),
+          v(fabric),
+          v(deviatoric_fabric),
+          v(deviatoric_stress),
+          v(bulk),
+          v(first),
+          v(second),
+          v(shear),
+          description + " (" + std::to_string(bulk.size()) + " rows)"};
+}
+
+void fit_moduli(const std::vector<SourcedSeries>& tables,
+                const std::optional<CompressionRelations>& compression,
+                const CalibrationOptions& options, Calibration& calibration) {
+  const ModuliData d = read_moduli(tables);
+  const std::string what = "moduli tables (" + d.description + ")";
+  ModelParameters& model = calibration.model;
+
+  if (compression) {
+    require_several_volume_fractions(d.nu, what + ", bulk modulus Eq. (B)");
+    // d ln F_v / d(-eps_v) from the compression relations (analytic): the
+    // probed states lie on one nu each, so the data alone give no derivative.
+    VectorXd slope(d.nu.size());
+    for (Eigen::Index i = 0; i < d.nu.size(); ++i) {
+      slope[i] = isotropic_fabric_log_slope(*compression, d.nu[i]);
+      if (!std::isfinite(slope[i]))
+        throw Error(what + ": row " + std::to_string(i) + " at volume fraction " +
+                    format_number(d.nu[i]) + " is not above the compression branch's nu_c = " +
+                    format_number(compression->jamming_volume_fraction) +
+                    ", where Eq. (Fveqn) is defined");
+    }
+    const double g3 = compression->g3;
+    const auto bulk_model = [&](const VectorXd& p) {
+      const BulkParameters b{p[0], p[1], p[2], g3};
+      VectorXd out(d.nu.size());
+      for (Eigen::Index i = 0; i < d.nu.size(); ++i)
+        out[i] = bulk_modulus(b, d.fabric[i], d.nu[i], slope[i]);
+      return out;
+    };
+    const VectorXd initial =
+        best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), [&](double nu_c) {
+          Eigen::MatrixXd design(d.nu.size(), 2);
+          for (Eigen::Index i = 0; i < d.nu.size(); ++i) {
+            const double x = strain_from_jamming(d.nu[i], nu_c);
+            const double scale = d.fabric[i] / (g3 * nu_c);
+            design(i, 0) = scale * (1 + x * slope[i]);
+            design(i, 1) = -scale * (2 * x + x * x * slope[i]);
+          }
+          const LinearSolution linear = solve_linear(design, d.bulk);
+          const double p0 = linear.coefficients[0];
+          return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
+                           linear.rss};
+        });
+    NamedFit fit{"bulk_modulus",
+                 "Eq. (B)",
+                 d.description,
+                 fit_nonlinear({what + ": B vs F_v, nu (Eq. (B))",
+                                {"p0", "gamma_p", "nu_c"},
+                                initial,
+                                d.bulk,
+                                {},
+                                bulk_model}),
+                 {}};
+    model.bulk = BulkParameters{fit.result["p0"], fit.result["gamma_p"], fit.result["nu_c"], g3};
+    calibration.fits.push_back(fit);
+  } else {
+    calibration.notes.push_back(
+        "bulk_modulus (Eq. (B)) not fitted: it needs d ln F_v / d(-eps_v) from the compression "
+        "branch (--compression)");
+  }
+
+  const VectorXd bulk_times_fabric = d.bulk.array() * d.deviatoric_fabric.array();
+  {
+    NamedFit fit{
+        "first_anisotropy_modulus",
+        "Eq. (A_1)",
+        d.description,
+        fit_proportional(what + ": A_1 vs B F_dev (Eq. (A_1))", "a_I", bulk_times_fabric, d.first),
+        {}};
+    model.a_I = fit.result["a_I"];
+    calibration.fits.push_back(fit);
+  }
+  {
+    NamedFit fit{"second_anisotropy_modulus",
+                 "Eq. (A_2)",
+                 d.description,
+                 fit_proportional(what + ": A_2 vs B F_dev (Eq. (A_2))", "a_II", bulk_times_fabric,
+                                  d.second),
+                 {}};
+    model.a_II = fit.result["a_II"];
+    calibration.fits.push_back(fit);
+  }
+
+  // The paper fits Eq. (iso_GB) to the near-isotropic states, then g_I of
+  // Eq. (G) with (G/B)_ini fixed (Fig. shear_all c, d). Those two steps start a
+  // joint fit of Eq. (G) over all states: states with eps_dev <= 0.0065 already
+  // carry a small sigma*_dev F_dev, which biases the first step otherwise.
+  const VectorXd ratio = d.shear.array() / d.bulk.array();
+  const VectorXd product = d.deviatoric_stress.array() * d.deviatoric_fabric.array();
+  std::vector<bool> initial_rows(static_cast<std::size_t>(d.strain.size()));
+  for (Eigen::Index i = 0; i < d.strain.size(); ++i)
+    initial_rows[static_cast<std::size_t>(i)] =
+        std::abs(d.strain[i]) <= options.initial_strain_limit;
+  const VectorXd fabric0 = rows_where(d.fabric, initial_rows);
+  const VectorXd ratio0 = rows_where(ratio, initial_rows);
+  const std::string what0 =
+      what + ", " + std::to_string(fabric0.size()) +
+      " states with |eps_dev| <= " + format_number(options.initial_strain_limit);
+  require_several_volume_fractions(rows_where(d.nu, initial_rows), what0 + ", Eq. (iso_GB)");
+  const auto ratio_model = [](const VectorXd& p, const VectorXd& fabric,
+                              const VectorXd& stress_fabric) {
+    const ShearModulusParameters g{p[0], p[1], p[2], p.size() > 3 ? p[3] : 0.0};
+    VectorXd out(fabric.size());
+    for (Eigen::Index i = 0; i < fabric.size(); ++i)
+      out[i] = octahedral_shear_modulus(g, 1.0, fabric[i], stress_fabric[i], 1.0);
+    return out;
+  };
+  std::vector<std::pair<double, double>> candidates;
+  for (double low : linear_grid(fabric0.minCoeff() - 5.0, fabric0.minCoeff() - 1e-3, 40))
+    for (double scale : log_grid(0.05, 50.0, 40)) candidates.emplace_back(low, scale);
+  const VectorXd initial = best_candidate(candidates, [&](const std::pair<double, double>& c) {
+    Eigen::MatrixXd design(fabric0.size(), 1);
+    design.col(0) = 1.0 - (-(fabric0.array() - c.first) / c.second).exp();
+    const LinearSolution linear = solve_linear(design, ratio0);
+    return std::pair{VectorXd(Eigen::Vector3d(linear.coefficients[0], c.first, c.second)),
+                     linear.rss};
+  });
+  const VectorXd no_product = VectorXd::Zero(fabric0.size());
+  const FitResult iso =
+      fit_nonlinear({what0 + ": (G/B)_ini vs F_v (Eq. (iso_GB))",
+                     {"ratio_max", "fabric_min", "fabric_scale"},
+                     initial,
+                     ratio0,
+                     {},
+                     [&](const VectorXd& p) { return ratio_model(p, fabric0, no_product); }});
+  const VectorXd reduction =
+      ratio_model(iso.value, d.fabric, VectorXd::Zero(d.fabric.size())) - ratio;
+  const FitResult g_I = fit_proportional(what + ": (G/B)_ini - G/B vs sigma*_dev F_dev (Eq. (G))",
+                                         "g_I", product, reduction);
+  VectorXd start(4);
+  start << iso.value, g_I.value;
+  NamedFit fit{
+      "octahedral_shear_modulus",
+      "Eq. (G) with (G/B)_ini from Eq. (iso_GB)",
+      d.description,
+      fit_nonlinear({what + ": G/B vs F_v and sigma*_dev F_dev (Eqs. (iso_GB), (G))",
+                     {"ratio_max", "fabric_min", "fabric_scale", "g_I"},
+                     start,
+                     ratio,
+                     {},
+                     [&](const VectorXd& p) { return ratio_model(p, d.fabric, product); }}),
+      {}};
+  const FitResult& r = fit.result;
+  model.shear_modulus =
+      ShearModulusParameters{r["ratio_max"], r["fabric_min"], r["fabric_scale"], r["g_I"]};
+  calibration.fits.push_back(fit);
+}
+
+FitResult fit_growth(const VectorXd& strain, const VectorXd& values, const std::string& what,
+                     const std::vector<std::string>& names) {
+  const auto model = [&](const VectorXd& p) {
+    VectorXd out(strain.size());
+    for (Eigen::Index i = 0; i < strain.size(); ++i)
+      out[i] = saturating_growth({p[0], p[1], p[2]}, strain[i]);
+    return out;
+  };
+  const VectorXd initial = best_candidate(log_grid(0.1, 1e4, 60), [&](double rate) {
+    Eigen::MatrixXd design(strain.size(), 2);
+    design.col(1) = (-rate * strain.array()).exp();
+    design.col(0) = 1.0 - design.col(1).array();
+    const LinearSolution linear = solve_linear(design, values);
+    return std::pair{
+        VectorXd(Eigen::Vector3d(linear.coefficients[0], linear.coefficients[1], rate)),
+        linear.rss};
+  });
+  return fit_nonlinear({what, names, initial, values, {}, model});
+}
+
+void fit_shear(const std::vector<SourcedSeries>& series, const CalibrationOptions& options,
+               Calibration& calibration) {
+  ModelParameters& model = calibration.model;
+  for (const auto& s : series) {
+    const auto strain = checked_column(s, "deviatoric_strain");
+    const auto nu = checked_column(s, "volume_fraction");
+    const auto ratio = checked_column(s, "stress_ratio");
+    const auto fabric = checked_column(s, "deviatoric_fabric");
+    for (std::size_t i = 1; i < strain.size(); ++i)
+      if (!(strain[i] > strain[i - 1]))
+        throw Error(s.source +
+                    ": column 'deviatoric_strain' must increase strictly along a "
+                    "monotonic shear series, but row " +
+                    std::to_string(i) + " has " + format_number(strain[i]) + " after " +
+                    format_number(strain[i - 1]));
+    const auto [low, high] = std::minmax_element(nu.begin(), nu.end());
+    if (nu.empty() || *high - *low > 1e-6 * *high)
+      throw Error(s.source + ": column 'volume_fraction' varies from " + format_number(*low) +
+                  " to " + format_number(*high) + "; expected one isochoric shear series");
+    const double volume_fraction = nu.front();
+    const std::string description = s.source + " (" + std::to_string(strain.size()) + " rows)";
+    const auto v = [](const std::vector<double>& values) {
+      return VectorXd(
+          Eigen::Map<const VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+    };
+    NamedFit stress{"stress_ratio_evolution",
+                    "s_dev = s_dev^max - (s_dev^max - s_dev^0) exp(-beta_s eps_dev)", description,
+                    fit_growth(v(strain), v(ratio), s.source + ": s_dev vs eps_dev",
+                               {"s_dev_max", "s_dev_initial", "beta_s"}),
+                    volume_fraction};
+    NamedFit structure{"deviatoric_fabric_evolution",
+                       "F_dev = F_dev^max - (F_dev^max - F_dev^0) exp(-beta_F eps_dev)",
+                       description,
+                       fit_growth(v(strain), v(fabric), s.source + ": F_dev vs eps_dev",
+                                  {"F_dev_max", "F_dev_initial", "beta_F"}),
+                       volume_fraction};
+    model.evolution.push_back({volume_fraction, stress.result["s_dev_max"],
+                               structure.result["F_dev_max"], structure.result["beta_F"]});
+    calibration.fits.push_back(stress);
+    calibration.fits.push_back(structure);
+  }
+  if (series.empty()) return;
+  if (series.size() < options.min_series_for_volume_fraction_fit) {
+    calibration.notes.push_back(
+        "s_dev^max, F_dev^max, beta_F vs nu not fitted: " + std::to_string(series.size()) +
+        " shear series, at least " + std::to_string(options.min_series_for_volume_fraction_fit) +
+        " needed; predict uses the per-series values");
+    return;
+  }
+  std::optional<double> nu_c;
+  if (model.bulk)
+    nu_c = model.bulk->jamming_volume_fraction;
+  else if (model.compression)
+    nu_c = model.compression->jamming_volume_fraction;
+  if (!nu_c) {
+    calibration.notes.push_back(
+        "s_dev^max, F_dev^max, beta_F vs nu not fitted: nu_c unknown (needs --compression)");
+    return;
+  }
+  VectorXd nu(static_cast<Eigen::Index>(model.evolution.size()));
+  for (std::size_t i = 0; i < model.evolution.size(); ++i)
+    nu[static_cast<Eigen::Index>(i)] = model.evolution[i].volume_fraction;
+  require_several_volume_fractions(nu, "shear series, s_dev^max, F_dev^max, beta_F vs nu");
+  const VectorXd y = nu.array() / *nu_c - 1.0;
+  const auto fit_decay = [&](const std::string& name, double ShearEvolution::*member) {
+    VectorXd values(nu.size());
+    for (std::size_t i = 0; i < model.evolution.size(); ++i)
+      values[static_cast<Eigen::Index>(i)] = model.evolution[i].*member;
+    const auto decay_model = [&](const VectorXd& p) {
+      return VectorXd(p[0] * (-p[1] * y.array()).exp());
+    };
+    Eigen::Vector2d initial(values.mean(), 0.0);
+    if ((values.array() > 0).all()) {
+      Eigen::MatrixXd design(y.size(), 2);
+      design.col(0).setOnes();
+      design.col(1) = -y;
+      const LinearSolution linear = solve_linear(design, VectorXd(values.array().log()));
+      initial = Eigen::Vector2d(std::exp(linear.coefficients[0]), linear.coefficients[1]);
+    }
+    NamedFit fit{name + "_vs_volume_fraction",
+                 "q = q_c exp(-b (nu/nu_c - 1))",
+                 "per-series fits above, nu_c = " + format_number(*nu_c),
+                 fit_nonlinear({name + " vs nu",
+                                {name + "_at_jamming", name + "_decay"},
+                                initial,
+                                values,
+                                {},
+                                decay_model}),
+                 {}};
+    calibration.fits.push_back(fit);
+    return VolumeFractionDecay{fit.result.value[0], fit.result.value[1], *nu_c};
+  };
+  model.stress_ratio_max_vs_nu = fit_decay("s_dev_max", &ShearEvolution::stress_ratio_max);
+  model.fabric_max_vs_nu = fit_decay("F_dev_max", &ShearEvolution::deviatoric_fabric_max);
+  model.fabric_rate_vs_nu = fit_decay("beta_F", &ShearEvolution::fabric_rate);
+}
+
+}  // namespace
+
+const NamedFit* Calibration::find(const std::string& name) const {
+  for (const auto& fit : fits)
+    if (fit.name == name) return &fit;
+  return nullptr;
+}
+
+Calibration calibrate(const std::optional<SourcedSeries>& compression,
+                      const std::vector<SourcedSeries>& moduli,
+                      const std::vector<SourcedSeries>& shear, const CalibrationOptions& options) {
+  if (!compression && moduli.empty() && shear.empty())
+    throw Error("nothing to fit: give a compression series, moduli tables or shear series");
+  Calibration calibration;
+  if (compression)
+    calibration.model.compression = fit_compression(*compression, options, calibration);
+  if (!moduli.empty()) fit_moduli(moduli, calibration.model.compression, options, calibration);
+  fit_shear(shear, options, calibration);
+  return calibration;
+}
+
+ShearEvolution evolution_at(const ModelParameters& model, double volume_fraction) {
+  if (model.stress_ratio_max_vs_nu && model.fabric_max_vs_nu && model.fabric_rate_vs_nu)
+    return {volume_fraction, volume_fraction_decay(*model.stress_ratio_max_vs_nu, volume_fraction),
+            volume_fraction_decay(*model.fabric_max_vs_nu, volume_fraction),
+            volume_fraction_decay(*model.fabric_rate_vs_nu, volume_fraction)};
+  std::string available;
+  for (const auto& e : model.evolution) {
+    if (std::abs(e.volume_fraction - volume_fraction) <= 5e-4) return e;
+    available += (available.empty() ? "" : ", ") + format_number(e.volume_fraction);
+  }
+  throw Error("no s_dev^max, F_dev^max, beta_F for volume fraction " +
+              format_number(volume_fraction) +
+              ": the parameters hold no nu-relation and shear fits at nu = [" + available +
+              "] only (give them on the command line, or fit >= 3 shear series)");
+}
+
+}  // namespace anisogran::model

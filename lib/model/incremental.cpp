@@ -1,0 +1,271 @@
+#include "model/incremental.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/types.hpp"
+
+namespace anisogran::model {
+
+namespace {
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(8);
+  out << value;
+  return out.str();
+}
+
+// The integrated variables: P*, sigma*_dev, F_dev, ln nu, ln F_v.
+using Vector = Eigen::Matrix<double, 5, 1>;
+
+Vector to_vector(const ModelState& s) {
+  Vector y;
+  y << s.scaled_pressure, s.scaled_deviatoric_stress, s.deviatoric_fabric,
+      std::log(s.volume_fraction), std::log(s.isotropic_fabric);
+  return y;
+}
+
+ModelState to_state(const Vector& y) { return {y[0], y[1], y[2], std::exp(y[4]), std::exp(y[3])}; }
+
+void require_valid(const ModelState& s, const std::string& where) {
+  const auto fail = [&](const std::string& what, double value, const std::string& expected) {
+    throw Error(where + ": " + what + " = " + format_number(value) + ", expected " + expected);
+  };
+  if (!std::isfinite(s.scaled_pressure) || s.scaled_pressure <= 0)
+    fail("scaled pressure P*", s.scaled_pressure, "> 0 (a jammed state)");
+  if (!std::isfinite(s.scaled_deviatoric_stress))
+    fail("scaled deviatoric stress", s.scaled_deviatoric_stress, "a finite number");
+  if (!std::isfinite(s.deviatoric_fabric)) fail("deviatoric fabric", s.deviatoric_fabric, "finite");
+  if (!std::isfinite(s.isotropic_fabric) || s.isotropic_fabric <= 0)
+    fail("isotropic fabric F_v", s.isotropic_fabric, "> 0");
+  if (!std::isfinite(s.volume_fraction) || s.volume_fraction <= 0 || s.volume_fraction >= 1)
+    fail("volume fraction", s.volume_fraction, "in (0, 1)");
+}
+
+}  // namespace
+
+IncrementalParameters incremental_parameters(const ModelParameters& model, double volume_fraction) {
+  std::string missing;
+  const auto need = [&](bool present, const std::string& what) {
+    if (!present) missing += (missing.empty() ? "" : ", ") + what;
+  };
+  need(model.compression.has_value(), "compression relations (C*, phi_r: --compression)");
+  need(model.bulk.has_value(), "bulk modulus Eq. (B)");
+  need(model.a_I.has_value(), "a_I Eq. (A_1)");
+  need(model.a_II.has_value(), "a_II Eq. (A_2)");
+  need(model.shear_modulus.has_value(), "Eq. (iso_GB) and g_I Eq. (G)");
+  if (!missing.empty())
+    throw Error("the parameters lack what the incremental model needs: " + missing +
+                " (fit them with compression, moduli and shear data)");
+  return {*model.compression, *model.bulk,          *model.a_I,
+          *model.a_II,        *model.shear_modulus, evolution_at(model, volume_fraction)};
+}
+
+Moduli moduli_at(const IncrementalParameters& p, const ModelState& s) {
+  Moduli m;
+  m.bulk = bulk_modulus(p.bulk, s.isotropic_fabric, s.volume_fraction,
+                        isotropic_fabric_log_slope(p.compression, s.volume_fraction));
+  m.first_anisotropy = anisotropy_modulus(p.a_I, m.bulk, s.deviatoric_fabric);
+  m.second_anisotropy = anisotropy_modulus(p.a_II, m.bulk, s.deviatoric_fabric);
+  m.octahedral_shear = octahedral_shear_modulus(p.shear_modulus, m.bulk, s.isotropic_fabric,
+                                                s.scaled_deviatoric_stress, s.deviatoric_fabric);
+  return m;
+}
+
+std::vector<PathSegment> parse_path(const std::string& text) {
+  std::vector<PathSegment> path;
+  std::stringstream pieces(text);
+  std::string piece;
+  const auto fail = [&](const std::string& why) {
+    throw Error("--path '" + text + "': segment '" + piece + "' " + why +
+                " (expected comma-separated dev:AMOUNT or vol:AMOUNT, e.g. dev:+0.4,dev:-0.8)");
+  };
+  while (std::getline(pieces, piece, ',')) {
+    const auto colon = piece.find(':');
+    if (colon == std::string::npos) fail("has no ':'");
+    const std::string kind = piece.substr(0, colon);
+    const std::string amount = piece.substr(colon + 1);
+    PathSegment segment;
+    if (kind == "dev")
+      segment.kind = PathSegment::Kind::deviatoric;
+    else if (kind == "vol")
+      segment.kind = PathSegment::Kind::volumetric;
+    else
+      fail("has kind '" + kind + "'");
+    char* end = nullptr;
+    segment.strain = std::strtod(amount.c_str(), &end);
+    if (amount.empty() || end != amount.c_str() + amount.size() || !std::isfinite(segment.strain))
+      fail("has amount '" + amount + "', not a number");
+    if (segment.strain == 0) fail("has a zero amount");
+    path.push_back(segment);
+  }
+  if (path.empty() || (!text.empty() && text.back() == ','))
+    throw Error("--path '" + text + "': no segments (expected e.g. dev:+0.4,dev:-0.8,dev:+0.4)");
+  return path;
+}
+
+IncrementalModel::IncrementalModel(IncrementalParameters parameters, IntegrationOptions options)
+    : parameters_(parameters), options_(options) {
+  const auto positive = [](double value, const std::string& name) {
+    if (!(value > 0) || !std::isfinite(value))
+      throw Error(name + " = " + format_number(value) + ", expected a positive number");
+  };
+  positive(parameters_.evolution.stress_ratio_max, "s_dev^max");
+  positive(parameters_.evolution.deviatoric_fabric_max, "F_dev^max");
+  positive(parameters_.evolution.fabric_rate, "beta_F");
+  positive(options_.steps_per_unit_strain, "steps per unit strain");
+  positive(options_.isotropy_floor, "isotropy floor");
+  if (!(options_.tolerance >= 0)) throw Error("tolerance must be >= 0");
+}
+
+double IncrementalModel::raw_stress_isotropy(const ModelState& s) const {
+  // Read with the sign of the current direction: loading towards -s_dev^max
+  // (negative shear) saturates where s_dev = -s_dev^max (docs/model.md).
+  const double stress_ratio = s.scaled_deviatoric_stress / s.scaled_pressure;
+  return 1.0 - direction_ * stress_ratio / parameters_.evolution.stress_ratio_max;
+}
+
+double IncrementalModel::raw_fabric_isotropy(const ModelState& s) const {
+  return 1.0 - direction_ * s.deviatoric_fabric / parameters_.evolution.deviatoric_fabric_max;
+}
+
+void IncrementalModel::set_direction(const ModelState& state, int direction) {
+  if (direction != 1 && direction != -1)
+    throw Error("deviatoric direction " + std::to_string(direction) + ", expected +1 or -1");
+  if (direction == direction_) return;
+  direction_ = direction;
+  stress_reference_ = std::max(raw_stress_isotropy(state), options_.isotropy_floor);
+  fabric_reference_ = std::max(raw_fabric_isotropy(state), options_.isotropy_floor);
+}
+
+double IncrementalModel::stress_isotropy(const ModelState& s) const {
+  return raw_stress_isotropy(s) / stress_reference_;
+}
+
+double IncrementalModel::fabric_isotropy(const ModelState& s) const {
+  return raw_fabric_isotropy(s) / fabric_reference_;
+}
+
+Eigen::Matrix2d IncrementalModel::tangent_stiffness(const ModelState& s) const {
+  const Moduli m = moduli_at(parameters_, s);
+  const double isotropy = direction_ == 0 ? 1.0 : stress_isotropy(s);
+  Eigen::Matrix2d k;
+  // Eq. (delevolutionprop), stress rows; A_1 and A_2 kept apart (Eq. (eqnarray:hypo)).
+  k << m.bulk, m.first_anisotropy * isotropy, m.second_anisotropy, m.octahedral_shear * isotropy;
+  return k;
+}
+
+std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState& initial,
+                                      const std::vector<PathSegment>& path) {
+  require_valid(initial, "initial state");
+  const IncrementalParameters& p = model.parameters();
+  const IntegrationOptions& options = model.options();
+
+  // Rates with respect to the magnitude of the strain along a segment.
+  const auto rate = [&](const Vector& y, const PathSegment& segment, int sign) {
+    const ModelState s = to_state(y);
+    const Eigen::Matrix2d k = model.tangent_stiffness(s);
+    Vector dy = Vector::Zero();
+    if (segment.kind == PathSegment::Kind::deviatoric) {
+      dy[0] = k(0, 1) * sign;
+      dy[1] = k(1, 1) * sign;
+      // Eq. (delevolutionprop), fabric row: delta F_dev = beta_F F_dev^max S_F delta eps_dev,
+      // S_F signed with the direction (docs/model.md).
+      dy[2] = p.evolution.fabric_rate * p.evolution.deviatoric_fabric_max *
+              model.fabric_isotropy(s) * sign;
+    } else {
+      dy[0] = k(0, 0) * sign;
+      dy[1] = k(1, 0) * sign;
+      dy[3] = sign;  // d ln nu = 3 d eps_v (true strain)
+      dy[4] = isotropic_fabric_log_slope(p.compression, s.volume_fraction) * sign;  // Eq. (Fveqn)
+    }
+    return dy;
+  };
+
+  Vector y = to_vector(initial);
+  Vector scale;
+  scale << std::abs(initial.scaled_pressure),
+      std::abs(initial.scaled_pressure) * p.evolution.stress_ratio_max,
+      p.evolution.deviatoric_fabric_max, 1.0, 1.0;
+
+  std::vector<PathPoint> points;
+  double deviatoric = 0, volumetric = 0;
+  const auto record = [&]() {
+    const ModelState s = to_state(y);
+    points.push_back({deviatoric, volumetric, s, moduli_at(p, s)});
+  };
+  record();
+
+  for (const PathSegment& segment : path) {
+    const int sign = segment.strain > 0 ? 1 : -1;
+    if (segment.kind == PathSegment::Kind::deviatoric) model.set_direction(to_state(y), sign);
+    const double length = std::abs(segment.strain);
+    const auto steps = static_cast<long>(std::ceil(length * options.steps_per_unit_strain - 1e-9));
+    const double output_step = length / static_cast<double>(std::max(steps, 1L));
+    double step = output_step;
+    for (long n = 0; n < std::max(steps, 1L); ++n) {
+      double done = 0;
+      while (done < output_step) {
+        const double h = std::min(step, output_step - done);
+        // Heun (explicit trapezoidal rule, order 2); its difference to the
+        // Euler predictor estimates the local error.
+        const Vector k1 = rate(y, segment, sign);
+        const Vector predictor = y + h * k1;
+        const Vector k2 = rate(predictor, segment, sign);
+        const Vector next = y + 0.5 * h * (k1 + k2);
+        double error = 0;
+        if (options.tolerance > 0)
+          for (int i = 0; i < 5; ++i)
+            error = std::max(error, 0.5 * h * std::abs(k2[i] - k1[i]) /
+                                        (options.tolerance * std::max(std::abs(y[i]), scale[i])));
+        const std::string where = "predict at eps_dev = " + format_number(deviatoric) +
+                                  ", 3 eps_v = " + format_number(volumetric);
+        if (!next.allFinite() || !(error <= 1.0)) {
+          if (!(h > 1e-12 * output_step) || options.tolerance == 0)
+            throw Error(where +
+                        ": the step cannot be made small enough for a finite, accurate "
+                        "state (step " +
+                        format_number(h) + ")");
+          step = h * (std::isfinite(error) ? std::max(0.1, 0.9 / std::sqrt(error)) : 0.1);
+          continue;
+        }
+        y = next;
+        done += h;
+        if (options.tolerance > 0 && h == step)
+          step = h * std::min(2.0, error > 0 ? 0.9 / std::sqrt(error) : 2.0);
+        require_valid(to_state(y), where);
+      }
+      const double advanced = output_step * sign;
+      if (segment.kind == PathSegment::Kind::deviatoric)
+        deviatoric += advanced;
+      else
+        volumetric += advanced;
+      record();
+    }
+  }
+  return points;
+}
+
+Series path_series(const std::vector<PathPoint>& points) {
+  Series series;
+  const char* names[] = {
+      "deviatoric_strain",        "volumetric_strain",         "volume_fraction",
+      "scaled_pressure",          "scaled_deviatoric_stress",  "stress_ratio",
+      "isotropic_fabric",         "deviatoric_fabric",         "bulk_modulus",
+      "first_anisotropy_modulus", "second_anisotropy_modulus", "octahedral_shear_modulus"};
+  for (const char* name : names) series.add_column(name, "1");
+  for (const PathPoint& point : points) {
+    const ModelState& s = point.state;
+    series.append_row({point.deviatoric_strain, point.volumetric_strain, s.volume_fraction,
+                       s.scaled_pressure, s.scaled_deviatoric_stress,
+                       s.scaled_deviatoric_stress / s.scaled_pressure, s.isotropic_fabric,
+                       s.deviatoric_fabric, point.moduli.bulk, point.moduli.first_anisotropy,
+                       point.moduli.second_anisotropy, point.moduli.octahedral_shear});
+  }
+  return series;
+}
+
+}  // namespace anisogran::model

@@ -1,0 +1,69 @@
+// The parameters file: what fit writes, predict reads back unchanged.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/types.hpp"
+#include "lib/model/synthetic_data.hpp"
+#include "model/parameters.hpp"
+#include "support/test_support.hpp"
+
+namespace anisogran::model {
+namespace {
+
+TEST(Parameters, YamlRoundTripIsExact) {
+  const testing::SyntheticTruth truth;
+  testing::SyntheticData data(3, 0.01);
+  std::vector<SourcedSeries> moduli, shear;
+  for (double nu : truth.volume_fractions) {
+    moduli.push_back({"m", data.moduli(truth, nu)});
+    shear.push_back({"s", data.shear(truth, nu)});
+  }
+  const Calibration c = calibrate(SourcedSeries{"c", data.compression(truth)}, moduli, shear);
+  testing::ScratchDir dir;
+  {
+    std::ofstream out(dir.file("p.yaml"));
+    out << calibration_yaml(c, Provenance{"fit", "0.1.0", "fit ...", "2024-01-01T00:00:00Z", {}});
+  }
+  const ModelParameters m = read_parameters_yaml(dir.file("p.yaml"));
+  EXPECT_EQ(m.bulk->p0, c.model.bulk->p0);
+  EXPECT_EQ(m.bulk->jamming_volume_fraction, c.model.bulk->jamming_volume_fraction);
+  EXPECT_EQ(m.compression->coordination_exponent, c.model.compression->coordination_exponent);
+  EXPECT_EQ(*m.a_II, *c.model.a_II);
+  EXPECT_EQ(m.shear_modulus->g_I, c.model.shear_modulus->g_I);
+  ASSERT_EQ(m.evolution.size(), 5u);
+  EXPECT_EQ(m.evolution[1].fabric_rate, c.model.evolution[1].fabric_rate);
+  EXPECT_EQ(m.fabric_rate_vs_nu->decay, c.model.fabric_rate_vs_nu->decay);
+
+  const Series s = calibration_series(c, "yaml");
+  std::size_t parameters = 0;
+  for (const auto& fit : c.fits) parameters += fit.result.names.size();
+  EXPECT_EQ(s.rows(), parameters);
+
+  const auto rows = paper_comparison(c);
+  EXPECT_NE(comparison_markdown(rows).find("| a_I (Eq. (A_1)) | 1"), std::string::npos);
+}
+
+TEST(Parameters, MalformedFilesNameTheKey) {
+  testing::ScratchDir dir;
+  {
+    std::ofstream out(dir.file("p.yaml"));
+    out << "format: anisogran-model-parameters\nformat_version: 1\nmodel:\n  bulk_modulus: {p0: "
+           "1}\n";
+  }
+  try {
+    read_parameters_yaml(dir.file("p.yaml"));
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model.bulk_modulus.gamma_p"), std::string::npos)
+        << e.what();
+  }
+  {
+    std::ofstream out(dir.file("q.yaml"));
+    out << "scene: {}\n";
+  }
+  EXPECT_THROW(read_parameters_yaml(dir.file("q.yaml")), Error);
+}
+
+}  // namespace
+}  // namespace anisogran::model

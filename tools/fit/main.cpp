@@ -1,0 +1,83 @@
+// fit: calibrates the paper's moduli relations (Table moduli_param) and the
+// shear-evolution parameters from compress, probe and shear series
+// (docs/model.md), and shows them beside the paper's values.
+#include <iostream>
+
+#include "core/atomic_file.hpp"
+#include "core/atomic_text.hpp"
+#include "core/cli.hpp"
+#include "core/provenance.hpp"
+#include "core/series.hpp"
+#include "model/calibration.hpp"
+#include "model/parameters.hpp"
+
+using namespace anisogran;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fit the moduli relations (Eqs. (B)-(G)) and s_dev^max, F_dev^max, beta_F", "fit"};
+  CommonOptions options;
+  add_common_options(app, options, static_cast<int>(Needs::out));
+  std::string compression, out_h5, table;
+  std::vector<std::string> moduli, shear;
+  double g3 = 0;
+  model::CalibrationOptions calibration_options;
+  app.add_option("--compression", compression, "compression series (compress), HDF5")
+      ->check(CLI::ExistingFile);
+  app.add_option("--moduli", moduli, "moduli tables (probe), one per volume fraction, HDF5")
+      ->check(CLI::ExistingFile);
+  app.add_option("--shear", shear, "shear series (shear), one per volume fraction, HDF5")
+      ->check(CLI::ExistingFile);
+  app.add_option("--out-h5", out_h5, "also write the parameters as a Series (HDF5)");
+  app.add_option("--table", table, "write the comparison with the paper to PREFIX.md, PREFIX.csv");
+  auto* g3_option = app.add_option("--g3", g3, "fix g3 of Eq. (Fveqn) instead of fitting it")
+                        ->check(CLI::PositiveNumber);
+  app.add_option("--initial-strain-limit", calibration_options.initial_strain_limit,
+                 "probed states with |eps_dev| up to this start the Eq. (iso_GB) fit")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+
+  return run_tool_main(app, argc, argv, [&] {
+    if (compression.empty() && moduli.empty() && shear.empty())
+      throw Error("nothing to fit: give --compression, --moduli or --shear");
+    if (g3_option->count()) calibration_options.g3 = g3;
+
+    std::vector<std::string> inputs = moduli;
+    inputs.insert(inputs.end(), shear.begin(), shear.end());
+    if (!compression.empty()) inputs.push_back(compression);
+    std::vector<std::string> outputs{options.out};
+    if (!out_h5.empty()) outputs.push_back(out_h5);
+    if (!table.empty()) {
+      outputs.push_back(table + ".md");
+      outputs.push_back(table + ".csv");
+    }
+    for (const auto& output : outputs) refuse_to_overwrite_inputs(output, inputs);
+
+    const auto read = [](const std::string& path) {
+      return model::SourcedSeries{path, read_series_hdf5(path)};
+    };
+    std::optional<model::SourcedSeries> compression_series;
+    if (!compression.empty()) compression_series = read(compression);
+    std::vector<model::SourcedSeries> moduli_series, shear_series;
+    for (const auto& path : moduli) moduli_series.push_back(read(path));
+    for (const auto& path : shear) shear_series.push_back(read(path));
+
+    const model::Calibration calibration =
+        model::calibrate(compression_series, moduli_series, shear_series, calibration_options);
+    const Provenance provenance = make_provenance("fit", argc, argv, inputs);
+    const std::string yaml = model::calibration_yaml(calibration, provenance);
+    const auto rows = model::paper_comparison(calibration);
+
+    write_text_atomically(options.out, yaml);
+    if (!out_h5.empty())
+      write_series_hdf5(out_h5, model::calibration_series(calibration, yaml), provenance);
+    if (!table.empty()) {
+      write_text_atomically(table + ".md", model::comparison_markdown(rows));
+      write_text_atomically(table + ".csv", model::comparison_csv(rows));
+    }
+    if (!options.quiet) {
+      std::cout << model::comparison_markdown(rows);
+      for (const auto& note : calibration.notes) std::cout << "note: " << note << "\n";
+    }
+    info(options, "fit: wrote " + options.out);
+  });
+}

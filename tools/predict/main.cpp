@@ -1,0 +1,109 @@
+// predict: integrates the incremental model, Eq. (delevolutionprop), along a
+// strain path from a measured or a given initial state (docs/model.md).
+#include <cmath>
+
+#include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/provenance.hpp"
+#include "core/series.hpp"
+#include "model/incremental.hpp"
+#include "model/parameters.hpp"
+
+using namespace anisogran;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Predict stress and fabric along a strain path with Eq. (delevolutionprop)",
+               "predict"};
+  CommonOptions options;
+  add_common_options(app, options, static_cast<int>(Needs::out));
+  std::string parameters_path, path_text, csv;
+  model::ModelState initial;
+  model::IntegrationOptions integration;
+  double stress_ratio_max = 0, fabric_max = 0, fabric_rate = 0;
+  app.add_option("--params", parameters_path, "parameters YAML written by fit")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* in = app.add_option("--in", options.in,
+                            "initial state as a one-row measurement Series (HDF5) with columns "
+                            "scaled_pressure, scaled_deviatoric_stress, deviatoric_fabric, "
+                            "isotropic_fabric, volume_fraction")
+                 ->check(CLI::ExistingFile);
+  std::vector<CLI::Option*> given{
+      app.add_option("--initial-pressure", initial.scaled_pressure, "initial P*"),
+      app.add_option("--initial-deviatoric-stress", initial.scaled_deviatoric_stress,
+                     "initial sigma*_dev"),
+      app.add_option("--initial-deviatoric-fabric", initial.deviatoric_fabric, "initial F_dev"),
+      app.add_option("--isotropic-fabric", initial.isotropic_fabric, "initial F_v"),
+      app.add_option("--volume-fraction", initial.volume_fraction, "initial nu")};
+  for (auto* option : given) option->excludes(in);
+  app.add_option("--path", path_text,
+                 "segments, e.g. dev:+0.4,dev:-0.8,dev:+0.4 (vol: for 3 eps_v)")
+      ->required();
+  app.add_option("--steps-per-unit-strain", integration.steps_per_unit_strain,
+                 "output points per unit strain (each step is refined to --tolerance)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--tolerance", integration.tolerance,
+                 "local error bound per step, relative; 0: fixed steps")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--isotropy-floor", integration.isotropy_floor,
+                 "floor on the reference isotropies S_sigma^I, S_F^I")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  auto* s_max = app.add_option("--sdev-max", stress_ratio_max, "override s_dev^max")
+                    ->check(CLI::PositiveNumber);
+  auto* f_max =
+      app.add_option("--fdev-max", fabric_max, "override F_dev^max")->check(CLI::PositiveNumber);
+  auto* beta =
+      app.add_option("--beta-f", fabric_rate, "override beta_F")->check(CLI::PositiveNumber);
+  app.add_option("--csv", csv, "also write the series as CSV");
+  app.parse_complete_callback([&] {
+    if (in->count()) return;
+    for (auto* option : given)
+      if (!option->count()) throw CLI::RequiredError(option->get_name() + " (or --in)");
+  });
+
+  return run_tool_main(app, argc, argv, [&] {
+    std::vector<std::string> inputs{parameters_path};
+    if (!options.in.empty()) inputs.push_back(options.in);
+    refuse_to_overwrite_inputs(options.out, inputs);
+    if (!csv.empty()) refuse_to_overwrite_inputs(csv, inputs);
+    const auto path = model::parse_path(path_text);
+
+    if (!options.in.empty()) {
+      const model::SourcedSeries measured{options.in, read_series_hdf5(options.in)};
+      if (measured.series.rows() != 1)
+        throw Error(options.in + ": " + std::to_string(measured.series.rows()) +
+                    " rows, expected one (a measurement of the initial state)");
+      const auto value = [&](const char* name) { return model::checked_column(measured, name)[0]; };
+      initial = {value("scaled_pressure"), value("scaled_deviatoric_stress"),
+                 value("deviatoric_fabric"), value("isotropic_fabric"), value("volume_fraction")};
+    }
+    const model::ModelParameters fitted = model::read_parameters_yaml(parameters_path);
+    // Overrides apply first, so that the nu-relations are not needed when all three are given.
+    model::ModelParameters used = fitted;
+    if (s_max->count() && f_max->count() && beta->count()) {
+      used.stress_ratio_max_vs_nu.reset();
+      used.evolution = {{initial.volume_fraction, stress_ratio_max, fabric_max, fabric_rate}};
+    }
+    model::IncrementalParameters parameters =
+        model::incremental_parameters(used, initial.volume_fraction);
+    if (s_max->count()) parameters.evolution.stress_ratio_max = stress_ratio_max;
+    if (f_max->count()) parameters.evolution.deviatoric_fabric_max = fabric_max;
+    if (beta->count()) parameters.evolution.fabric_rate = fabric_rate;
+
+    model::IncrementalModel incremental(parameters, integration);
+    const auto points = model::integrate_path(incremental, initial, path);
+    Series series = model::path_series(points);
+    series.attributes["path"] = path_text;
+    series.attributes["parameters"] = parameters_path;
+    series.attributes["s_dev_max"] = std::to_string(parameters.evolution.stress_ratio_max);
+    series.attributes["F_dev_max"] = std::to_string(parameters.evolution.deviatoric_fabric_max);
+    series.attributes["beta_F"] = std::to_string(parameters.evolution.fabric_rate);
+    write_series_hdf5(options.out, series, make_provenance("predict", argc, argv, inputs));
+    if (!csv.empty()) write_series_csv(csv, series);
+    info(options,
+         "predict: " + std::to_string(points.size()) + " points written to " + options.out);
+  });
+}
