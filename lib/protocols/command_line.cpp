@@ -18,6 +18,10 @@ void add_relax_options(CLI::App& app, RelaxCommandLine& relax) {
                  "... and max|f_i| / mean contact force is below this")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--reference-overlap", relax.criteria.reference_overlap,
+                 "floor of both denominators below jamming: a contact at this overlap / <r>")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--max-relax-steps", relax.criteria.max_steps,
                  "give up relaxing after this many steps")
       ->check(CLI::PositiveNumber)

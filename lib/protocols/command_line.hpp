@@ -16,7 +16,7 @@ struct RelaxCommandLine {
   RelaxMethod method() const { return parse_relax_method(method_word); }
 };
 
-// --relax-method, --kinetic-tolerance, --force-tolerance, --max-relax-steps,
+// --relax-method, --kinetic-tolerance, --force-tolerance, --reference-overlap, --max-relax-steps,
 // --check-interval: the equilibrium criterion of engine/relax.hpp.
 void add_relax_options(CLI::App& app, RelaxCommandLine& relax);
 

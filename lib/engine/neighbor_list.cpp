@@ -1,0 +1,205 @@
+#include "engine/neighbor_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/parallel.hpp"
+
+namespace anisogran {
+
+namespace {
+
+// Image code of n in {-1, 0, 1}^3.
+int image_code(const int n[3]) { return (n[0] + 1) * 9 + (n[1] + 1) * 3 + (n[2] + 1); }
+
+// Offsets to visit along one axis of n cells without visiting a cell twice (with fewer than three
+// cells, -1 and +1 name the same or the own cell; the minimum image picks the near copy).
+std::vector<int> axis_offsets(int n) {
+  if (n >= 3) return {-1, 0, 1};
+  if (n == 2) return {0, 1};
+  return {0};
+}
+
+}  // namespace
+
+NeighborList::NeighborList(double skin) : skin_(skin) {
+  if (!(skin >= 0) || !std::isfinite(skin))
+    throw Error("neighbour list: skin " + std::to_string(skin) + " m; expected >= 0");
+}
+
+std::array<double, 81> NeighborList::image_shifts(const Vec3& lengths) {
+  std::array<double, 81> shift{};
+  for (int nx = -1; nx <= 1; ++nx)
+    for (int ny = -1; ny <= 1; ++ny)
+      for (int nz = -1; nz <= 1; ++nz) {
+        const int n[3] = {nx, ny, nz};
+        const int code = image_code(n);
+        for (int a = 0; a < 3; ++a) shift[3 * code + a] = n[a] * lengths[a];
+      }
+  return shift;
+}
+
+bool NeighborList::valid(double max_displacement_squared, const Vec3& lengths) const {
+  const double stretch = (lengths.array() / reference_lengths_.array()).minCoeff();
+  return 2.0 * std::sqrt(max_displacement_squared) + (1.0 - stretch) * range_ < skin_;
+}
+
+void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool reorder) {
+  const std::size_t n = particles.size();
+  const double max_radius =
+      n == 0 ? 0.0 : *std::max_element(particles.radius.begin(), particles.radius.end());
+  range_ = 2.0 * max_radius + skin_;
+  for (int a = 0; a < 3; ++a)
+    if (!(lengths[a] > 2.0 * range_))
+      throw Error("neighbour list: box length L_" + std::string(1, "xyz"[a]) + " = " +
+                  std::to_string(lengths[a]) +
+                  " m is not larger than twice the interaction range " + std::to_string(range_) +
+                  " m (2 r_max + skin); the periodic images would interact");
+
+  // Cells per axis, at least `range` wide; capped near 2N cells so a dilute gas in a large box
+  // does not allocate a huge, empty grid.
+  int cells[3];
+  for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(lengths[a] / range_));
+  const double cap = std::max(27.0, 2.0 * static_cast<double>(n));
+  const double total = static_cast<double>(cells[0]) * cells[1] * cells[2];
+  if (total > cap) {
+    const double shrink = std::cbrt(cap / total);
+    for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(cells[a] * shrink));
+  }
+  const std::size_t cell_count = static_cast<std::size_t>(cells[0]) * cells[1] * cells[2];
+
+  // Wrap and bin (counting sort by cell index, x slowest).
+  cell_of_.resize(n);
+  std::vector<std::int32_t> count(cell_count + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+      double& x = particles.position[3 * i + a];
+      x -= lengths[a] * std::floor(x / lengths[a]);
+      if (x >= lengths[a]) x = 0.0;  // floor round-off at the upper face
+      c[a] = std::min(cells[a] - 1, static_cast<int>(x / lengths[a] * cells[a]));
+    }
+    cell_of_[i] = (c[0] * cells[1] + c[1]) * cells[2] + c[2];
+    ++count[static_cast<std::size_t>(cell_of_[i]) + 1];
+  }
+  cell_start_.assign(cell_count + 1, 0);
+  for (std::size_t c = 0; c < cell_count; ++c) cell_start_[c + 1] = cell_start_[c] + count[c + 1];
+  cell_members_.resize(n);
+  {
+    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      cell_members_[static_cast<std::size_t>(fill[cell_of_[i]]++)] = static_cast<std::int32_t>(i);
+  }
+  if (reorder) {
+    particles.permute(cell_members_);
+    std::vector<std::int32_t> cell_of(n);
+    for (std::size_t k = 0; k < n; ++k) cell_of[k] = cell_of_[cell_members_[k]];
+    cell_of_.swap(cell_of);
+    for (std::size_t k = 0; k < n; ++k) cell_members_[k] = static_cast<std::int32_t>(k);
+  }
+  reference_position_ = particles.position;
+  reference_lengths_ = lengths;
+
+  // Cells to visit from a particle's cell. With at least three cells per axis, a half stencil:
+  // the 13 "forward" neighbours in full, the own cell only for partners of higher index, so
+  // each pair is met once. With fewer cells a neighbour can be forward and backward at once,
+  // so the whole (deduplicated) stencil is visited, keeping partners of higher index.
+  struct StencilCell {
+    int offset[3];
+    bool own;  // the particle's own cell
+  };
+  std::vector<StencilCell> stencil;
+  const bool half = cells[0] >= 3 && cells[1] >= 3 && cells[2] >= 3;
+  {
+    const std::vector<int> offsets[3] = {axis_offsets(cells[0]), axis_offsets(cells[1]),
+                                         axis_offsets(cells[2])};
+    for (int ox : offsets[0])
+      for (int oy : offsets[1])
+        for (int oz : offsets[2]) {
+          const bool own = ox == 0 && oy == 0 && oz == 0;
+          const bool forward = ox > 0 || (ox == 0 && (oy > 0 || (oy == 0 && oz > 0)));
+          if (!half || own || forward) stencil.push_back({{ox, oy, oz}, own || !half});
+        }
+  }
+  const double* x = particles.position.data();
+  const double* r = particles.radius.data();
+  const double half_length[3] = {0.5 * lengths[0], 0.5 * lengths[1], 0.5 * lengths[2]};
+
+  // Half list, built in parallel: each thread takes a contiguous block of particles and keeps
+  // its pairs locally; blocks are then concatenated in particle order, so the list does not
+  // depend on the number of threads.
+  first_.assign(n + 1, 0);
+  const int threads = n > kParallelMinimum ? omp_get_max_threads() : 1;
+  std::vector<std::vector<std::int32_t>> local_partner(static_cast<std::size_t>(threads));
+  std::vector<std::vector<std::uint8_t>> local_image(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int team = omp_get_num_threads();
+    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
+    const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(team);
+    auto& my_partner = local_partner[static_cast<std::size_t>(t)];
+    auto& my_image = local_image[static_cast<std::size_t>(t)];
+    for (std::size_t i = begin; i < end; ++i) {
+      const int ci = cell_of_[i];
+      const int c[3] = {ci / (cells[1] * cells[2]), (ci / cells[2]) % cells[1], ci % cells[2]};
+      const std::size_t before = my_partner.size();
+      for (const StencilCell& visit : stencil) {
+        const int cx = (c[0] + visit.offset[0] + cells[0]) % cells[0];
+        const int cy = (c[1] + visit.offset[1] + cells[1]) % cells[1];
+        const int cz = (c[2] + visit.offset[2] + cells[2]) % cells[2];
+        const std::size_t cell = static_cast<std::size_t>((cx * cells[1] + cy) * cells[2] + cz);
+        for (std::int32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(cell_members_[k]);
+          if (visit.own && j <= i) continue;
+          // Wrapped positions: |d| < L, so the nearest image is n in {-1, 0, 1}.
+          int image[3];
+          double d2 = 0;
+          for (int a = 0; a < 3; ++a) {
+            const double d = x[3 * i + a] - x[3 * j + a];
+            image[a] = d > half_length[a] ? 1 : (d < -half_length[a] ? -1 : 0);
+            const double l = d - image[a] * lengths[a];
+            d2 += l * l;
+          }
+          const double reach = r[i] + r[j] + skin_;
+          if (d2 < reach * reach) {
+            my_partner.push_back(static_cast<std::int32_t>(j));
+            my_image.push_back(static_cast<std::uint8_t>(image_code(image)));
+          }
+        }
+      }
+      first_[i + 1] = static_cast<std::int32_t>(my_partner.size() - before);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) first_[i + 1] += first_[i];
+  if (first_[n] < 0) throw Error("neighbour list: more than 2^31 pairs");
+  partner_.resize(static_cast<std::size_t>(first_[n]));
+  image_.resize(partner_.size());
+  {
+    std::size_t at = 0;
+    for (int t = 0; t < threads; ++t) {
+      const auto& lp = local_partner[static_cast<std::size_t>(t)];
+      const auto& li = local_image[static_cast<std::size_t>(t)];
+      std::copy(lp.begin(), lp.end(), partner_.begin() + static_cast<std::ptrdiff_t>(at));
+      std::copy(li.begin(), li.end(), image_.begin() + static_cast<std::ptrdiff_t>(at));
+      at += lp.size();
+    }
+  }
+
+  // Transposed list: for each j the pairs naming it as partner, in increasing pair order.
+  partner_first_.assign(n + 1, 0);
+  for (std::int32_t j : partner_) ++partner_first_[static_cast<std::size_t>(j) + 1];
+  for (std::size_t j = 0; j < n; ++j) partner_first_[j + 1] += partner_first_[j];
+  partner_pairs_.resize(partner_.size());
+  {
+    std::vector<std::int32_t> fill(partner_first_.begin(), partner_first_.end() - 1);
+    for (std::size_t k = 0; k < partner_.size(); ++k)
+      partner_pairs_[static_cast<std::size_t>(fill[partner_[k]]++)] = static_cast<std::int32_t>(k);
+  }
+  ++builds_;
+}
+
+}  // namespace anisogran

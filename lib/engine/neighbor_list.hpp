@@ -1,0 +1,74 @@
+// Neighbour search: a cell list feeding a Verlet (half) list with a skin.
+//
+// Cells: the box is cut into n_a = floor(L_a / range) cells per axis (range = 2 r_max + skin,
+// the largest interaction range), chosen per axis so that a box sheared to a large aspect ratio
+// keeps cubic-ish cells; polydispersity enters only through r_max. Each pair enters the list
+// once, as particle i with partner j, when |l| < r_i + r_j + skin, with l = x_i - x_j - n L
+// through the nearest periodic image n (stored per pair as a code, so the force loop never
+// rounds).
+//
+// Validity under a deforming box: with D = diag(L / L_build) and u the non-affine displacement
+// of each particle since the build (u_i = x_i - D x_i,build), a pair outside the list obeys
+// |l| >= d_min (R + skin) - 2 u_max with d_min = min_a D_aa and R = r_i + r_j <= 2 r_max. So no
+// contact can be missed while 2 u_max + (1 - d_min)(2 r_max + skin) < skin: the affine stretch
+// and the particles' own motion both use up the skin.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/types.hpp"
+#include "engine/particle_arrays.hpp"
+
+namespace anisogran {
+
+class NeighborList {
+ public:
+  explicit NeighborList(double skin);
+
+  // Wraps the positions into [0, L), sorts the particles into cells (permuting `particles`
+  // into cell order when `reorder`, for memory locality) and builds the half list. Throws Error
+  // if a box length is not larger than twice the interaction range.
+  void build(ParticleArrays& particles, const Vec3& lengths, bool reorder);
+
+  // False once a contact could have been missed (see the criterion above);
+  // max_displacement_squared is max_i |u_i|^2 for the current lengths.
+  bool valid(double max_displacement_squared, const Vec3& lengths) const;
+
+  double skin() const { return skin_; }
+  double range() const { return range_; }  // 2 r_max + skin, m
+  std::int64_t builds() const { return builds_; }
+  const Vec3& reference_lengths() const { return reference_lengths_; }
+  // Positions at the build, 3N, m (in the internal order after the build).
+  const std::vector<double>& reference_position() const { return reference_position_; }
+
+  // Pairs of particle i: [first[i], first[i+1]) index partner / image. A pair is listed at one
+  // of its particles only (a half list); i may be larger or smaller than its partner.
+  const std::vector<std::int32_t>& first() const { return first_; }
+  const std::vector<std::int32_t>& partner() const { return partner_; }
+  const std::vector<std::uint8_t>& image() const { return image_; }
+  std::size_t pair_count() const { return partner_.size(); }
+  // Pairs in which particle j is the partner: [partner_first[j], partner_first[j+1]) index
+  // partner_pairs, in increasing pair order (a fixed order: forces sum identically on any
+  // number of threads).
+  const std::vector<std::int32_t>& partner_first() const { return partner_first_; }
+  const std::vector<std::int32_t>& partner_pairs() const { return partner_pairs_; }
+
+  // Shift n L of every image code for the current lengths: l = x_i - x_j - shift[3 code + a].
+  static std::array<double, 81> image_shifts(const Vec3& lengths);
+
+ private:
+  double skin_;
+  double range_ = 0;
+  std::int64_t builds_ = 0;
+  Vec3 reference_lengths_ = Vec3::Ones();
+  std::vector<double> reference_position_;
+  std::vector<std::int32_t> first_, partner_;
+  std::vector<std::uint8_t> image_;
+  std::vector<std::int32_t> partner_first_, partner_pairs_;
+  // Cell list of the last build.
+  std::vector<std::int32_t> cell_start_, cell_members_, cell_of_;
+};
+
+}  // namespace anisogran

@@ -1,0 +1,88 @@
+#include "engine/particle_arrays.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace anisogran {
+
+ParticleArrays ParticleArrays::from(const Particles& particles) {
+  const std::size_t n = particles.size();
+  if (particles.id.size() != n || particles.mass.size() != n || particles.position.size() != n ||
+      particles.velocity.size() != n)
+    throw Error("engine: particle arrays have different lengths (" + std::to_string(n) +
+                " radii, " + std::to_string(particles.mass.size()) + " masses, " +
+                std::to_string(particles.position.size()) + " positions, " +
+                std::to_string(particles.velocity.size()) + " velocities)");
+  if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw Error("engine: " + std::to_string(n) + " particles; at most 2^31 - 1 supported");
+  ParticleArrays p;
+  p.position.resize(3 * n);
+  p.velocity.resize(3 * n);
+  p.predicted_velocity.resize(3 * n);
+  p.force.assign(3 * n, 0.0);
+  p.radius = particles.radius;
+  p.mass = particles.mass;
+  p.inverse_mass.resize(n);
+  p.id = particles.id;
+  p.input_index.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(particles.radius[i] > 0) || !(particles.mass[i] > 0) ||
+        !std::isfinite(particles.radius[i]) || !std::isfinite(particles.mass[i]))
+      throw Error("engine: particle id " + std::to_string(particles.id[i]) + " has radius " +
+                  std::to_string(particles.radius[i]) + " m and mass " +
+                  std::to_string(particles.mass[i]) + " kg; expected finite positive values");
+    if (!particles.position[i].allFinite() || !particles.velocity[i].allFinite())
+      throw Error("engine: particle id " + std::to_string(particles.id[i]) +
+                  " has a non-finite position or velocity");
+    p.inverse_mass[i] = 1.0 / particles.mass[i];
+    p.input_index[i] = static_cast<std::int32_t>(i);
+    for (int a = 0; a < 3; ++a) {
+      p.position[3 * i + a] = particles.position[i][a];
+      p.velocity[3 * i + a] = particles.velocity[i][a];
+    }
+  }
+  return p;
+}
+
+void ParticleArrays::to(Particles& particles) const {
+  const std::size_t n = size();
+  particles.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = static_cast<std::size_t>(input_index[k]);
+    particles.id[i] = id[k];
+    particles.radius[i] = radius[k];
+    particles.mass[i] = mass[k];
+    particles.position[i] = Vec3(position[3 * k], position[3 * k + 1], position[3 * k + 2]);
+    particles.velocity[i] = Vec3(velocity[3 * k], velocity[3 * k + 1], velocity[3 * k + 2]);
+  }
+}
+
+namespace {
+template <class T>
+void permute_scalar(std::vector<T>& values, const std::vector<std::int32_t>& order) {
+  std::vector<T> out(values.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
+  values.swap(out);
+}
+void permute_vector(std::vector<double>& values, const std::vector<std::int32_t>& order) {
+  std::vector<double> out(values.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (int a = 0; a < 3; ++a) out[3 * k + a] = values[3 * static_cast<std::size_t>(order[k]) + a];
+  values.swap(out);
+}
+}  // namespace
+
+void ParticleArrays::permute(const std::vector<std::int32_t>& order) {
+  permute_vector(position, order);
+  permute_vector(velocity, order);
+  permute_vector(predicted_velocity, order);
+  permute_vector(force, order);
+  permute_scalar(radius, order);
+  permute_scalar(mass, order);
+  permute_scalar(inverse_mass, order);
+  permute_scalar(id, order);
+  permute_scalar(input_index, order);
+}
+
+}  // namespace anisogran

@@ -1,0 +1,37 @@
+// The engine's own copy of the particles, in its internal (cell) order, laid out for the force
+// loop: flat arrays, x_i = position[3 i + a]. Ids and the index in the input state travel with
+// each particle, so reordering never changes what is written to a file.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/state.hpp"
+
+namespace anisogran {
+
+struct ParticleArrays {
+  std::vector<double> position;  // 3N, m; wrapped into the box at each neighbour-list build
+  std::vector<double> velocity;  // 3N, m/s, PECULIAR velocity (see engine/simulation.hpp)
+  // 3N, m/s: v(t + dt) predicted as v(t) + dt f(t)/m, what velocity-dependent forces see
+  // during a step (engine/simulation.hpp).
+  std::vector<double> predicted_velocity;
+  std::vector<double> force;              // 3N, N, total force of the listed effects
+  std::vector<double> radius;             // N, m
+  std::vector<double> mass;               // N, kg
+  std::vector<double> inverse_mass;       // N, 1/kg
+  std::vector<std::int64_t> id;           // N, the file's particle ids
+  std::vector<std::int32_t> input_index;  // N, index of the particle in the input state
+
+  std::size_t size() const { return radius.size(); }
+
+  // Copies the particles of `particles` in their order (input_index = 0, 1, ...). Throws Error
+  // on inconsistent array sizes or non-positive radius or mass.
+  static ParticleArrays from(const Particles& particles);
+  // Writes position/velocity (etc.) back in input order.
+  void to(Particles& particles) const;
+  // Reorders every array: new particle k is old particle order[k].
+  void permute(const std::vector<std::int32_t>& order);
+};
+
+}  // namespace anisogran

@@ -1,0 +1,96 @@
+#include "engine/relax.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "measures/packing.hpp"
+
+namespace anisogran {
+
+RelaxMethod parse_relax_method(const std::string& word) {
+  if (word == "damped") return RelaxMethod::damped_dynamics;
+  if (word == "fire") return RelaxMethod::fire;
+  throw Error("relaxation method '" + word + "'; expected 'damped' or 'fire'");
+}
+
+std::string to_string(RelaxMethod method) {
+  return method == RelaxMethod::fire ? "fire" : "damped";
+}
+
+namespace {
+
+double ratio(double numerator, double denominator) {
+  if (numerator == 0) return 0.0;
+  if (denominator == 0) return std::numeric_limits<double>::infinity();
+  return numerator / denominator;
+}
+
+bool holds(const EquilibriumRatios& ratios, const RelaxCriteria& criteria) {
+  return ratios.kinetic_ratio < criteria.kinetic_ratio && ratios.force_ratio < criteria.force_ratio;
+}
+
+// FIRE's standard parameters (Bitzek et al. 2006).
+constexpr int kFireMinimumSteps = 5;
+constexpr double kFireIncrease = 1.1;
+constexpr double kFireDecrease = 0.5;
+constexpr double kFireAlphaStart = 0.1;
+constexpr double kFireAlphaShrink = 0.99;
+constexpr double kFireMaximumStepFactor = 10.0;
+
+}  // namespace
+
+EquilibriumRatios equilibrium_ratios(const Simulation& simulation, double reference_overlap) {
+  const PackingState state = simulation.state();
+  const double delta_ref = reference_overlap * mean_radius(state.particles);
+  const double k = simulation.scene().normal.stiffness;
+  const double energy_floor =
+      0.5 * static_cast<double>(simulation.size()) * k * delta_ref * delta_ref;
+  return {ratio(simulation.kinetic_energy(), std::max(simulation.elastic_energy(), energy_floor)),
+          ratio(simulation.max_unbalanced_force(),
+                std::max(simulation.mean_contact_force(), k * delta_ref))};
+}
+
+RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria) {
+  if (criteria.check_interval < 1 || criteria.max_steps < 0)
+    throw Error("relax: check_interval must be >= 1 and max_steps >= 0");
+  simulation.set_strain_path(StrainPath());
+  RelaxResult result;
+  const auto stop = [&](const Simulation& s) {
+    result.ratios = equilibrium_ratios(s, criteria.reference_overlap);
+    return holds(result.ratios, criteria);
+  };
+  if (method == RelaxMethod::damped_dynamics) {
+    result.steps = simulation.advance_until(stop, criteria.check_interval, criteria.max_steps);
+  } else {
+    const double md_step = simulation.time_step();
+    double dt = md_step, alpha = kFireAlphaStart;
+    int since_negative = 0;
+    bool done = stop(simulation);
+    while (!done && result.steps < criteria.max_steps) {
+      simulation.advance(1);
+      ++result.steps;
+      if (simulation.power() > 0) {
+        simulation.mix_velocities(alpha);
+        if (++since_negative > kFireMinimumSteps) {
+          dt = std::min(dt * kFireIncrease, kFireMaximumStepFactor * md_step);
+          alpha *= kFireAlphaShrink;
+        }
+      } else {
+        dt *= kFireDecrease;
+        simulation.zero_velocities();
+        alpha = kFireAlphaStart;
+        since_negative = 0;
+      }
+      if (dt != simulation.time_step()) simulation.set_time_step(dt);
+      if (result.steps % criteria.check_interval == 0) done = stop(simulation);
+    }
+    simulation.set_time_step(md_step);
+    if (!done) stop(simulation);
+  }
+  result.stopped_by =
+      holds(result.ratios, criteria) ? RelaxStop::equilibrium : RelaxStop::step_limit;
+  return result;
+}
+
+}  // namespace anisogran

@@ -1,0 +1,57 @@
+// Relaxation in a held box until mechanical equilibrium: the states on which the paper measures
+// and probes (sections 3-4) are "relaxed", with no criterion stated (DESIGN note 6). Ours:
+//   kinetic ratio  E_kin / E_el                 < kinetic_ratio, and
+//   force ratio    max_i |f_i| / <|f^n|>_c      < force_ratio,
+// both checked every check_interval steps, or a step limit.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "engine/simulation.hpp"
+
+namespace anisogran {
+
+enum class RelaxMethod {
+  damped_dynamics,  // the scene's own dynamics (dashpot and background damping)
+  fire,             // FIRE (Bitzek et al., PRL 97, 170201, 2006) on top of the scene's forces
+};
+// "damped" or "fire"; throws Error naming the accepted words.
+RelaxMethod parse_relax_method(const std::string& word);
+std::string to_string(RelaxMethod method);
+
+struct RelaxCriteria {
+  double kinetic_ratio = 1e-8;  // E_kin / E_el
+  double force_ratio = 1e-4;    // max |f_i| / mean |f^n|
+  // Below jamming E_el and the contact forces vanish, and the ratios would never fall. Both
+  // denominators are therefore floored at the scale of a barely jammed packing: a contact at
+  // overlap delta_ref = reference_overlap * <r>, i.e. E_el >= N k delta_ref^2 / 2 and
+  // mean |f^n| >= k delta_ref. Above jamming (delta ~ 1e-2 <r>) the floor never acts.
+  double reference_overlap = 1e-3;
+  std::int64_t check_interval = 1000;   // steps
+  std::int64_t max_steps = 10'000'000;  // give up after this many steps
+};
+
+// The two ratios of a state. A packing with no contacts has E_el = 0 and no contact force: a
+// ratio is 0 when its numerator is 0 too, infinite otherwise.
+struct EquilibriumRatios {
+  double kinetic_ratio = 0;
+  double force_ratio = 0;
+};
+// reference_overlap as in RelaxCriteria.
+EquilibriumRatios equilibrium_ratios(const Simulation& simulation, double reference_overlap = 1e-3);
+
+enum class RelaxStop { equilibrium, step_limit };
+
+struct RelaxResult {
+  RelaxStop stopped_by = RelaxStop::step_limit;
+  std::int64_t steps = 0;
+  EquilibriumRatios ratios;  // at the stop
+};
+
+// Holds the box (any strain path is ended) and runs until the criteria hold or max_steps.
+// FIRE uses the standard parameters (N_min = 5, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1,
+// f_alpha = 0.99, dt_max = 10 dt) starting from the simulation's time step, which it restores.
+RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria = {});
+
+}  // namespace anisogran

@@ -1,0 +1,323 @@
+#include "engine/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "engine/contacts.hpp"
+#include "engine/parallel.hpp"
+#include "measures/energy.hpp"
+
+namespace anisogran {
+
+namespace {
+
+double mean_radius_of(const std::vector<double>& radius) {
+  if (radius.empty()) throw Error("simulation: the state has no particles");
+  return std::accumulate(radius.begin(), radius.end(), 0.0) / static_cast<double>(radius.size());
+}
+
+// Steps needed to cover `duration` with steps of dt; a ratio within round-off of an integer
+// is not rounded up to one more step.
+std::int64_t steps_for(double duration, double dt) {
+  const double ratio = duration / dt;
+  const double nearest = std::nearbyint(ratio);
+  if (std::fabs(ratio - nearest) <= 1e-9 * std::max(1.0, nearest))
+    return static_cast<std::int64_t>(nearest);
+  return static_cast<std::int64_t>(std::ceil(ratio));
+}
+
+}  // namespace
+
+Simulation::Simulation(const PackingState& state, const Scene& scene,
+                       const SimulationOptions& options)
+    : scene_(scene),
+      options_(options),
+      force_loop_(make_force_loop(scene)),
+      particles_(ParticleArrays::from(state.particles)),
+      list_(options.skin.value_or(0.3 * mean_radius_of(state.particles.radius))),
+      box_(state.box),
+      step_(state.step),
+      time_(state.time),
+      step_base_(state.step),
+      time_base_(state.time),
+      path_start_step_(state.step),
+      path_start_lengths_(state.box.lengths),
+      path_start_strain_(state.box.strain),
+      scene_yaml_(state.scene_yaml.empty() ? scene.yaml : state.scene_yaml),
+      provenance_(state.provenance) {
+  if (!box_.lengths.allFinite() || !(box_.lengths.minCoeff() > 0))
+    throw Error("simulation: box lengths must be finite and positive");
+  if (options.check_interval < 1)
+    throw Error("simulation: check_interval " + std::to_string(options.check_interval) +
+                "; expected >= 1");
+  if (options.reorder_interval < 0) throw Error("simulation: reorder_interval must be >= 0");
+  const double smallest_mass = *std::min_element(particles_.mass.begin(), particles_.mass.end());
+  dt_ = options.time_step ? *options.time_step : anisogran::time_step(scene, smallest_mass);
+  if (!(dt_ > 0) || !std::isfinite(dt_))
+    throw Error("simulation: time step " + std::to_string(dt_) + " s; expected > 0");
+  rebuild();
+  compute_forces();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::set_strain_path(const StrainPath& path) {
+  path_ = path;
+  path_start_step_ = step_;
+  path_start_lengths_ = box_.lengths;
+  path_start_strain_ = box_.strain;
+  path_steps_ = path.empty() ? 0 : steps_for(path.duration(), dt_);
+  rate_ = path_.rate(0.0);
+  lowest_undriven_energy_.reset();
+  compute_forces();  // the dashpot sees the new streaming velocity from the first kick
+}
+
+std::int64_t Simulation::path_steps_left() const {
+  return std::max<std::int64_t>(0, path_steps_ - (step_ - path_start_step_));
+}
+
+void Simulation::set_time_step(double dt) {
+  if (path_steps_left() > 0)
+    throw Error("simulation: the time step cannot change while a strain path is followed");
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw Error("simulation: time step " + std::to_string(dt) + " s; expected > 0");
+  time_base_ = time_;
+  step_base_ = step_;
+  dt_ = dt;
+  lowest_undriven_energy_.reset();
+}
+
+void Simulation::set_observer(std::int64_t every, std::function<void(const Simulation&)> observer) {
+  if (every < 0) throw Error("simulation: observer interval must be >= 0");
+  observer_every_ = every;
+  observer_ = std::move(observer);
+}
+
+void Simulation::advance(std::int64_t steps) {
+  for (std::int64_t s = 0; s < steps; ++s) step_once();
+}
+
+std::int64_t Simulation::advance_until(const std::function<bool(const Simulation&)>& stop,
+                                       std::int64_t check_every, std::int64_t max_steps) {
+  if (check_every < 1) throw Error("simulation: check interval must be >= 1 step");
+  std::int64_t done = 0;
+  while (done < max_steps && !stop(*this)) {
+    const std::int64_t chunk = std::min(check_every, max_steps - done);
+    advance(chunk);
+    done += chunk;
+  }
+  return done;
+}
+
+Vec3 Simulation::lengths_at(std::int64_t step, Vec3& strain, Vec3& rate) const {
+  // Closed form from the path start: L = L_start exp(-eps(t)) with eps evaluated afresh, so the
+  // volume of an isochoric path is exact to round-off after any number of steps.
+  const std::int64_t into_path = step - path_start_step_;
+  if (path_.empty() || into_path >= path_steps_) {
+    const Vec3 eps = path_.strain(path_.duration());
+    strain = path_start_strain_ + eps;
+    rate = Vec3::Zero();
+    return path_start_lengths_.array() * (-eps.array()).exp();
+  }
+  const double t = static_cast<double>(into_path) * dt_;
+  const Vec3 eps = path_.strain(t);
+  strain = path_start_strain_ + eps;
+  rate = path_.rate(t);
+  return path_start_lengths_.array() * (-eps.array()).exp();
+}
+
+void Simulation::step_once() {
+  const std::int64_t n = static_cast<std::int64_t>(particles_.size());
+  Vec3 strain, rate;
+  const Vec3 lengths = lengths_at(step_ + 1, strain, rate);
+  const double scale[3] = {lengths[0] / box_.lengths[0], lengths[1] / box_.lengths[1],
+                           lengths[2] / box_.lengths[2]};
+  const Vec3 stretch = lengths.array() / list_.reference_lengths().array();
+  const double half_dt = 0.5 * dt_, dt = dt_;
+  double* __restrict x = particles_.position.data();
+  double* __restrict v = particles_.velocity.data();
+  double* __restrict v_predicted = particles_.predicted_velocity.data();
+  const double* __restrict f = particles_.force.data();
+  const double* __restrict inverse_mass = particles_.inverse_mass.data();
+  const double* __restrict x_build = list_.reference_position().data();
+  // Kick, peculiar drift, affine map, and the non-affine displacement since the list build.
+  const double max_displacement2 = max_over_particles(n, [&](std::size_t i) {
+    double u2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t c = 3 * i + static_cast<std::size_t>(a);
+      const double kick = half_dt * f[c] * inverse_mass[i];
+      v_predicted[c] = v[c] + 2.0 * kick;
+      v[c] += kick;
+      x[c] = (x[c] + dt * v[c]) * scale[a];
+      const double u = x[c] - stretch[a] * x_build[c];
+      u2 += u * u;
+    }
+    return u2;
+  });
+  box_.lengths = lengths;
+  box_.strain = strain;
+  rate_ = rate;
+  ++step_;
+  time_ = time_base_ + static_cast<double>(step_ - step_base_) * dt_;
+  if (!list_.valid(max_displacement2, box_.lengths)) rebuild();
+  force_loop_->compute(force_input(), particles_.predicted_velocity, particles_, pair_force_);
+  // Second kick; arrays taken afresh, since a rebuild may have reordered them.
+  double* __restrict v_new = particles_.velocity.data();
+  const double* __restrict f_new = particles_.force.data();
+  const double* __restrict inverse_mass_new = particles_.inverse_mass.data();
+  for_each_particle(n, [&](std::size_t i) {
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t c = 3 * i + static_cast<std::size_t>(a);
+      v_new[c] += half_dt * f_new[c] * inverse_mass_new[i];
+    }
+  });
+  if (step_ % options_.check_interval == 0) check_blow_up();
+  if (observer_every_ > 0 && observer_ && step_ % observer_every_ == 0) observer_(*this);
+}
+
+void Simulation::rebuild() {
+  const bool reorder =
+      options_.reorder_interval > 0 && list_.builds() % options_.reorder_interval == 0;
+  list_.build(particles_, box_.lengths, reorder);
+}
+
+ForceInput Simulation::force_input() const {
+  return ForceInput{list_, NeighborList::image_shifts(box_.lengths), rate_};
+}
+
+void Simulation::compute_forces() {
+  force_loop_->compute(force_input(), particles_.velocity, particles_, pair_force_);
+}
+
+std::string Simulation::describe(std::size_t i) const {
+  std::ostringstream out;
+  out << "particle id " << particles_.id[i] << " (radius " << particles_.radius[i] << " m)";
+  return out.str();
+}
+
+void Simulation::check_blow_up() {
+  const std::size_t n = particles_.size();
+  std::ostringstream advice;
+  advice << " at step " << step_ << " (time step " << dt_
+         << " s); the run is unstable: reduce the time step (scene "
+            "time_step.fraction_of_contact_duration) or the driving rate";
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t c = 3 * i + static_cast<std::size_t>(a);
+      if (!std::isfinite(particles_.position[c]) || !std::isfinite(particles_.velocity[c]) ||
+          !std::isfinite(particles_.force[c]))
+        throw Error("simulation: non-finite position, velocity or force of " + describe(i) +
+                    advice.str());
+    }
+  const ContactList touching = force_loop_->contacts(force_input(), particles_);
+  for (const Contact& contact : touching) {
+    const std::size_t i = static_cast<std::size_t>(contact.i);
+    const std::size_t j = static_cast<std::size_t>(contact.j);
+    const double ratio = contact.overlap / std::min(particles_.radius[i], particles_.radius[j]);
+    if (ratio > options_.max_overlap_fraction) {
+      std::ostringstream out;
+      out << "simulation: overlap " << contact.overlap << " m of " << describe(i) << " and "
+          << describe(j) << " is " << ratio << " of the smaller radius (limit "
+          << options_.max_overlap_fraction << ")" << advice.str();
+      throw Error(out.str());
+    }
+  }
+  const bool driven = rate_ != Vec3::Zero() || scene_.gravity.has_value();
+  if (driven) {
+    lowest_undriven_energy_.reset();
+    return;
+  }
+  const double energy = kinetic_energy() + anisogran::elastic_energy(touching, scene_.normal);
+  if (lowest_undriven_energy_ &&
+      energy > (1.0 + options_.max_energy_growth) * *lowest_undriven_energy_) {
+    std::ostringstream out;
+    out << "simulation: total energy grew from " << *lowest_undriven_energy_ << " J to " << energy
+        << " J without driving (limit " << 1.0 + options_.max_energy_growth << " times)"
+        << advice.str();
+    throw Error(out.str());
+  }
+  lowest_undriven_energy_ = std::min(energy, lowest_undriven_energy_.value_or(energy));
+}
+
+PackingState Simulation::state() const {
+  PackingState out;
+  out.box = box_;
+  particles_.to(out.particles);
+  for (Vec3& position : out.particles.position) position = box_.wrap(position);
+  out.scene_yaml = scene_yaml_;
+  out.step = step_;
+  out.time = time_;
+  out.provenance = provenance_;
+  return out;
+}
+
+ContactList Simulation::contacts() const {
+  return in_input_order(force_loop_->contacts(force_input(), particles_), particles_);
+}
+
+double Simulation::kinetic_energy() const {
+  double twice = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    double v2 = 0;
+    for (int a = 0; a < 3; ++a)
+      v2 += particles_.velocity[3 * i + a] * particles_.velocity[3 * i + a];
+    twice += particles_.mass[i] * v2;
+  }
+  return 0.5 * twice;
+}
+
+double Simulation::elastic_energy() const {
+  return anisogran::elastic_energy(force_loop_->contacts(force_input(), particles_), scene_.normal);
+}
+
+double Simulation::max_unbalanced_force() const {
+  double max2 = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    double f2 = 0;
+    for (int a = 0; a < 3; ++a) f2 += particles_.force[3 * i + a] * particles_.force[3 * i + a];
+    max2 = std::max(max2, f2);
+  }
+  return std::sqrt(max2);
+}
+
+double Simulation::mean_contact_force() const {
+  const ContactList touching = force_loop_->contacts(force_input(), particles_);
+  if (touching.empty()) return 0.0;
+  double sum = 0;
+  for (const Contact& contact : touching) sum += std::fabs(contact.normal_force);
+  return sum / static_cast<double>(touching.size());
+}
+
+Vec3 Simulation::momentum() const {
+  Vec3 p = Vec3::Zero();
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    for (int a = 0; a < 3; ++a) p[a] += particles_.mass[i] * particles_.velocity[3 * i + a];
+  return p;
+}
+
+double Simulation::power() const {
+  double sum = 0;
+  for (std::size_t c = 0; c < particles_.velocity.size(); ++c)
+    sum += particles_.force[c] * particles_.velocity[c];
+  return sum;
+}
+
+void Simulation::mix_velocities(double alpha) {
+  double v2 = 0, f2 = 0;
+  for (std::size_t c = 0; c < particles_.velocity.size(); ++c) {
+    v2 += particles_.velocity[c] * particles_.velocity[c];
+    f2 += particles_.force[c] * particles_.force[c];
+  }
+  if (!(f2 > 0)) return;  // no force: nothing to steer towards
+  const double steer = alpha * std::sqrt(v2 / f2);
+  for (std::size_t c = 0; c < particles_.velocity.size(); ++c)
+    particles_.velocity[c] = (1.0 - alpha) * particles_.velocity[c] + steer * particles_.force[c];
+}
+
+void Simulation::zero_velocities() {
+  std::fill(particles_.velocity.begin(), particles_.velocity.end(), 0.0);
+}
+
+}  // namespace anisogran

@@ -1,0 +1,154 @@
+// A DEM run: frictionless spheres in a periodic box that deforms along a prescribed diagonal
+// true strain rate (sections 2-3 of the paper), integrated with velocity Verlet in double
+// precision, on OpenMP threads.
+//
+// VELOCITIES. The box deforms homogeneously: the affine (streaming) velocity field is
+// u_a(x) = -rate_a x_a (compression positive, L_a = L_a(0) exp(-eps_a)). The velocity the
+// engine stores, integrates and writes to a state is the PECULIAR velocity v = dx/dt - u(x),
+// the motion relative to the deforming box. One step (velocity Verlet):
+//   v_p = v + dt f/m;  v += (dt/2) f/m;  x = (x + dt v) o L(t+dt)/L(t)   (peculiar drift, then
+//   the affine map);  f = f(x, v_p, rate);  v += (dt/2) f/m.
+// Velocity-dependent forces (dashpot, background damping) see the predicted full-step
+// velocity v_p rather than the half-step one: this makes them second order in dt (Heun), e.g.
+// a free particle's decay under background damping and the restitution coefficient at the
+// scene's step t_c/50 are exact to O(dt^2) instead of O(dt). Conservative forces are unaffected.
+// A particle at rest in the box (v = 0) is carried exactly with the affine field. Forces see:
+//   - the contact dashpot: the FULL relative velocity, v_i - v_j + u(x_i) - u(x_j), i.e.
+//     v_i - v_j - rate o l, because the overlap rate d(delta)/dt is a physical rate;
+//   - background damping: the peculiar velocity only (the medium streams with the box), so a
+//     uniformly deforming packing feels no drag;
+// Kinetic energy is likewise the peculiar kinetic energy.
+//
+// THREADS. Results are bit-identical for any number of threads: each particle's force is
+// summed over its pairs in a fixed order (engine/force_loop.hpp), the neighbour list does not
+// depend on the partition, and every reduction runs in a fixed order.
+//
+// ORDER. Internally particles are kept in cell order (reordered at list builds); ids travel
+// with them. state() and contacts() use the order of the input state.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/state.hpp"
+#include "engine/force_loop.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/particle_arrays.hpp"
+#include "engine/strain_path.hpp"
+#include "measures/contact.hpp"
+#include "scene/scene.hpp"
+
+namespace anisogran {
+
+struct SimulationOptions {
+  // Verlet skin, m; absent: 0.3 <r>.
+  std::optional<double> skin;
+  // Reorder particles into cell order at every this many neighbour-list builds (0: never).
+  int reorder_interval = 1;
+  // Time step, s; absent: scene.time_step_fraction * t_c of the smallest pair (scene/scene.hpp).
+  std::optional<double> time_step;
+  // Blow-up detection, every check_interval steps: non-finite values; an overlap above
+  // max_overlap_fraction of the smaller radius; without driving (box held, no gravity) a total
+  // energy above (1 + max_energy_growth) times the lowest seen since the driving stopped.
+  std::int64_t check_interval = 200;
+  double max_overlap_fraction = 0.5;
+  double max_energy_growth = 0.1;
+};
+
+class Simulation {
+ public:
+  // Copies the state's particles and box (positions need not be wrapped). Throws Error on an
+  // inconsistent state or a box too small for the interaction range.
+  Simulation(const PackingState& state, const Scene& scene, const SimulationOptions& options = {});
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // --- Deformation -----------------------------------------------------------------------
+  // The box follows `path` from the current step; after its end (or for an empty path) the box
+  // is held. The last step of a path is shortened in strain so that the path's final strain is
+  // met exactly.
+  void set_strain_path(const StrainPath& path);
+  std::int64_t path_steps_left() const;
+  Vec3 strain_rate() const { return rate_; }  // 1/s, the rate in effect now
+
+  // --- Time stepping ---------------------------------------------------------------------
+  void advance(std::int64_t steps);
+  void advance_path() { advance(path_steps_left()); }
+  // Advances in chunks of check_every steps until stop(*this) is true or max_steps are done;
+  // returns the number of steps taken.
+  std::int64_t advance_until(const std::function<bool(const Simulation&)>& stop,
+                             std::int64_t check_every, std::int64_t max_steps);
+  // observer(*this) after every step whose number is a multiple of `every` (0: none).
+  void set_observer(std::int64_t every, std::function<void(const Simulation&)> observer);
+
+  double time_step() const { return dt_; }  // s
+  // Changes the step (FIRE does); not while a strain path is being followed.
+  void set_time_step(double dt);
+  std::int64_t step() const { return step_; }
+  double time() const { return time_; }  // s
+  const PeriodicBox& box() const { return box_; }
+  std::size_t size() const { return particles_.size(); }
+  const Scene& scene() const { return scene_; }
+  const std::string& force_description() const { return force_loop_->description(); }
+  std::int64_t neighbor_list_builds() const { return list_.builds(); }
+  std::size_t neighbor_pairs() const { return list_.pair_count(); }
+
+  // --- Observables -----------------------------------------------------------------------
+  // The run as a packing state: input order, ids, wrapped positions, peculiar velocities, box
+  // lengths and strain, step, time, the input's scene text and provenance.
+  PackingState state() const;
+  // Touching pairs now (indices in input order, i < j, sorted), for lib/measures.
+  ContactList contacts() const;
+  double kinetic_energy() const;        // (1/2) sum m v^2 of the peculiar velocities, J
+  double elastic_energy() const;        // (1/2) sum k delta^2, J
+  double max_unbalanced_force() const;  // max_i |f_i| of the total force, N
+  double mean_contact_force() const;    // mean |f^n| over contacts, N (0 without contacts)
+  Vec3 momentum() const;                // sum m v, kg m/s
+
+  // --- Velocity control (FIRE, engine/relax.hpp) ---------------------------------------
+  double power() const;  // sum_i f_i . v_i, W
+  // v <- (1 - alpha) v + alpha |v| f / |f|, with the norms of the whole 3N vectors.
+  void mix_velocities(double alpha);
+  void zero_velocities();
+
+ private:
+  void step_once();
+  void rebuild();
+  void compute_forces();
+  ForceInput force_input() const;
+  void check_blow_up();
+  Vec3 lengths_at(std::int64_t step, Vec3& strain, Vec3& rate) const;
+  std::string describe(std::size_t internal_index) const;
+
+  Scene scene_;
+  SimulationOptions options_;
+  std::unique_ptr<ForceLoop> force_loop_;
+  ParticleArrays particles_;
+  NeighborList list_;
+  std::vector<double> pair_force_;
+  PeriodicBox box_;
+  Vec3 rate_ = Vec3::Zero();
+  double dt_ = 0;
+  std::int64_t step_ = 0;
+  double time_ = 0;
+  // Time is time_base_ + (step_ - step_base_) dt_, never summed step by step.
+  std::int64_t step_base_ = 0;
+  double time_base_ = 0;
+  StrainPath path_;
+  std::int64_t path_start_step_ = 0;
+  std::int64_t path_steps_ = 0;
+  Vec3 path_start_lengths_ = Vec3::Ones();
+  Vec3 path_start_strain_ = Vec3::Zero();
+  std::optional<double> lowest_undriven_energy_;
+  std::int64_t observer_every_ = 0;
+  std::function<void(const Simulation&)> observer_;
+  std::string scene_yaml_;
+  Provenance provenance_;
+};
+
+}  // namespace anisogran

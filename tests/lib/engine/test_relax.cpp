@@ -1,0 +1,79 @@
+// Relaxation of a compressed packing to the equilibrium criterion, by damped dynamics and FIRE.
+#include <gtest/gtest.h>
+
+#include "engine/relax.hpp"
+#include "engine_fixtures.hpp"
+
+namespace anisogran::testing {
+namespace {
+
+const PackingState& compressed() {
+  static const PackingState state = dense_packing(100, 3.0, 0.70, 31);
+  return state;
+}
+
+class Relaxation : public ::testing::TestWithParam<RelaxMethod> {};
+
+TEST_P(Relaxation, ReachesTheEquilibriumCriterion) {
+  Simulation simulation(compressed(), paper_scene());
+  const EquilibriumRatios before = equilibrium_ratios(simulation);
+  RelaxCriteria criteria;  // defaults: E_kin / E_el < 1e-8, max |f| / <f^n> < 1e-4
+  criteria.max_steps = 1'000'000;
+  const RelaxResult result = relax(simulation, GetParam(), criteria);
+  EXPECT_EQ(result.stopped_by, RelaxStop::equilibrium);
+  EXPECT_LT(result.ratios.kinetic_ratio, criteria.kinetic_ratio);
+  EXPECT_LT(result.ratios.force_ratio, criteria.force_ratio);
+  EXPECT_GT(before.force_ratio, 1e3 * result.ratios.force_ratio);  // it had work to do
+  const EquilibriumRatios after = equilibrium_ratios(simulation);
+  EXPECT_EQ(after.kinetic_ratio, result.ratios.kinetic_ratio);
+  EXPECT_GT(simulation.contacts().size(), 150u);  // still jammed
+  EXPECT_TRUE(simulation.box().lengths == compressed().box.lengths);
+  EXPECT_EQ(simulation.step(), compressed().step + result.steps);
+  // A true equilibrium: the scene's own dynamics keep it there.
+  simulation.advance(2000);
+  const EquilibriumRatios later = equilibrium_ratios(simulation);
+  EXPECT_LT(later.kinetic_ratio, 10 * criteria.kinetic_ratio);
+  EXPECT_LT(later.force_ratio, 10 * criteria.force_ratio);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, Relaxation,
+                         ::testing::Values(RelaxMethod::damped_dynamics, RelaxMethod::fire),
+                         [](const auto& test) { return to_string(test.param); });
+
+TEST(Relaxation, StepLimitIsReported) {
+  Simulation simulation(compressed(), paper_scene());
+  RelaxCriteria criteria;
+  criteria.max_steps = 100;
+  criteria.check_interval = 50;
+  const RelaxResult result = relax(simulation, RelaxMethod::damped_dynamics, criteria);
+  EXPECT_EQ(result.stopped_by, RelaxStop::step_limit);
+  EXPECT_EQ(result.steps, 100);
+  EXPECT_GT(result.ratios.force_ratio, criteria.force_ratio);
+}
+
+TEST(Relaxation, UnjammedGasReachesTheFlooredCriterion) {
+  // Below jamming E_el -> 0: without the reference-overlap floor E_kin/E_el never falls.
+  PackingState gas = random_packing(100, 3.0, 0.3, 17, /*separated=*/true);
+  randomise_velocities(gas, 0.1, 5);
+  Simulation simulation(gas, paper_scene());
+  RelaxCriteria criteria;
+  criteria.max_steps = 2'000'000;
+  const RelaxResult result = relax(simulation, RelaxMethod::damped_dynamics, criteria);
+  EXPECT_EQ(result.stopped_by, RelaxStop::equilibrium);
+  // The floor: E_kin < 1e-8 * N k (1e-3 <r>)^2 / 2, i.e. the gas is nearly at rest.
+  double mean_radius = 0;
+  for (double r : gas.particles.radius) mean_radius += r / 100.0;
+  const double delta_ref = 1e-3 * mean_radius;
+  const double floor_energy = 0.5 * 100 * 1e8 * delta_ref * delta_ref;
+  EXPECT_LT(simulation.kinetic_energy(), criteria.kinetic_ratio * floor_energy * (1 + 1e-9));
+  EXPECT_GT(result.steps, 0);
+}
+
+TEST(Relaxation, MethodNames) {
+  EXPECT_EQ(parse_relax_method("fire"), RelaxMethod::fire);
+  EXPECT_EQ(parse_relax_method("damped"), RelaxMethod::damped_dynamics);
+  EXPECT_THROW(parse_relax_method("steepest"), Error);
+}
+
+}  // namespace
+}  // namespace anisogran::testing
