@@ -20,6 +20,7 @@ struct Stop {
   double deviatoric_strain;
   int leg;
   bool snapshot;
+  bool turning_point = false;  // the end of a leg: the series gets a row there
 };
 
 // The path cut at every snapshot, in travel order; each snapshot is taken the first time the
@@ -51,7 +52,7 @@ std::vector<Stop> plan_stops(double start, const ShearOptions& options) {
     for (double s : on_leg)
       if (s != to) stops.push_back({s, static_cast<int>(leg), true});
     const bool snapshot_at_turn = std::find(on_leg.begin(), on_leg.end(), to) != on_leg.end();
-    stops.push_back({to, static_cast<int>(leg), snapshot_at_turn});
+    stops.push_back({to, static_cast<int>(leg), snapshot_at_turn, true});
     from = to;
   }
   if (!pending.empty()) {
@@ -116,9 +117,9 @@ ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
       simulation.set_strain_path(StrainPath().then_until(rate, 1, increment / std::sqrt(2.0)));
       simulation.advance_path();
     }
+    if (stop.turning_point) recorder.record(simulation, {static_cast<double>(leg)});
     if (stop.snapshot && on_snapshot) on_snapshot(stop.deviatoric_strain, simulation.state());
   }
-  recorder.record(simulation, {static_cast<double>(leg)});
   simulation.set_observer(0, {});
   return {simulation.state(), recorder.series()};
 }

@@ -5,6 +5,7 @@
 //   compress --in nu082.h5 --nu 0.64 --snapshot 0.81=s081.h5 --snapshot 0.70=s070.h5 --out end.h5
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
@@ -49,6 +50,10 @@ int main(int argc, char** argv) {
       snapshot_files[nu] = file;
       compression.snapshot_volume_fractions.push_back(nu);
     }
+    // Before the run (the writers would refuse only at its end; the CSV writer not at all).
+    for (const auto& [nu, file] : snapshot_files) refuse_to_overwrite_inputs(file, inputs);
+    for (const std::string* output : {&common.out, &series_path, &csv_path})
+      if (!output->empty()) refuse_to_overwrite_inputs(*output, inputs);
     compression.relax_method = relax_line.method();
     compression.relax_criteria = relax_line.criteria;
     compression.quiet = common.quiet;

@@ -2,6 +2,7 @@
 //   measure --in dense.h5 --out dense-measure.h5 [--csv dense.csv] [--text]
 #include <iostream>
 
+#include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     series.attributes["source"] = common.in;
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
+    if (!csv.empty()) refuse_to_overwrite_inputs(csv, inputs);  // CSV has no provenance check
     if (!common.out.empty())
       write_series_hdf5(common.out, series, make_provenance("measure", argc, argv, inputs));
     if (!csv.empty()) write_series_csv(csv, series);

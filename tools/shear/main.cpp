@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
@@ -54,6 +55,10 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
     const Provenance provenance = make_provenance("shear", argc, argv, inputs);
+    // Before the run (the writers would refuse only at its end; the CSV writer not at all).
+    for (const auto& [strain, file] : snapshot_files) refuse_to_overwrite_inputs(file, inputs);
+    for (const std::string* output : {&common.out, &series_path, &csv_path})
+      if (!output->empty()) refuse_to_overwrite_inputs(*output, inputs);
     const ShearResult result =
         shear_undrained(initial, scene, shear, [&](double strain, const PackingState& s) {
           PackingState snapshot = s;
