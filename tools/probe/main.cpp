@@ -1,0 +1,157 @@
+// probe: DEM strain probes of a relaxed packing and the elastic moduli (section 4 of the paper).
+//   probe --in relaxed.h5 --mode isotropic --amplitudes 1e-7,1e-6,1e-5,1e-4 --signs +,- --out p.h5
+//   probe --in relaxed.h5 --mode deviatoric --amplitudes 1e-6,1e-4 --load-unload --out elas.h5
+//         --series elas_path.h5
+//   probe --in relaxed.h5 --moduli --amplitude 1e-6 --out moduli.h5
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/cli.hpp"
+#include "core/provenance.hpp"
+#include "core/series.hpp"
+#include "core/state_io.hpp"
+#include "probes/probe_table.hpp"
+#include "protocols/command_line.hpp"
+#include "scene/scene_of_state.hpp"
+
+namespace {
+
+// CLI11's PositiveNumber names a range up to DBL_MAX; this names what is wrong instead.
+const CLI::Validator kPositiveStrain(
+    [](std::string& word) -> std::string {
+      double value = 0;
+      if (!CLI::detail::lexical_cast(word, value) || !(value > 0) || !std::isfinite(value))
+        return "amplitude " + word + " must be a positive strain (the sign goes in --signs)";
+      return {};
+    },
+    "POSITIVE");
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace anisogran;
+  CLI::App app{
+      "Probe a relaxed packing with small isotropic (3 delta eps_v = a) or deviatoric\n"
+      "(delta eps_dev = a, E ~ diag(-1,+1,0)) strains and report the relaxed response,\n"
+      "or the moduli B, A1, A2, Goct from four probes (+-a each) and linear response.",
+      "probe"};
+  CommonOptions common;
+  ProbeOptions options;
+  RelaxCommandLine relax_line;
+  relax_line.method_word = to_string(options.relax_method);
+  relax_line.criteria = options.relax_criteria;
+  std::string mode_word;
+  std::vector<double> amplitudes;
+  std::vector<std::string> signs{"+"};
+  bool load_unload = false, moduli = false, skip_linear_response = false;
+  double amplitude = 0, rate = 0;
+  std::string series_path, csv_path;
+  add_common_options(app, common, Needs::in | Needs::out | Needs::scene);
+  auto* mode_option = app.add_option("--mode", mode_word, "probe: isotropic or deviatoric")
+                          ->check(CLI::IsMember({"isotropic", "deviatoric"}));
+  auto* amplitudes_option =
+      app.add_option("--amplitudes", amplitudes, "amplitudes a > 0, e.g. 1e-7,1e-6,1e-5")
+          ->delimiter(',')
+          ->check(kPositiveStrain);
+  auto* signs_option = app.add_option("--signs", signs, "signs of the strain: +, - or +,-")
+                           ->delimiter(',')
+                           ->check(CLI::IsMember({"+", "-"}))
+                           ->capture_default_str();
+  auto* load_unload_option =
+      app.add_flag("--load-unload", load_unload,
+                   "after each probe apply the opposite strain back to the reference box, relax "
+                   "and report the residual change");
+  auto* moduli_option = app.add_flag("--moduli", moduli,
+                                     "four probes (isotropic and deviatoric, +-a): B, A1, A2, "
+                                     "Goct, with the linear-response moduli beside them");
+  auto* amplitude_option = app.add_option("--amplitude", amplitude, "amplitude a of --moduli")
+                               ->check(kPositiveStrain)
+                               ->needs(moduli_option);
+  app.add_flag("--no-linear-response", skip_linear_response,
+               "--moduli without the linear-response columns (e.g. for a marginal network)")
+      ->needs(moduli_option);
+  for (auto* probe_only : {mode_option, amplitudes_option, signs_option, load_unload_option})
+    moduli_option->excludes(probe_only);
+  auto* rate_option = app.add_option("--rate", rate,
+                                     "rate of the applied strain, d(3 eps_v)/dt or d(eps_dev)/dt "
+                                     "[1/s]; default: a over --probe-steps time steps")
+                          ->check(CLI::PositiveNumber);
+  app.add_option("--probe-steps", options.probe_steps,
+                 "time steps over which the strain is applied (rate a / (steps dt))")
+      ->check(CLI::PositiveNumber)
+      ->excludes(rate_option)
+      ->capture_default_str();
+  app.add_option("--series", series_path, "P*, sigma*_dev, ... along every probe's path (HDF5)")
+      ->excludes(moduli_option);
+  app.add_option("--csv", csv_path, "the output table as CSV");
+  add_relax_options(app, relax_line);
+  app.callback([&] {
+    if (!moduli && (!*mode_option || !*amplitudes_option))
+      throw CLI::RequiredError("--mode and --amplitudes (or --moduli with --amplitude)");
+    if (moduli && !*amplitude_option) throw CLI::RequiredError("--amplitude (with --moduli)");
+  });
+  return run_tool_main(app, argc, argv, [&] {
+    const PackingState initial = read_state(common.in);
+    const Scene scene = scene_of_state(common.scene, initial, common.in);
+    std::vector<std::string> inputs{common.in};
+    if (!common.scene.empty()) inputs.push_back(common.scene);
+    const Provenance provenance = make_provenance("probe", argc, argv, inputs);
+    options.relax_method = relax_line.method();
+    options.relax_criteria = relax_line.criteria;
+    if (*rate_option) options.strain_rate = rate;
+
+    const StrainProbe probe(initial, scene, options);
+    info(common, "probe: reference relaxed: " + describe(probe.reference_relaxation()));
+    std::ostringstream summary;
+    Series table;
+    SeriesRecorder path = probe_path_recorder();
+    SeriesRecorder* path_recorder = series_path.empty() ? nullptr : &path;
+    if (moduli) {
+      const auto dem_start = std::chrono::steady_clock::now();
+      const ProbeModuli dem = probe_moduli(probe, amplitude);
+      const double dem_seconds = seconds_since(dem_start);
+      summary << "probe: DEM (4 probes, " << dem_seconds << " s): B = " << dem.central.bulk_modulus
+              << ", A1 = " << dem.central.first_anisotropy_modulus
+              << ", A2 = " << dem.central.second_anisotropy_modulus
+              << ", Goct = " << dem.central.octahedral_shear_modulus
+              << (dem.contacts_changed() ? " (contacts changed: beyond the elastic limit)" : "");
+      if (skip_linear_response) {
+        table = moduli_table(probe, dem, nullptr);
+      } else {
+        const auto linear_start = std::chrono::steady_clock::now();
+        const LinearResponse linear =
+            linear_response(probe.reference(), probe.reference_contacts(), scene.normal);
+        summary << "\nprobe: linear response (" << seconds_since(linear_start)
+                << " s): B = " << linear.bulk_modulus
+                << ", A1 = " << linear.first_anisotropy_modulus
+                << ", A2 = " << linear.second_anisotropy_modulus
+                << ", Goct = " << linear.octahedral_shear_modulus;
+        table = moduli_table(probe, dem, &linear);
+      }
+    } else {
+      const ProbeMode mode = parse_probe_mode(mode_word);
+      std::vector<ProbeResult> results;
+      for (double a : amplitudes)
+        for (const std::string& sign : signs) {
+          const double strain = sign == "-" ? -a : a;
+          results.push_back(load_unload ? probe.load_unload(mode, strain, path_recorder)
+                                        : probe.probe(mode, strain, path_recorder));
+          if (results.back().loading.relaxation.stopped_by == RelaxStop::step_limit)
+            info(common, "probe: warning: the probe of " + std::to_string(strain) +
+                             " did not relax: " + describe(results.back().loading.relaxation));
+        }
+      table = probe_table(probe, results);
+      summary << "probe: " << results.size() << " " << mode_word << " probes";
+    }
+    write_series_hdf5(common.out, table, provenance);
+    if (!csv_path.empty()) write_series_csv(csv_path, table);
+    if (path_recorder) write_series_hdf5(series_path, path.series(), provenance);
+    summary << "\nprobe: wrote " << common.out;
+    info(common, summary.str());
+  });
+}
