@@ -155,7 +155,7 @@ VectorXd relative_weights(const VectorXd& y, const FitResult& alone) {
 
 CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOptions& options,
                                      Calibration& calibration) {
-  const CompressionData d = read_compression(s);
+  CompressionData d = read_compression(s);
   CompressionRelations relations;
 
   // Eq. (Fveqn) is linear in g3.
@@ -173,7 +173,7 @@ CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOp
     calibration.fits.push_back(fit);
   }
   const double g3 = relations.g3;
-  const Eigen::Index n = d.nu.size();
+  Eigen::Index n = d.nu.size();
 
   // The three relations share nu_c; each is first fitted alone (P* determines
   // nu_c, where it vanishes), then all together so that the uncertainty of
@@ -219,12 +219,22 @@ CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOp
                      {},
                      [&](const VectorXd& p) { return pressure_model(p[0], p[1], p[2]); }});
   const double nu_c = pressure_alone["nu_c"];
-  const VectorXd y = d.nu.array() / nu_c - 1.0;
+  // C* and phi_r are defined above jamming only (their laws have (nu/nu_c - 1)^alpha): rows at
+  // or below the fitted nu_c, whose small P* > 0 is marginal, leave the joint fit, with a note.
+  std::vector<Eigen::Index> above;
   for (Eigen::Index i = 0; i < n; ++i)
-    if (!(y[i] > 0))
-      throw Error(s.source + ": jammed row at volume fraction " + format_number(d.nu[i]) +
-                  " lies below the fitted jamming point nu_c = " + format_number(nu_c) +
-                  "; the compression relations are defined above it");
+    if (d.nu[i] > nu_c) above.push_back(i);
+  if (static_cast<Eigen::Index>(above.size()) < n) {
+    calibration.notes.push_back(
+        s.source + ": " + std::to_string(n - static_cast<Eigen::Index>(above.size())) +
+        " jammed rows at or below the fitted nu_c = " + format_number(nu_c) +
+        " left out of the C*, phi_r and joint compression fits");
+    d = CompressionData{d.nu(above),       d.pressure(above), d.coordination(above),
+                        d.rattlers(above), d.fabric(above),   d.description};
+    n = d.nu.size();
+    require_several_volume_fractions(d.nu, s.source + " (compression, above nu_c)");
+  }
+  const VectorXd y = d.nu.array() / nu_c - 1.0;
 
   const VectorXd coordination_start = best_candidate(log_grid(0.05, 2.0, 40), [&](double alpha) {
     Eigen::MatrixXd design(n, 2);

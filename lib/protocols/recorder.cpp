@@ -23,6 +23,10 @@ Measurement SeriesRecorder::record(const Simulation& simulation,
     throw Error(message.str());
   }
   const Measurement measurement = measure_simulation(simulation);
+  // A state is recorded once: an observer row and a row at the end of a path segment can fall
+  // on the same step, and downstream fits need a strictly increasing strain.
+  if (series_.rows() > 0 && series_.column("step").back() == static_cast<double>(simulation.step()))
+    return measurement;
   std::vector<double> row = measurement_row(measurement);
   row.insert(row.end(), extra_values.begin(), extra_values.end());
   series_.append_row(row);

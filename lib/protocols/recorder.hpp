@@ -18,7 +18,8 @@ class SeriesRecorder {
   // measurement's columns.
   explicit SeriesRecorder(std::vector<std::pair<std::string, std::string>> extra_columns = {});
 
-  // Measures the simulation now and appends a row; returns the measurement.
+  // Measures the simulation now and appends a row (none if the last row is of the same step);
+  // returns the measurement.
   Measurement record(const Simulation& simulation, const std::vector<double>& extra_values = {});
 
   Series& series() { return series_; }

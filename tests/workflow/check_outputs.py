@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""Checks the outputs of one workflow run: check_outputs.py RESULTS_DIR [REPORT_HTML ...].
+Every figure F01-F14 as PNG (magic bytes, non-empty, plausible size) and PDF (%PDF), the
+Table 1 files, params.yaml (a YAML mapping), benchmarks.csv, and every .h5 under the folder
+opens with h5py and is a packing state or a series with at least one row."""
+
+import csv
+import glob
+import os
+import sys
+
+import h5py
+import yaml
+
+FIGURES = ["F01_stress", "F02_changewithnu", "F03_fabric", "F04_fabriccomparison",
+           "F05_schematic", "F06_long", "F07_coordination_probes", "F08_BGampli", "F09_elas",
+           "F10_bulk", "F11_A1", "F12_A2", "F13_shear_all", "F14_cyclic"]
+
+
+def main():
+    res = sys.argv[1]
+    problems = []
+
+    def need(path, check, what):
+        if not os.path.isfile(path) or os.path.getsize(path) == 0:
+            problems.append(f"{path}: missing or empty ({what})")
+            return
+        try:
+            message = check(path)
+        except Exception as e:  # noqa: BLE001 - report every problem, then fail
+            message = f"{type(e).__name__}: {e}"
+        if message:
+            problems.append(f"{path}: {message} ({what})")
+
+    def png(path):
+        with open(path, "rb") as f:
+            head = f.read(24)
+        if head[:8] != b"\x89PNG\r\n\x1a\n":
+            return "not a PNG"
+        width, height = int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+        if width < 300 or height < 200:
+            return f"PNG only {width}x{height}"
+        return None
+
+    def pdf(path):
+        with open(path, "rb") as f:
+            return None if f.read(5) == b"%PDF-" else "not a PDF"
+
+    def text(path):
+        with open(path) as f:
+            return None if f.read().strip() else "empty text"
+
+    def table_csv(path):
+        with open(path) as f:
+            rows = list(csv.reader(f))
+        return None if len(rows) >= 2 else "CSV without data rows"
+
+    def params(path):
+        with open(path) as f:
+            data = yaml.safe_load(f)
+        return None if isinstance(data, dict) and data else "not a non-empty YAML mapping"
+
+    for name in FIGURES:
+        need(f"{res}/figures/{name}.png", png, "figure")
+        need(f"{res}/figures/{name}.pdf", pdf, "figure")
+    need(f"{res}/figures/timings.png", png, "timings")
+    need(f"{res}/fit/table.md", text, "Table 1, Markdown")
+    need(f"{res}/fit/table.csv", table_csv, "Table 1, CSV")
+    need(f"{res}/fit/params.yaml", params, "fitted parameters")
+    need(f"{res}/benchmarks.csv", table_csv, "timings")
+
+    def hdf5(path):
+        with h5py.File(path, "r") as f:
+            kind = f.attrs.get("format")
+            kind = kind.decode() if isinstance(kind, bytes) else kind
+            if "series" in f:
+                rows = [f["series"][n].shape[0] for n in f["series"]]
+                if not rows or min(rows) < 1:
+                    return "series without rows"
+            elif "particles" in f:
+                if f["particles/radius"].shape[0] < 1:
+                    return "state without particles"
+            else:
+                return f"neither a series nor a packing state (format {kind!r})"
+        return None
+
+    states = glob.glob(f"{res}/**/*.h5", recursive=True)
+    if len(states) < 20:
+        problems.append(f"{res}: only {len(states)} HDF5 files")
+    for path in states:
+        need(path, hdf5, "HDF5")
+
+    def report(path):
+        with open(path, errors="replace") as f:
+            html = f.read()
+        if "<html" not in html.lower():
+            return "not HTML"
+        missing = [n for n in FIGURES if n not in html]
+        return f"figures missing from the report: {missing}" if missing else None
+
+    for path in sys.argv[2:]:
+        need(path, report, "report")
+
+    for p in problems:
+        print("check_outputs:", p, file=sys.stderr)
+    print(f"check_outputs: {len(FIGURES)} figures, {len(states)} HDF5 files, "
+          f"{len(problems)} problems", file=sys.stderr)
+    sys.exit(1 if problems else 0)
+
+
+if __name__ == "__main__":
+    main()

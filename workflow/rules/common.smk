@@ -1,0 +1,275 @@
+# Shared definitions: the configuration, the grid (nu, w, eps_dev, probe amplitudes) and the
+# paths of every file. Each file name carries its wildcard values formatted by fmt() (shortest
+# "%.6g" form: 0.706, 0.0065, 1e-06), so a path can be built from a number and parsed back.
+
+import math
+import os
+
+
+def fmt(value):
+    """Wildcard text of a number: 0.706 -> '0.706', 1e-6 -> '1e-06', 3 -> '3'."""
+    return "%.6g" % float(value)
+
+
+def cfg(*keys, default=None):
+    """config[k1][k2]... or default when a key is missing (None counts as missing)."""
+    node = config
+    for key in keys:
+        if not isinstance(node, dict) or node.get(key) is None:
+            return default
+        node = node[key]
+    return node
+
+
+def options(section):
+    """Extra command-line options from a config mapping {option: value}, e.g.
+    {method: fire, kinetic-tolerance: 1e-8} -> '--method fire --kinetic-tolerance 1e-08'.
+    A value true gives a bare flag, false/None leaves the option out."""
+    parts = []
+    for key, value in (cfg(*section, default={}) or {}).items():
+        flag = f"--{key}".replace("_", "-")
+        if value is True:
+            parts.append(flag)
+        elif value is False or value is None:
+            continue
+        else:
+            parts.append(f"{flag} {value}")
+    return " ".join(parts)
+
+
+def _unique(values):
+    out = []
+    for v in values:
+        if fmt(v) not in [fmt(o) for o in out]:
+            out.append(float(v))
+    return out
+
+
+# --- folders -----------------------------------------------------------------------------------
+NAME = cfg("name", default="default")
+RES = os.path.join(cfg("results_root", default="results"), NAME)
+BIN = cfg("bin", default="build/bin")
+LOGS = f"{RES}/logs"
+BENCH = f"{RES}/benchmarks"
+SCENE = cfg("scene")
+THREADS_SIM = int(cfg("threads", "simulation", default=1))
+THREADS_PROBE = int(cfg("threads", "probe", default=1))
+
+# --- the grid ----------------------------------------------------------------------------------
+W_MAIN = fmt(cfg("polydispersity", default=3))
+NU0 = float(cfg("compression", "nu0", default=0.640))
+NU_MAX = float(cfg("compression", "nu_max", default=0.82))
+
+NU_MAIN = [fmt(v) for v in _unique(cfg("nu_main", default=[]))]  # F1, F3, F10-F13
+NU_CHANGE = [fmt(v) for v in _unique(cfg("nu_change", default=[]) + cfg("nu_main", default=[]))]
+STATE_STRAINS = [fmt(v) for v in _unique(cfg("states", "strains", default=[]))]
+STEADY_FROM = float(cfg("states", "steady_from", default=0.2))
+INITIAL_UP_TO = float(cfg("states", "initial_up_to", default=0.0065))
+
+NU_SWEEP = fmt(cfg("sweep", "nu", default=0.706))  # F5, F6-F8, panels (a) of F10-F13
+SWEEP_STRAINS = [fmt(v) for v in _unique(cfg("sweep", "strains", default=[0.0065, 0.31]))]
+SWEEP_AMPLITUDES = [fmt(v) for v in _unique(cfg("sweep", "amplitudes", default=[]))]
+SWEEP_SIGNS = [{"+": "pos", "-": "neg"}[str(s)] for s in cfg("sweep", "signs", default=["+"])]
+PATH_AMPLITUDES = [fmt(v) for v in _unique(cfg("sweep", "path_amplitudes", default=[]))]
+
+LU_NUS = [fmt(v) for v in _unique(cfg("load_unload", "nu", default=[]))]  # F9
+LU_STRAIN = fmt(cfg("load_unload", "strain", default=0.31))
+LU_AMPLITUDES = {
+    str(k): fmt(v) for k, v in (cfg("load_unload", "amplitudes", default={}) or {}).items()
+}
+
+FAB_NU = fmt(cfg("fabric_comparison", "nu", default=0.685))  # F4
+FAB_WS = [fmt(v) for v in cfg("fabric_comparison", "w", default=[1, 2, 3])]
+
+CYC_NU = fmt(cfg("cyclic", "nu", default=0.711))  # F14
+CYC_TURNING = [float(v) for v in cfg("cyclic", "turning_points", default=[0.3, -0.3, 0.0])]
+
+MODES = ["isotropic", "deviatoric"]
+SIGN_CHAR = {"pos": "+", "neg": "-"}
+
+SHEAR_TO = float(cfg("shear", "to", default=0.4))
+# shear series given to fit (s_dev^max, F_dev^max, beta_F and their nu-relations): nu_main
+# unless fit.shear_nu lists others (each must be one of nu_main or nu_change)
+FIT_SHEAR_NUS = [fmt(v) for v in _unique(cfg("fit", "shear_nu", default=cfg("nu_main", default=[])))]
+
+
+def unloading_nus(w):
+    """Volume fractions at which the unloading branch of polydispersity w writes a state."""
+    nus = []
+    if w == W_MAIN:
+        nus.extend([*NU_MAIN, *NU_CHANGE, NU_SWEEP, CYC_NU, *LU_NUS])
+    if w in FAB_WS:
+        nus.append(FAB_NU)
+    return sorted(set(nus), key=float, reverse=True)
+
+
+def snapshot_strains(w, nu):
+    """eps_dev at which the shear test of (w, nu) writes a state to be relaxed and probed."""
+    if w != W_MAIN:
+        return []
+    strains = list(STATE_STRAINS) if nu in NU_MAIN else []
+    if nu == NU_SWEEP:
+        strains += SWEEP_STRAINS
+    if nu in LU_NUS:
+        strains.append(LU_STRAIN)
+    return sorted(set(strains), key=float)
+
+
+def probe_amplitudes(nu, eps, mode):
+    """(amplitude, sign) pairs probed by `probe --mode` on the relaxed state (nu, eps)."""
+    pairs = set()
+    if nu == NU_SWEEP and eps in SWEEP_STRAINS:
+        pairs |= {(a, s) for a in SWEEP_AMPLITUDES for s in SWEEP_SIGNS}
+    if nu == NU_SWEEP and eps in STATE_STRAINS:
+        pairs |= {(a, "pos") for a in PATH_AMPLITUDES}
+    return sorted(pairs, key=lambda p: (float(p[0]), p[1]))
+
+
+def _check_grid():
+    problems = []
+    for nu in set(unloading_nus(W_MAIN)) | {FAB_NU}:
+        if not NU0 <= float(nu) <= NU_MAX:
+            problems.append(f"nu = {nu} is outside the unloading branch [{NU0}, {NU_MAX}]")
+    for eps in STATE_STRAINS + SWEEP_STRAINS + [LU_STRAIN]:
+        if not 0 < float(eps) <= SHEAR_TO:
+            problems.append(f"eps_dev = {eps} is outside (0, shear.to = {SHEAR_TO}]")
+    if not NU_MAIN:
+        problems.append("nu_main is empty")
+    if NU_SWEEP not in NU_MAIN:
+        problems.append(f"sweep.nu = {NU_SWEEP} must be one of nu_main {NU_MAIN}")
+    for nu in LU_NUS:
+        if nu not in NU_MAIN:
+            problems.append(f"load_unload.nu {nu} must be one of nu_main {NU_MAIN}")
+    for nu in FIT_SHEAR_NUS:
+        if nu not in NU_CHANGE:
+            problems.append(f"fit.shear_nu {nu} is not sheared (not in nu_main or nu_change)")
+    if W_MAIN not in FAB_WS:
+        problems.append(f"fabric_comparison.w must contain polydispersity {W_MAIN}")
+    if len(STATE_STRAINS) < 2:
+        problems.append("states.strains needs at least two strains (initial and steady)")
+    if min(float(e) for e in STATE_STRAINS) > INITIAL_UP_TO:
+        problems.append(f"states.strains has no state with eps_dev <= {INITIAL_UP_TO}")
+    if max(float(e) for e in STATE_STRAINS) < STEADY_FROM:
+        problems.append(f"states.strains has no state with eps_dev >= {STEADY_FROM}")
+    if not SWEEP_AMPLITUDES:
+        problems.append("sweep.amplitudes is empty")
+    if set(LU_AMPLITUDES) != {"small", "medium", "large"}:
+        problems.append("load_unload.amplitudes needs the keys small, medium, large")
+    if problems:
+        raise ValueError("config: " + "; ".join(problems))
+
+
+_check_grid()
+
+
+wildcard_constraints:
+    w="[0-9.]+",
+    nu="[0-9.]+",
+    eps="[0-9.e+-]+",
+    amp="[0-9.e+-]+",
+    mode="isotropic|deviatoric",
+    sign="pos|neg",
+    stage="unrelaxed|relaxed",
+
+
+# --- paths -------------------------------------------------------------------------------------
+def states_dir(w):
+    return f"{RES}/compress/w{w}/states"
+
+
+def unloading_state(w, nu):
+    return f"{states_dir(w)}/nu{nu}.h5"
+
+
+def shear_series(w, nu):
+    return f"{RES}/shear/w{w}/nu{nu}/series.h5"
+
+
+def snapshots_dir(w, nu):
+    return f"{RES}/shear/w{w}/nu{nu}/snapshots"
+
+
+def snapshot_file(w, nu, eps):
+    return f"{snapshots_dir(w, nu)}/eps{eps}.h5"
+
+
+def relaxed_file(w, nu, eps):
+    return f"{RES}/relaxed/w{w}/nu{nu}/eps{eps}.h5"
+
+
+def moduli_file(w, nu, eps):
+    return f"{RES}/moduli/w{w}/nu{nu}/eps{eps}.h5"
+
+
+def probe_file(w, nu, eps, mode, sign, amp):
+    return f"{RES}/probe/w{w}/nu{nu}/eps{eps}/{mode}/{sign}{amp}.h5"
+
+
+def probe_sweep(w, nu, eps, mode):
+    return f"{RES}/probe/w{w}/nu{nu}/eps{eps}/{mode}.h5"
+
+
+def load_unload_file(w, nu, eps, mode, amp):
+    """The series along a load-unload probe's path (probe --series)."""
+    return f"{RES}/loadunload/w{w}/nu{nu}/eps{eps}/{mode}/a{amp}.path.h5"
+
+
+def path_table(w, nu):
+    return f"{RES}/path/w{w}/nu{nu}.h5"
+
+
+FIT_PARAMS = f"{RES}/fit/params.yaml"
+FIT_H5 = f"{RES}/fit/params.h5"
+TABLE_PREFIX = f"{RES}/fit/table"
+TABLE_FILES = [f"{TABLE_PREFIX}.md", f"{TABLE_PREFIX}.csv"]
+CYC_DEM = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/series.h5"
+CYC_MODEL = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/model.h5"
+CYC_INITIAL = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/initial_measure.h5"
+
+FIGURES = {
+    "F01": "stress",
+    "F02": "changewithnu",
+    "F03": "fabric",
+    "F04": "fabriccomparison",
+    "F05": "schematic",
+    "F06": "long",
+    "F07": "coordination_probes",
+    "F08": "BGampli",
+    "F09": "elas",
+    "F10": "bulk",
+    "F11": "A1",
+    "F12": "A2",
+    "F13": "shear_all",
+    "F14": "cyclic",
+}
+ENABLED = [f for f in cfg("figures", default=list(FIGURES)) if f in FIGURES]
+
+
+def figure(fid, ext):
+    return f"{RES}/figures/{fid}_{FIGURES[fid]}.{ext}"
+
+
+def log(rule_name, pattern=""):
+    return f"{LOGS}/{rule_name}/{pattern or 'main'}.log"
+
+
+def bench(rule_name, pattern=""):
+    return f"{BENCH}/{rule_name}/{pattern or 'main'}.tsv"
+
+
+def all_targets():
+    targets = [figure(f, ext) for f in ENABLED for ext in ("png", "pdf")]
+    targets.extend(TABLE_FILES)
+    targets.extend([FIT_PARAMS, f"{RES}/benchmarks.csv", figure_timings("png"), f"{RES}/report.html"])
+    return targets
+
+
+def figure_timings(ext):
+    return f"{RES}/figures/timings.{ext}"
+
+
+def path_probes(mode):
+    """Gathered probes of every state along the path at sweep.nu (panels (a) of F10-F13)."""
+    if not PATH_AMPLITUDES:
+        return []
+    return [probe_sweep(W_MAIN, NU_SWEEP, e, mode) for e in STATE_STRAINS]

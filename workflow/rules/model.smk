@@ -1,0 +1,61 @@
+# The model (paper sections 4.3 and 5): fit of the moduli relations (Table moduli_param,
+# s_dev^max, F_dev^max, beta_F) and the prediction of the cyclic shear test.
+
+
+rule fit:
+    """Fits Eqs. (B), (A_1), (A_2), (iso_GB), (G) and the shear-evolution parameters to the
+    unloading branch, the moduli of every probed state and the shear series; Table 1."""
+    input:
+        compression=f"{RES}/compress/w{W_MAIN}/unloading.h5",
+        moduli=[path_table(W_MAIN, nu) for nu in NU_MAIN],
+        shear=[shear_series(W_MAIN, nu) for nu in FIT_SHEAR_NUS],
+    output:
+        params=FIT_PARAMS,
+        h5=FIT_H5,
+        table=report(
+            TABLE_FILES[1],
+            caption="../report/T1.rst",
+            category="T1 fit parameters",
+        ),
+        markdown=TABLE_FILES[0],
+    params:
+        bin=BIN,
+        prefix=lambda wildcards, output: output.markdown[: -len(".md")],
+        extra=options(("fit", "options")),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("fit"),
+    benchmark:
+        bench("fit")
+    threads: 1
+    shell:
+        "{params.bin}/fit --compression {input.compression} --moduli {input.moduli}"
+        " --shear {input.shear} {params.extra} --out {output.params} --out-h5 {output.h5}"
+        " --table {params.prefix} > {log} 2>&1"
+
+
+rule predict_cyclic:
+    """The incremental model along the DEM cyclic path, from the measured initial state."""
+    input:
+        params=FIT_PARAMS,
+        initial=f"{RES}/cyclic/w{{w}}/nu{{nu}}/initial_measure.h5",
+    output:
+        f"{RES}/cyclic/w{{w}}/nu{{nu}}/model.h5",
+    params:
+        bin=BIN,
+        path=cfg("cyclic", "model_path")
+        or ",".join(
+            "dev:%+g" % (b - a) for a, b in zip([0.0] + CYC_TURNING[:-1], CYC_TURNING)
+        ),
+        extra=options(("cyclic", "predict_options")),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("predict_cyclic", "w{w}_nu{nu}"),
+    benchmark:
+        bench("predict_cyclic", "w{w}_nu{nu}")
+    threads: 1
+    shell:
+        "{params.bin}/predict --params {input.params} --in {input.initial} --path '{params.path}'"
+        " {params.extra} --out {output} > {log} 2>&1"

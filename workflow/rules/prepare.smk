@@ -1,0 +1,134 @@
+# Preparation (paper section 3): granular gas -> nu0 (relaxed) -> loading to nu_max ->
+# unloading back to nu0, writing a relaxed state at each nu_i the shear tests start from.
+
+
+rule generate:
+    """A granular gas of N polydisperse spheres (radii uniform, w = r_max/r_min)."""
+    input:
+        scene=[SCENE] if SCENE else [],
+    output:
+        f"{RES}/gas/w{{w}}.h5",
+    params:
+        bin=BIN,
+        n=cfg("particles", default=1000),
+        nu=cfg("gas", "nu", default=0.3),
+        radius=cfg("radius", default=1.0e-3),
+        density=cfg("density", default=2000),
+        velocity=cfg("gas", "velocity", default=0.1),
+        seed=cfg("seed", default=1),
+        scene=f"--scene {SCENE}" if SCENE else "",
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("generate", "w{w}"),
+    benchmark:
+        bench("generate", "w{w}")
+    threads: 1
+    shell:
+        "{params.bin}/generate --n {params.n} --w {wildcards.w} --nu {params.nu}"
+        " --radius {params.radius} --density {params.density} --velocity {params.velocity}"
+        " --seed {params.seed} {params.scene} --threads {threads} --out {output} > {log} 2>&1"
+
+
+rule compress_initial:
+    """Isotropic compression of the gas to nu0 (below jamming), then relaxation."""
+    input:
+        f"{RES}/gas/w{{w}}.h5",
+    output:
+        state=f"{RES}/compress/w{{w}}/initial.h5",
+        series=f"{RES}/compress/w{{w}}/gas_compression.h5",
+    params:
+        bin=BIN,
+        nu=NU0,
+        rate=cfg("compression", "gas_rate", default=cfg("compression", "rate")),
+        interval=cfg("compression", "series_interval", default=0),
+        extra=options(("compression", "initial_options")),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("compress_initial", "w{w}"),
+    benchmark:
+        bench("compress_initial", "w{w}")
+    threads: THREADS_SIM
+    shell:
+        "{params.bin}/compress --in {input} --nu {params.nu} --rate {params.rate} --relax"
+        " --series {output.series} --series-interval {params.interval} {params.extra}"
+        " --threads {threads} --out {output.state} > {log} 2>&1"
+
+
+rule compress_load:
+    """Loading branch: isotropic compression from nu0 to nu_max (series: C*, phi_r, P*, F_v)."""
+    input:
+        f"{RES}/compress/w{{w}}/initial.h5",
+    output:
+        state=f"{RES}/compress/w{{w}}/loaded.h5",
+        series=f"{RES}/compress/w{{w}}/loading.h5",
+    params:
+        bin=BIN,
+        nu=NU_MAX,
+        rate=cfg("compression", "rate"),
+        interval=cfg("compression", "series_interval", default=0),
+        extra=options(("compression", "options")),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("compress_load", "w{w}"),
+    benchmark:
+        bench("compress_load", "w{w}")
+    threads: THREADS_SIM
+    shell:
+        "{params.bin}/compress --in {input} --nu {params.nu} --rate {params.rate}"
+        " --series {output.series} --series-interval {params.interval} {params.extra}"
+        " --threads {threads} --out {output.state} > {log} 2>&1"
+
+
+rule compress_unload:
+    """Unloading branch from nu_max back to nu0; the relaxed state at each nu_i goes to
+    states/nu<nu_i>.h5 (the starting points of the shear tests)."""
+    input:
+        f"{RES}/compress/w{{w}}/loaded.h5",
+    output:
+        state=f"{RES}/compress/w{{w}}/unloaded.h5",
+        series=f"{RES}/compress/w{{w}}/unloading.h5",
+        states=directory(f"{RES}/compress/w{{w}}/states"),
+    params:
+        bin=BIN,
+        nu=NU0,
+        rate=cfg("compression", "rate"),
+        interval=cfg("compression", "series_interval", default=0),
+        extra=options(("compression", "options")),
+        snapshots=lambda wc: " ".join(
+            f"--snapshot {nu}={unloading_state(wc.w, nu)}" for nu in unloading_nus(wc.w)
+        ),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("compress_unload", "w{w}"),
+    benchmark:
+        bench("compress_unload", "w{w}")
+    threads: THREADS_SIM
+    shell:
+        "mkdir -p {output.states} && "
+        "{params.bin}/compress --in {input} --nu {params.nu} --rate {params.rate}"
+        " --series {output.series} --series-interval {params.interval} {params.snapshots}"
+        " {params.extra} --threads {threads} --out {output.state} > {log} 2>&1"
+
+
+rule measure_unloading_state:
+    """The measurement of one unloading state (the initial state of the model prediction)."""
+    input:
+        f"{RES}/compress/w{{w}}/states",
+    output:
+        f"{RES}/cyclic/w{{w}}/nu{{nu}}/initial_measure.h5",
+    params:
+        bin=BIN,
+        state=lambda wc: unloading_state(wc.w, wc.nu),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("measure_unloading_state", "w{w}_nu{nu}"),
+    benchmark:
+        bench("measure_unloading_state", "w{w}_nu{nu}")
+    threads: 1
+    shell:
+        "{params.bin}/measure --in {params.state} --out {output} --threads {threads} > {log} 2>&1"

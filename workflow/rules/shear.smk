@@ -1,0 +1,125 @@
+# Volume-conserving pure shear (paper section 3) from each unloading state nu_i, the states
+# along the path (snapshots at eps_dev) and their relaxation; the cyclic test of section 5.
+
+
+rule shear:
+    """Shear at constant volume from the unloading state nu_i to eps_dev = shear.to; series of
+    every measured quantity and (unrelaxed) snapshots at the configured eps_dev."""
+    input:
+        f"{RES}/compress/w{{w}}/states",
+    output:
+        series=f"{RES}/shear/w{{w}}/nu{{nu}}/series.h5",
+        state=f"{RES}/shear/w{{w}}/nu{{nu}}/final.h5",
+        snapshots=directory(f"{RES}/shear/w{{w}}/nu{{nu}}/snapshots"),
+    params:
+        bin=BIN,
+        state=lambda wc: unloading_state(wc.w, wc.nu),
+        rate=cfg("shear", "rate"),
+        to=SHEAR_TO,
+        interval=cfg("shear", "series_interval", default=0),
+        extra=options(("shear", "options")),
+        snapshots=lambda wc: " ".join(
+            f"--snapshot {eps}={snapshot_file(wc.w, wc.nu, eps)}"
+            for eps in snapshot_strains(wc.w, wc.nu)
+        ),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("shear", "w{w}_nu{nu}"),
+    benchmark:
+        bench("shear", "w{w}_nu{nu}")
+    threads: THREADS_SIM
+    shell:
+        "mkdir -p {output.snapshots} && "
+        "{params.bin}/shear --in {params.state} --rate {params.rate} --to {params.to}"
+        " --series {output.series} --series-interval {params.interval} {params.snapshots}"
+        " {params.extra} --threads {threads} --out {output.state} > {log} 2>&1"
+
+
+rule shear_cyclic:
+    """The DEM cyclic shear test (loading, reversal, reloading) at cyclic.nu (Fig. cyclic)."""
+    input:
+        f"{RES}/compress/w{{w}}/states",
+    output:
+        series=f"{RES}/cyclic/w{{w}}/nu{{nu}}/series.h5",
+        state=f"{RES}/cyclic/w{{w}}/nu{{nu}}/final.h5",
+    params:
+        bin=BIN,
+        state=lambda wc: unloading_state(wc.w, wc.nu),
+        rate=cfg("cyclic", "rate", default=cfg("shear", "rate")),
+        turning=",".join(fmt(t) for t in CYC_TURNING),
+        interval=cfg("cyclic", "series_interval", default=cfg("shear", "series_interval", default=0)),
+        extra=options(("shear", "options")),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("shear_cyclic", "w{w}_nu{nu}"),
+    benchmark:
+        bench("shear_cyclic", "w{w}_nu{nu}")
+    threads: THREADS_SIM
+    shell:
+        "{params.bin}/shear --in {params.state} --rate {params.rate}"
+        " --turning-points {params.turning} --series {output.series}"
+        " --series-interval {params.interval} {params.extra} --threads {threads}"
+        " --out {output.state} > {log} 2>&1"
+
+
+rule relax:
+    """Relaxation of one state along the shear path (kinetic energy dissipated)."""
+    input:
+        f"{RES}/shear/w{{w}}/nu{{nu}}/snapshots",
+    output:
+        f"{RES}/relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+    params:
+        bin=BIN,
+        state=lambda wc: snapshot_file(wc.w, wc.nu, wc.eps),
+        extra=options(("relax",)),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("relax", "w{w}_nu{nu}_eps{eps}"),
+    benchmark:
+        bench("relax", "w{w}_nu{nu}_eps{eps}")
+    threads: THREADS_PROBE
+    shell:
+        "{params.bin}/relax --in {params.state} {params.extra} --threads {threads}"
+        " --out {output} > {log} 2>&1"
+
+
+rule measure_unrelaxed:
+    """Measurement of a state on the shear path as reached (before relaxation)."""
+    input:
+        f"{RES}/shear/w{{w}}/nu{{nu}}/snapshots",
+    output:
+        f"{RES}/measure/w{{w}}/nu{{nu}}/eps{{eps}}.unrelaxed.h5",
+    params:
+        bin=BIN,
+        state=lambda wc: snapshot_file(wc.w, wc.nu, wc.eps),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("measure_unrelaxed", "w{w}_nu{nu}_eps{eps}"),
+    benchmark:
+        bench("measure_unrelaxed", "w{w}_nu{nu}_eps{eps}")
+    threads: 1
+    shell:
+        "{params.bin}/measure --in {params.state} --out {output} --threads {threads} > {log} 2>&1"
+
+
+rule measure_relaxed:
+    """Measurement of a relaxed state on the shear path."""
+    input:
+        f"{RES}/relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+    output:
+        f"{RES}/measure/w{{w}}/nu{{nu}}/eps{{eps}}.relaxed.h5",
+    params:
+        bin=BIN,
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("measure_relaxed", "w{w}_nu{nu}_eps{eps}"),
+    benchmark:
+        bench("measure_relaxed", "w{w}_nu{nu}_eps{eps}")
+    threads: 1
+    shell:
+        "{params.bin}/measure --in {input} --out {output} --threads {threads} > {log} 2>&1"

@@ -1,0 +1,382 @@
+"""Shared helpers of the workflow's Python scripts: reading and writing series files
+(docs/format.md: HDF5, root attribute format = "series", group /series with one float64 dataset
+per column, each with a "unit" attribute, the column order in the group attribute "columns"),
+the column names of the tools, the paper's values, and figure output.
+
+A quantity a figure needs and a file lacks is an error naming the file, the quantity, the
+column names tried and the columns present; nothing is ever made up.
+"""
+
+import datetime
+import hashlib
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+
+class WorkflowDataError(RuntimeError):
+    pass
+
+
+# --- the paper's stated values (Kumar, Luding & Magnanimo 2014) ----------------------------------
+PAPER = {
+    "nu_d_p": 0.79,  # sign change of final - initial P* (Fig. changewithnu a)
+    "nu_d_F": 0.755,  # sign change of final - initial F_v (Fig. changewithnu b)
+    "Fv_min": 4.2,  # F_v at jamming
+    "B_min": 0.22,  # B at jamming
+    "GB_max": 0.51,  # (G/B)_max, Eq. (iso_GB)
+    "Fv_alpha": 1.9,  # F_v^alpha, Eq. (iso_GB)
+    "g3": 1.22,  # Eq. (Fveqn), w = 3
+    "sdev_max": 0.167,  # at nu = 0.711
+    "Fdev_max": 0.124,  # at nu = 0.711
+    "beta_F": 40.04,  # at nu = 0.711
+    "elastic_limit": 1e-4,  # probe amplitude where rearrangements start
+    "p0": 0.0425,  # Table 1
+    "gamma_p": 0.2,
+    "nu_c": 0.658,
+    "a_I": 1.0,  # Table 1 (text: 0.66)
+    "a_I_text": 0.66,
+    "a_II": 1.0,
+    "g_I": 130.0,  # Table 1 (text: 86)
+    "g_I_text": 86.0,
+}
+
+# --- column names ------------------------------------------------------------------------------
+# Quantity -> the column names that carry it, first match wins. Measurement columns are those of
+# lib/measures/measure.cpp; probe and moduli columns those of the probe tool.
+ALIASES = {
+    "time": ["time"],
+    "eps_dev": ["deviatoric_strain"],
+    "eps_v": ["volumetric_strain"],
+    "nu": ["volume_fraction"],
+    "P": ["scaled_pressure"],
+    "S": ["scaled_deviatoric_stress"],
+    "s_dev": ["stress_ratio"],
+    "Fv": ["isotropic_fabric"],
+    "Fdev": ["deviatoric_fabric"],
+    "C": ["coordination_number"],
+    "Cstar": ["corrected_coordination_number"],
+    "Cstar_p": ["reduced_coordination_number"],
+    "phi_r": ["rattler_fraction"],
+    "g3": ["g3"],
+    # probe rows (one per amplitude and sign)
+    "amplitude": ["amplitude", "strain_amplitude", "probe_amplitude"],
+    "sign": ["sign", "probe_sign"],
+    "dP": ["delta_scaled_pressure", "delta_P", "dP", "delta_pressure_scaled"],
+    "dS": ["delta_scaled_deviatoric_stress", "delta_sigma_dev", "dS", "delta_shear_stress_scaled"],
+    "dFv": ["delta_isotropic_fabric", "delta_F_v", "dFv"],
+    "dFdev": ["delta_deviatoric_fabric", "delta_F_dev", "dFdev"],
+    "dCstar": ["delta_corrected_coordination_number", "delta_C_star", "dCstar"],
+    "dCstar_p": ["delta_reduced_coordination_number", "delta_C_star_p", "dCstar_p"],
+    # moduli (probe --moduli): DEM probes and linear response
+    "B": ["bulk_modulus", "B", "probe_bulk_modulus", "dem_bulk_modulus"],
+    "A1": ["first_anisotropy_modulus", "A1", "probe_first_anisotropy_modulus"],
+    "A2": ["second_anisotropy_modulus", "A2", "probe_second_anisotropy_modulus"],
+    "G": ["octahedral_shear_modulus", "Goct", "G_oct", "probe_octahedral_shear_modulus"],
+    "B_lin": ["linear_bulk_modulus", "linear_response_bulk_modulus", "B_linear"],
+    "A1_lin": ["linear_first_anisotropy_modulus", "linear_response_first_anisotropy_modulus"],
+    "A2_lin": ["linear_second_anisotropy_modulus", "linear_response_second_anisotropy_modulus"],
+    "G_lin": ["linear_octahedral_shear_modulus", "linear_response_octahedral_shear_modulus"],
+    "target_strain": ["target_strain"],
+    # load-unload probes
+    "probe_strain": ["applied_strain"],
+    "phase": ["half"],
+}
+
+DESCRIPTION = {
+    "eps_dev": "deviatoric strain eps_dev",
+    "P": "P* = P/k*",
+    "S": "sigma*_dev",
+    "Fv": "F_v = tr F",
+    "Fdev": "F_dev",
+    "dP": "delta P*",
+    "dS": "delta sigma*_dev",
+    "B": "bulk modulus B",
+    "G": "G^oct",
+}
+
+
+class Series:
+    """One series file: columns by name, units, attributes."""
+
+    def __init__(self, path):
+        self.path = str(path)
+        if not os.path.exists(self.path):
+            raise WorkflowDataError(f"{self.path}: missing")
+        try:
+            with h5py.File(self.path, "r") as f:
+                self.root_attrs = {k: _text(v) for k, v in f.attrs.items()}
+                if "series" not in f:
+                    raise WorkflowDataError(f"{self.path}: no group /series (not a series file)")
+                g = f["series"]
+                order = [_text(n) for n in g.attrs.get("columns", list(g.keys()))]
+                self.names = list(order)
+                self.columns = {n: np.asarray(g[n][...], dtype=float) for n in order}
+                self.units = {n: _text(g[n].attrs.get("unit", "")) for n in order}
+                self.attrs = {k: _text(v) for k, v in g.attrs.items() if k != "columns"}
+        except OSError as e:
+            raise WorkflowDataError(f"{self.path}: cannot be read as HDF5 ({e})") from e
+        self.rows = len(next(iter(self.columns.values()))) if self.columns else 0
+
+    def has(self, key):
+        return self.name_of(key) is not None
+
+    def name_of(self, key):
+        for name in ALIASES.get(key, [key]):
+            if name in self.columns:
+                return name
+        return None
+
+    def col(self, key):
+        name = self.name_of(key)
+        if name is None:
+            raise WorkflowDataError(
+                f"{self.path}: no column for {DESCRIPTION.get(key, key)} "
+                f"(tried {ALIASES.get(key, [key])}; columns: {', '.join(self.names)})"
+            )
+        return self.columns[name]
+
+    def get(self, key, default=None):
+        return self.col(key) if self.has(key) else default
+
+    def prefixed(self, prefix, key):
+        """Column of quantity `key` in a gathered table (prefix_<column name>)."""
+        for name in ALIASES.get(key, [key]):
+            if f"{prefix}_{name}" in self.columns:
+                return self.columns[f"{prefix}_{name}"]
+        raise WorkflowDataError(
+            f"{self.path}: no column for {DESCRIPTION.get(key, key)} of the {prefix} states "
+            f"(tried {[prefix + '_' + n for n in ALIASES.get(key, [key])]}; "
+            f"columns: {', '.join(self.names)})"
+        )
+
+    def has_prefixed(self, prefix, key):
+        return any(f"{prefix}_{n}" in self.columns for n in ALIASES.get(key, [key]))
+
+
+def _text(value):
+    if isinstance(value, bytes):
+        return value.decode()
+    if isinstance(value, np.ndarray):
+        return [_text(v) for v in value.tolist()]
+    return value
+
+
+def read(path):
+    return Series(path)
+
+
+def sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def write_series(path, columns, units, attributes, tool, inputs):
+    """Writes a series file in the tools' format (atomically: temporary file, then rename)."""
+    names = list(columns)
+    if not names:
+        raise WorkflowDataError(f"{path}: refusing to write a series without columns")
+    rows = {len(columns[n]) for n in names}
+    if len(rows) != 1:
+        raise WorkflowDataError(f"{path}: columns of different lengths {sorted(rows)}")
+    for n in names:
+        if not np.all(np.isfinite(np.asarray(columns[n], dtype=float))):
+            raise WorkflowDataError(f"{path}: column {n} has non-finite values")
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    temporary = f"{path}.tmp{os.getpid()}"
+    str_type = h5py.string_dtype("utf-8")
+    with h5py.File(temporary, "w") as f:
+        f.attrs.create("format", "series", dtype=str_type)
+        f.attrs["format_version"] = np.int64(1)
+        f.attrs.create("tool", tool, dtype=str_type)
+        f.attrs.create("tool_version", "workflow", dtype=str_type)
+        f.attrs.create("command_line", " ".join(sys.argv), dtype=str_type)
+        created = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+        f.attrs.create("created", created, dtype=str_type)
+        parents = f.create_group("provenance/parent_sha256")
+        for p in inputs:
+            parents.attrs.create(str(p), sha256(p), dtype=str_type)
+        g = f.create_group("series")
+        g.attrs.create("columns", names, dtype=str_type)
+        for key, value in attributes.items():
+            g.attrs.create(key, str(value), dtype=str_type)
+        for n in names:
+            d = g.create_dataset(n, data=np.asarray(columns[n], dtype=np.float64))
+            d.attrs.create("unit", units.get(n, "1") or "1", dtype=str_type)
+    os.replace(temporary, path)
+
+
+# --- parameters of the fit ---------------------------------------------------------------------
+def load_params(path):
+    with open(path) as f:
+        data = yaml.safe_load(f)
+    if not isinstance(data, dict):
+        raise WorkflowDataError(f"{path}: expected a YAML mapping of fitted parameters")
+    return data
+
+
+def param(params, source, *paths, required=True):
+    """The first of several key paths ('bulk.p0', 'p0') found in the fit's YAML; a value may be
+    a number or a mapping with 'value'."""
+    for p in paths:
+        node = params
+        for key in p.split("."):
+            if isinstance(node, dict) and key in node:
+                node = node[key]
+            else:
+                node = None
+                break
+        if isinstance(node, dict) and "value" in node:
+            node = node["value"]
+        if isinstance(node, (int, float)):
+            return float(node)
+    if required:
+        raise WorkflowDataError(f"{source}: no fitted parameter at any of {list(paths)}")
+    return None
+
+
+# --- figures -----------------------------------------------------------------------------------
+def start(snakemake):
+    """Sends the script's output to the rule's log and sets a common style."""
+    if snakemake.log:
+        log = open(snakemake.log[0], "w")
+        sys.stdout = log
+        sys.stderr = log
+    plt.rcParams.update(
+        {
+            "figure.dpi": 110,
+            "savefig.dpi": 150,
+            "font.size": 9,
+            "axes.grid": True,
+            "grid.alpha": 0.3,
+            "legend.fontsize": 7,
+            "legend.frameon": False,
+            "lines.markersize": 4,
+        }
+    )
+
+
+def save(fig, snakemake, title=None):
+    if title:
+        fig.suptitle(title, fontsize=10)
+    if fig.legends:  # a figure-level legend below the panels
+        fig.tight_layout(rect=(0, 0.13, 1, 1))
+    else:
+        fig.tight_layout()
+    for key in ("png", "pdf"):
+        path = getattr(snakemake.output, key)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        temporary = f"{path}.tmp{os.getpid()}.{key}"
+        fig.savefig(temporary)
+        os.replace(temporary, path)
+    plt.close(fig)
+    print("wrote", snakemake.output.png, snakemake.output.pdf)
+
+
+def colours(n):
+    cmap = plt.get_cmap("viridis")
+    return [cmap(x) for x in np.linspace(0.0, 0.9, max(n, 1))]
+
+
+def subtitle(snakemake):
+    p = snakemake.params
+    return f"config {p.config_name}: N = {p.particles}, w = {p.polydispersity}"
+
+
+def paper_hline(ax, y, label, color="crimson", style=":"):
+    ax.axhline(y, color=color, ls=style, lw=1.0, label=label)
+
+
+def paper_vline(ax, x, label, color="crimson", style=":"):
+    ax.axvline(x, color=color, ls=style, lw=1.0, label=label)
+
+
+def path_nu(series_path):
+    """nu from a file name like .../nu0.706/series.h5 or .../nu0.706.h5."""
+    for part in reversed(str(series_path).replace(".h5", "").split("/")):
+        if part.startswith("nu"):
+            return float(part[2:])
+    raise WorkflowDataError(f"{series_path}: no nu<value> in the path")
+
+
+def path_w(series_path):
+    for part in str(series_path).split("/"):
+        if part.startswith("w") and part[1:].replace(".", "").isdigit():
+            return part[1:]
+    raise WorkflowDataError(f"{series_path}: no w<value> in the path")
+
+
+def steady_mean(x, y, x_from):
+    mask = x >= x_from
+    if not np.any(mask):
+        raise WorkflowDataError(f"no rows with eps_dev >= {x_from} for a steady-state average")
+    return float(np.mean(y[mask]))
+
+
+def zero_crossing(x, y):
+    """The first x where y changes sign (linear interpolation), or None."""
+    order = np.argsort(x)
+    x, y = np.asarray(x)[order], np.asarray(y)[order]
+    for i in range(len(x) - 1):
+        if y[i] == 0:
+            return float(x[i])
+        if y[i] * y[i + 1] < 0:
+            return float(x[i] - y[i] * (x[i + 1] - x[i]) / (y[i + 1] - y[i]))
+    return None
+
+
+# --- helpers shared by the figures -------------------------------------------------------------
+def smk_setup():
+    """(snakemake object, started) for a script: import as `smk = common.smk_setup()`."""
+    smk = sys.modules["__main__"].__dict__.get("snakemake")
+    if smk is None:
+        raise RuntimeError("this script runs inside a Snakemake `script:` rule")
+    start(smk)
+    return smk
+
+
+def probe_points(series, key):
+    """(amplitude, response, sign) of a gathered probe file; the response of a negative probe
+    is multiplied by -1 so that an elastic response collapses on the positive one."""
+    amp = series.get("requested_amplitude")
+    if amp is None:
+        amp = series.col("amplitude")
+    sign = series.get("requested_sign")
+    if sign is None:
+        sign = series.get("sign", np.ones_like(amp))
+    amp = np.abs(np.asarray(amp, dtype=float))
+    return amp, np.asarray(series.col(key)) * np.sign(sign), np.sign(sign)
+
+
+def state_row(path_table, eps):
+    """Row index of the state with target eps_dev = eps in a gathered path table."""
+    targets = path_table.col("target_strain")
+    hits = np.where(np.isclose(targets, float(eps), rtol=1e-9, atol=1e-12))[0]
+    if len(hits) != 1:
+        raise WorkflowDataError(f"{path_table.path}: no state at eps_dev = {eps} ({targets})")
+    return int(hits[0])
+
+
+def elastic_slope(amp, y, limit):
+    """Least-squares slope through the origin of y(amp) over amp < limit."""
+    mask = (amp > 0) & (amp < limit)
+    if mask.sum() < 1:
+        return None
+    return float(np.sum(amp[mask] * y[mask]) / np.sum(amp[mask] ** 2))
+
+
+def modulus_column(table, key):
+    """A modulus of a moduli table: the DEM-probe value, else the linear response."""
+    if table.has(key) or not table.has(key + "_lin"):
+        return table.col(key)
+    return table.col(key + "_lin")

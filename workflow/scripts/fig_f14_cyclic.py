@@ -1,0 +1,46 @@
+"""F14 (paper Fig. cyclic): P*, sigma*_dev, s_dev, F_dev versus eps_dev in the cyclic test at
+cyclic.nu: DEM loading (red), reversal and reloading (green), the model of predict (line); the
+paper's s_dev^max = 0.167, F_dev^max = 0.124, beta_F = 40.04 marked."""
+import sys
+
+sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
+import common  # noqa: E402
+import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+
+smk = common.smk_setup()
+import relations  # noqa: E402
+
+dem = common.read(smk.input.dem)
+ours = relations.evolution_at(common.load_params(smk.input.fit), smk.params.cyclic_nu)
+model = common.read(smk.input.model)
+eps = dem.col("eps_dev")
+if dem.has("leg"):  # shear --turning-points: leg 0 is the first loading
+    loading = dem.col("leg") == dem.col("leg")[0]
+else:
+    loading = np.arange(len(eps)) <= int(np.argmax(eps))
+fig, axes = plt.subplots(2, 2, figsize=(10, 7.6))
+panels = [("P", r"$P^*$", "(a) pressure"), ("S", r"$\sigma^*_{dev}$", "(b) shear stress"),
+          ("s_dev", r"$s_{dev} = \sigma^*_{dev}/P^*$", "(c) stress ratio"),
+          ("Fdev", r"$F_{dev}$", "(d) deviatoric fabric")]
+for ax, (key, label, title) in zip(axes.flat, panels):
+    y = dem.col(key)
+    ax.plot(eps[loading], y[loading], "o", color="red", ms=2.5, label="DEM loading")
+    ax.plot(eps[~loading], y[~loading], "*", color="green", ms=3, label="DEM reversal, reloading")
+    ax.plot(model.col("eps_dev"), model.col(key), "k-", lw=1.2, label="model (predict)")
+    ax.set(xlabel=r"$\varepsilon_{dev}$ [–]", ylabel=label + " [–]", title=title)
+for ax, key, name in ((axes.flat[2], "sdev_max", r"$s_{dev}^{max}$"),
+                      (axes.flat[3], "Fdev_max", r"$F_{dev}^{max}$")):
+    v = common.PAPER[key]
+    ax.axhline(v, color="crimson", ls=":", lw=1, label=f"paper ±{name} = {v}")
+    ax.axhline(-v, color="crimson", ls=":", lw=1)
+    if ours is not None:
+        mine = ours["s_dev_max" if key == "sdev_max" else "F_dev_max"]
+        ax.axhline(mine, color="k", ls="--", lw=0.8, label=f"our ±{name} = {mine:.3g}")
+        ax.axhline(-mine, color="k", ls="--", lw=0.8)
+axes.flat[3].set_title("(d) deviatoric fabric; " + r"$\beta_F$: paper %g" % common.PAPER["beta_F"]
+                       + ("" if ours is None else ", ours %.3g (ν = %g)"
+                          % (ours["beta_F"], ours["volume_fraction"])))
+for ax in axes.flat:
+    ax.legend()
+common.save(fig, smk, f"F14 cyclic shear at ν = {smk.params.cyclic_nu} — " + common.subtitle(smk))
