@@ -3,6 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
+#include "core/state_io.hpp"
+
 namespace anisogran {
 
 void add_relax_options(CLI::App& app, RelaxCommandLine& relax) {
@@ -48,6 +51,41 @@ std::pair<double, std::string> parse_value_equals_file(const std::string& word,
   if (used != number.size() || !std::isfinite(value))
     throw Error(option + " '" + word + "': '" + number + "' is not a number");
   return {value, word.substr(equals + 1)};
+}
+
+void RunOutputs::add_options(CLI::App& app, const std::string& snapshot_help) {
+  app.add_option("--snapshot", snapshot_words, snapshot_help);
+  app.add_option("--series", series, "series of measurements along the run (HDF5)");
+  app.add_option("--csv", csv, "the same series as CSV");
+}
+
+std::map<double, std::string> RunOutputs::snapshots() const {
+  std::map<double, std::string> files;
+  for (const auto& word : snapshot_words) {
+    auto [value, file] = parse_value_equals_file(word, "--snapshot");
+    files[value] = file;
+  }
+  return files;
+}
+
+void RunOutputs::refuse_inputs(const std::vector<std::string>& inputs) const {
+  for (const auto& [value, file] : snapshots()) refuse_to_overwrite_inputs(file, inputs);
+  for (const std::string* output : {&state, &series, &csv})
+    if (!output->empty()) refuse_to_overwrite_inputs(*output, inputs);
+}
+
+void RunOutputs::write_snapshot(double value, PackingState snapshot,
+                                const Provenance& provenance) const {
+  snapshot.provenance = provenance;
+  write_state(snapshots().at(value), snapshot);
+}
+
+void RunOutputs::write(PackingState final_state, const Series& run_series,
+                       const Provenance& provenance) const {
+  final_state.provenance = provenance;
+  write_state(state, final_state);
+  if (!series.empty()) write_series_hdf5(series, run_series, provenance);
+  if (!csv.empty()) write_series_csv(csv, run_series);
 }
 
 std::string describe(const RelaxResult& result) {

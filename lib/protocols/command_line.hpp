@@ -3,9 +3,13 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "core/series.hpp"
+#include "core/state.hpp"
 #include "engine/relax.hpp"
 
 namespace anisogran {
@@ -23,6 +27,25 @@ void add_relax_options(CLI::App& app, RelaxCommandLine& relax);
 // "0.70=state.h5" -> (0.70, "state.h5"); throws Error naming the option and the word.
 std::pair<double, std::string> parse_value_equals_file(const std::string& word,
                                                        const std::string& option);
+
+// What a simulating tool writes: the final state (--out), its series (--series HDF5, --csv)
+// and snapshot states (--snapshot VALUE=FILE, VALUE a point of the tool's path).
+struct RunOutputs {
+  std::string state;
+  std::string series;
+  std::string csv;
+  std::vector<std::string> snapshot_words;
+
+  // --series, --csv, --snapshot (--out is a common option: pass its variable as `state`).
+  void add_options(CLI::App& app, const std::string& snapshot_help);
+  // The snapshot values and files; throws Error on a malformed word.
+  std::map<double, std::string> snapshots() const;
+  // Before the run: no output may be an input (the CSV writer cannot check for itself).
+  void refuse_inputs(const std::vector<std::string>& inputs) const;
+  void write_snapshot(double value, PackingState snapshot, const Provenance& provenance) const;
+  void write(PackingState final_state, const Series& run_series,
+             const Provenance& provenance) const;
+};
 
 // One line: "equilibrium after 12000 steps (E_kin/E_el = 3e-9, max|f|/<f> = 8e-5)".
 std::string describe(const RelaxResult& result);

@@ -61,7 +61,9 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
   recorder.record(simulation, {0.0});
   Progress progress(loading ? "compress" : "decompress", total_steps, options.quiet);
   const std::int64_t first_step = simulation.step();
+  bool relaxing = false;  // the series follows the compression, not the relaxations
   simulation.set_observer(interval, [&](const Simulation& running) {
+    if (relaxing) return;
     const Measurement m = recorder.record(running, {0.0});
     std::ostringstream detail;
     detail << "nu = " << m.volume_fraction << ", P* = " << m.scaled_pressure;
@@ -79,7 +81,9 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
     }
     const bool is_snapshot = k + 1 < stops.size();
     if (is_snapshot || options.relax_at_end) {
+      relaxing = true;
       result.relaxations.push_back(relax(simulation, options.relax_method, options.relax_criteria));
+      relaxing = false;
       if (!options.quiet)
         std::cerr << "compress: relaxed at nu = " << stops[k] << ": "
                   << describe(result.relaxations.back()) << "\n";

@@ -5,10 +5,8 @@
 //   compress --in nu082.h5 --nu 0.64 --snapshot 0.81=s081.h5 --snapshot 0.70=s070.h5 --out end.h5
 #include <sstream>
 
-#include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/provenance.hpp"
-#include "core/series.hpp"
 #include "core/state_io.hpp"
 #include "protocols/command_line.hpp"
 #include "protocols/compression.hpp"
@@ -21,18 +19,15 @@ int main(int argc, char** argv) {
   CommonOptions common;
   CompressionOptions compression;
   RelaxCommandLine relax_line;
-  std::vector<std::string> snapshot_words;
-  std::string series_path, csv_path;
+  RunOutputs outputs;
   add_common_options(app, common, Needs::in | Needs::out | Needs::scene);
   app.add_option("--nu", compression.target_volume_fraction, "target volume fraction")->required();
   app.add_option("--rate", compression.volumetric_strain_rate,
                  "volumetric true strain rate |d eps_v/dt| [1/s] (each axis: a third)")
       ->capture_default_str();
   app.add_flag("--relax", compression.relax_at_end, "relax the state at the target");
-  app.add_option("--snapshot", snapshot_words,
-                 "NU=FILE: write the relaxed state at volume fraction NU on the way (repeatable)");
-  app.add_option("--series", series_path, "series of measurements along the run (HDF5)");
-  app.add_option("--csv", csv_path, "the same series as CSV");
+  outputs.add_options(
+      app, "NU=FILE: write the relaxed state at volume fraction NU on the way (repeatable)");
   app.add_option("--series-interval", compression.series_interval,
                  "steps between series rows (0: about 200 rows)")
       ->capture_default_str();
@@ -44,30 +39,18 @@ int main(int argc, char** argv) {
     if (!common.scene.empty()) inputs.push_back(common.scene);
     const Provenance provenance = make_provenance("compress", argc, argv, inputs);
 
-    std::map<double, std::string> snapshot_files;
-    for (const auto& word : snapshot_words) {
-      const auto [nu, file] = parse_value_equals_file(word, "--snapshot");
-      snapshot_files[nu] = file;
+    outputs.state = common.out;
+    for (const auto& [nu, file] : outputs.snapshots())
       compression.snapshot_volume_fractions.push_back(nu);
-    }
-    // Before the run (the writers would refuse only at its end; the CSV writer not at all).
-    for (const auto& [nu, file] : snapshot_files) refuse_to_overwrite_inputs(file, inputs);
-    for (const std::string* output : {&common.out, &series_path, &csv_path})
-      if (!output->empty()) refuse_to_overwrite_inputs(*output, inputs);
+    outputs.refuse_inputs(inputs);
     compression.relax_method = relax_line.method();
     compression.relax_criteria = relax_line.criteria;
     compression.quiet = common.quiet;
-    const CompressionResult result =
-        compress_isotropically(initial, scene, compression, [&](double nu, const PackingState& s) {
-          PackingState snapshot = s;
-          snapshot.provenance = provenance;
-          write_state(snapshot_files.at(nu), snapshot);
+    const CompressionResult result = compress_isotropically(
+        initial, scene, compression, [&](double nu, const PackingState& snapshot) {
+          outputs.write_snapshot(nu, snapshot, provenance);
         });
-    PackingState final_state = result.state;
-    final_state.provenance = provenance;
-    write_state(common.out, final_state);
-    if (!series_path.empty()) write_series_hdf5(series_path, result.series, provenance);
-    if (!csv_path.empty()) write_series_csv(csv_path, result.series);
+    outputs.write(result.state, result.series, provenance);
     std::ostringstream summary;
     summary << "compress: wrote " << common.out << " at nu = " << compression.target_volume_fraction
             << " (" << result.series.rows() << " series rows)";

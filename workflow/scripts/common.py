@@ -283,6 +283,23 @@ def save(fig, snakemake, title=None):
     print("wrote", snakemake.output.png, snakemake.output.pdf)
 
 
+def shear_series_figure(snakemake, left, left_axes, right, right_axes):
+    """Two panels of the quantities `left` and `right` versus eps_dev, one line for each nu of
+    the shear series (input.shear); `left_axes`, `right_axes`: the panels' Axes.set keywords."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.6))
+    paths = sorted(snakemake.input.shear, key=path_nu)
+    for colour, path in zip(colours(len(paths)), paths):
+        s = read(path)
+        label = f"ν = {path_nu(path):g}"
+        a.plot(s.col("eps_dev"), s.col(left), color=colour, lw=1, label=label)
+        b.plot(s.col("eps_dev"), s.col(right), color=colour, lw=1, label=label)
+    a.set(**left_axes)
+    b.set(**right_axes)
+    a.legend()
+    b.legend()
+    return fig
+
+
 def colours(n):
     cmap = plt.get_cmap("viridis")
     return [cmap(x) for x in np.linspace(0.0, 0.9, max(n, 1))]
