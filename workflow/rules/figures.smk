@@ -276,6 +276,7 @@ rule figure_F14:
     output:
         png=report(figure("F14", "png"), caption="../report/F14.rst", category="F14 cyclic shear test"),
         pdf=figure("F14", "pdf"),
+        comparison=f"{RES}/cyclic_comparison.csv",
     params:
         **PLOT_PARAMS,
     conda:

@@ -43,4 +43,28 @@ axes.flat[3].set_title("(d) deviatoric fabric; " + r"$\beta_F$: paper %g" % comm
                           % (ours["beta_F"], ours["volume_fraction"])))
 for ax in axes.flat:
     ax.legend()
+
+
+def path_coordinate(strain):
+    """Accumulated |d eps_dev| along the path: both runs go out, back and out again."""
+    return np.concatenate(([0.0], np.cumsum(np.abs(np.diff(strain)))))
+
+
+# The issue's measure of agreement: RMS of DEM - model along the path, relative to the DEM's
+# saturation value (mean |y| on the loading leg beyond 60 % of its largest strain).
+dem_path, model_path = path_coordinate(eps), path_coordinate(model.col("eps_dev"))
+saturated = loading & (np.abs(eps) >= 0.6 * np.abs(eps[loading]).max())
+rows = []
+for key, _, _ in panels:
+    difference = dem.col(key) - np.interp(dem_path, model_path, model.col(key))
+    saturation = float(np.mean(np.abs(dem.col(key)[saturated])))
+    rms = float(np.sqrt(np.mean(difference ** 2)))
+    rows.append((key, rms, saturation, rms / saturation, float(np.mean(difference))))
+with open(smk.output.comparison, "w") as out:
+    out.write("quantity,rms_difference,dem_saturation,relative_rms,mean_difference_dem_minus_model\n")
+    for row in rows:
+        out.write("%s,%.6g,%.6g,%.6g,%.6g\n" % row)
+for ax, (key, rms, saturation, relative, mean) in zip(axes.flat, rows):
+    ax.text(0.02, 0.02, "RMS(DEM − model) = %.2f of saturation" % relative,
+            transform=ax.transAxes, fontsize=8)
 common.save(fig, smk, f"F14 cyclic shear at ν = {smk.params.cyclic_nu} — " + common.subtitle(smk))
