@@ -42,4 +42,8 @@ Vec3 sorted_eigenvalues(const Mat3& q) {
   return Eigen::SelfAdjointEigenSolver<Mat3>(q, Eigen::EigenvaluesOnly).eigenvalues();
 }
 
+double path_component(const Mat3& q, const Mat3& reference) {
+  return deviator(q).cwiseProduct(reference).sum() / reference.norm();
+}
+
 }  // namespace anisogran

@@ -26,6 +26,11 @@ double third_deviatoric_invariant(const Mat3& q);
 // magnitude of a deviator orthogonal to H0 is not lost.
 double deviatoric_sign(const Mat3& q, const Mat3& reference = undrained_shear_reference());
 
+// The component of the deviator along the path, dev(Q) : H0 / |H0|; equals Q_dev of Eq. (devQ)
+// when dev(Q) is parallel to H0 ((Q_yy - Q_xx)/sqrt(2) for the undrained path). Its increment
+// is the response along the path even where Q is nearly isotropic and Q_dev's direction random.
+double path_component(const Mat3& q, const Mat3& reference = undrained_shear_reference());
+
 // Eq. (devQ): Q_dev = Fsgn(Q) sqrt(2 J2), from the components of the symmetric Q.
 double deviatoric_magnitude(const Mat3& q, const Mat3& reference = undrained_shear_reference());
 

@@ -42,6 +42,7 @@ void add_reference(Row& row, const Measurement& m) {
 void add_response(Row& row, const std::string& prefix, const ProbeResponse& r) {
   row.add(prefix + "scaled_pressure", r.scaled_pressure);
   row.add(prefix + "scaled_deviatoric_stress", r.scaled_deviatoric_stress);
+  row.add(prefix + "scaled_path_deviatoric_stress", r.scaled_path_deviatoric_stress);
   row.add(prefix + "isotropic_fabric", r.isotropic_fabric);
   row.add(prefix + "deviatoric_fabric", r.deviatoric_fabric);
   row.add(prefix + "corrected_coordination_number", r.corrected_coordination_number);
@@ -119,13 +120,15 @@ Series moduli_table(const StrainProbe& probe, const ProbeModuli& moduli,
   add_moduli(row, "", moduli.central, "");
   add_moduli(row, "", moduli.plus, "_plus");
   add_moduli(row, "", moduli.minus, "_minus");
+  add_moduli(row, "magnitude_", moduli.magnitude_central, "");
   row.add("contacts_changed", moduli.contacts_changed() ? 1.0 : 0.0);
   row.add_count("probe_steps", steps);
   if (linear) {
-    const ElasticModuli relaxed{linear->bulk_modulus, linear->first_anisotropy_modulus,
-                                linear->second_anisotropy_modulus,
-                                linear->octahedral_shear_modulus};
-    add_moduli(row, "linear_response_", relaxed, "");
+    const ElasticModuli magnitude{linear->bulk_modulus, linear->first_anisotropy_modulus,
+                                  linear->second_anisotropy_modulus,
+                                  linear->octahedral_shear_modulus};
+    add_moduli(row, "linear_response_", linear->path_projected, "");
+    add_moduli(row, "linear_response_magnitude_", magnitude, "");
   }
   row.append_to(series);
   return series;

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <utility>
 
+#include "measures/invariants.hpp"
+
 namespace anisogran {
 
 ProbeMode parse_probe_mode(const std::string& word) {
@@ -73,6 +75,9 @@ ProbeResponse probe_response(const Measurement& reference, const ContactList& re
   ProbeResponse r;
   r.scaled_pressure = probed.scaled_pressure - reference.scaled_pressure;
   r.scaled_deviatoric_stress = probed.scaled_deviatoric_stress - reference.scaled_deviatoric_stress;
+  r.scaled_path_deviatoric_stress =
+      (path_component(probed.stress) - path_component(reference.stress)) /
+      reference.stiffness_scale;
   r.isotropic_fabric = probed.isotropic_fabric - reference.isotropic_fabric;
   r.deviatoric_fabric = probed.deviatoric_fabric - reference.deviatoric_fabric;
   r.corrected_coordination_number = probed.coordination.corrected_coordination_number -
@@ -203,7 +208,8 @@ ProbeResult StrainProbe::load_unload(ProbeMode mode, double applied_strain,
 
 // Eq. (eqnarray:moduli)
 ElasticModuli moduli_from_responses(const ProbeResponse& isotropic, double isotropic_strain,
-                                    const ProbeResponse& deviatoric, double deviatoric_strain) {
+                                    const ProbeResponse& deviatoric, double deviatoric_strain,
+                                    DeviatoricReading reading) {
   if (!(std::isfinite(isotropic_strain) && std::isfinite(deviatoric_strain) &&
         isotropic_strain != 0 && deviatoric_strain != 0)) {
     std::ostringstream message;
@@ -214,8 +220,12 @@ ElasticModuli moduli_from_responses(const ProbeResponse& isotropic, double isotr
   ElasticModuli m;
   m.bulk_modulus = isotropic.scaled_pressure / isotropic_strain;
   m.first_anisotropy_modulus = deviatoric.scaled_pressure / deviatoric_strain;
-  m.second_anisotropy_modulus = isotropic.scaled_deviatoric_stress / isotropic_strain;
-  m.octahedral_shear_modulus = deviatoric.scaled_deviatoric_stress / deviatoric_strain;
+  const auto deviatoric_response = [reading](const ProbeResponse& r) {
+    return reading == DeviatoricReading::path ? r.scaled_path_deviatoric_stress
+                                              : r.scaled_deviatoric_stress;
+  };
+  m.second_anisotropy_modulus = deviatoric_response(isotropic) / isotropic_strain;
+  m.octahedral_shear_modulus = deviatoric_response(deviatoric) / deviatoric_strain;
   return m;
 }
 
@@ -236,17 +246,21 @@ ProbeModuli probe_moduli(const StrainProbe& probe, double amplitude) {
               probe.probe(ProbeMode::isotropic, -amplitude),
               probe.probe(ProbeMode::deviatoric, amplitude),
               probe.probe(ProbeMode::deviatoric, -amplitude)};
-  m.plus = moduli_from_responses(m.probes[0].loading.response, amplitude,
-                                 m.probes[2].loading.response, amplitude);
-  m.minus = moduli_from_responses(m.probes[1].loading.response, -amplitude,
-                                  m.probes[3].loading.response, -amplitude);
-  m.central.bulk_modulus = 0.5 * (m.plus.bulk_modulus + m.minus.bulk_modulus);
-  m.central.first_anisotropy_modulus =
-      0.5 * (m.plus.first_anisotropy_modulus + m.minus.first_anisotropy_modulus);
-  m.central.second_anisotropy_modulus =
-      0.5 * (m.plus.second_anisotropy_modulus + m.minus.second_anisotropy_modulus);
-  m.central.octahedral_shear_modulus =
-      0.5 * (m.plus.octahedral_shear_modulus + m.minus.octahedral_shear_modulus);
+  const auto central = [&](DeviatoricReading reading, ElasticModuli* plus, ElasticModuli* minus) {
+    const ElasticModuli p = moduli_from_responses(m.probes[0].loading.response, amplitude,
+                                                  m.probes[2].loading.response, amplitude, reading);
+    const ElasticModuli q =
+        moduli_from_responses(m.probes[1].loading.response, -amplitude,
+                              m.probes[3].loading.response, -amplitude, reading);
+    if (plus) *plus = p;
+    if (minus) *minus = q;
+    return ElasticModuli{0.5 * (p.bulk_modulus + q.bulk_modulus),
+                         0.5 * (p.first_anisotropy_modulus + q.first_anisotropy_modulus),
+                         0.5 * (p.second_anisotropy_modulus + q.second_anisotropy_modulus),
+                         0.5 * (p.octahedral_shear_modulus + q.octahedral_shear_modulus)};
+  };
+  m.central = central(DeviatoricReading::path, &m.plus, &m.minus);
+  m.magnitude_central = central(DeviatoricReading::magnitude, nullptr, nullptr);
   return m;
 }
 

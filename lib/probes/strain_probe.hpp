@@ -60,7 +60,8 @@ struct ProbeOptions {
 // Change of the state's measures, probed minus reference, both relaxed.
 struct ProbeResponse {
   double scaled_pressure = 0;                // delta P*
-  double scaled_deviatoric_stress = 0;       // delta sigma*_dev
+  double scaled_deviatoric_stress = 0;       // delta sigma*_dev (Eq. (devQ) magnitude)
+  double scaled_path_deviatoric_stress = 0;  // delta of dev(sigma*):H0/|H0| (measures/invariants)
   double isotropic_fabric = 0;               // delta F_v
   double deviatoric_fabric = 0;              // delta F_dev
   double corrected_coordination_number = 0;  // delta C*
@@ -142,14 +143,22 @@ class StrainProbe {
 // deviatoric probe (delta eps_dev = deviatoric_strain), both non-zero:
 //   B = delta P* / (3 delta eps_v), A1 = delta P* / delta eps_dev,
 //   A2 = delta sigma*_dev / (3 delta eps_v), G^oct = delta sigma*_dev / delta eps_dev.
+// Which deviatoric stress response A2 and G^oct divide.
+enum class DeviatoricReading { path, magnitude };
+
 ElasticModuli moduli_from_responses(const ProbeResponse& isotropic, double isotropic_strain,
-                                    const ProbeResponse& deviatoric, double deviatoric_strain);
+                                    const ProbeResponse& deviatoric, double deviatoric_strain,
+                                    DeviatoricReading reading = DeviatoricReading::path);
 
 struct ProbeModuli {
   double amplitude = 0;
   // Per sign: probes of +amplitude and of -amplitude; central: their mean, i.e. the central
   // difference (response(+a) - response(-a)) / (2a), whose error is O(a^2) instead of O(a).
+  // A2 and G^oct from the path component of delta sigma* (DeviatoricReading::path) ...
   ElasticModuli plus, minus, central;
+  // ... and, beside them, from the change of the Eq. (devQ) magnitude, the paper's literal
+  // definition, which is ill-conditioned at a nearly isotropic state (docs/paper_notes.md).
+  ElasticModuli magnitude_central;
   // isotropic +a, isotropic -a, deviatoric +a, deviatoric -a
   std::array<ProbeResult, 4> probes;
   bool contacts_changed() const;  // in any of the four

@@ -100,3 +100,23 @@ TEST(Invariants, EigenvaluesOfNonFiniteTensorAreAnError) {
 
 }  // namespace
 }  // namespace anisogran
+
+namespace anisogran {
+namespace {
+
+TEST(PathComponent, EqualsTheMagnitudeAlongThePathAndIgnoresOtherDeviators) {
+  const Mat3 along_path = Vec3(-0.3, 0.3, 0.0).asDiagonal();
+  EXPECT_NEAR(path_component(along_path), deviatoric_magnitude(along_path), 1e-15);
+  EXPECT_NEAR(path_component(Mat3::Identity() * 7.0), 0.0, 1e-15);
+  // A deviator orthogonal to H0 (z against x and y): no path component, a finite magnitude.
+  const Mat3 orthogonal = Vec3(-1.0, -1.0, 2.0).asDiagonal();
+  EXPECT_NEAR(path_component(orthogonal), 0.0, 1e-15);
+  EXPECT_GT(std::abs(deviatoric_magnitude(orthogonal)), 1.0);
+  // (Q_yy - Q_xx) / sqrt(2) for the undrained path.
+  Mat3 q = Mat3::Zero();
+  q << 1.0, 0.2, 0.1, 0.2, 4.0, 0.3, 0.1, 0.3, 2.0;
+  EXPECT_NEAR(path_component(q), (4.0 - 1.0) / std::sqrt(2.0), 1e-14);
+}
+
+}  // namespace
+}  // namespace anisogran

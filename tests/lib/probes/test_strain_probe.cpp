@@ -95,11 +95,19 @@ TEST(ModuliFromResponses, AreTheRatiosOfEquationModuli) {
   isotropic.scaled_deviatoric_stress = 1e-7;
   deviatoric.scaled_pressure = -2e-7;
   deviatoric.scaled_deviatoric_stress = 3e-6;
-  const ElasticModuli m = moduli_from_responses(isotropic, 1e-5, deviatoric, -1e-5);
+  isotropic.scaled_path_deviatoric_stress = 2e-7;
+  deviatoric.scaled_path_deviatoric_stress = 5e-6;
+  const ElasticModuli m =
+      moduli_from_responses(isotropic, 1e-5, deviatoric, -1e-5, DeviatoricReading::magnitude);
   EXPECT_DOUBLE_EQ(m.bulk_modulus, 0.4);
   EXPECT_DOUBLE_EQ(m.second_anisotropy_modulus, 0.01);
   EXPECT_DOUBLE_EQ(m.first_anisotropy_modulus, 0.02);
   EXPECT_DOUBLE_EQ(m.octahedral_shear_modulus, -0.3);
+  const ElasticModuli path = moduli_from_responses(isotropic, 1e-5, deviatoric, -1e-5);
+  EXPECT_DOUBLE_EQ(path.bulk_modulus, 0.4);
+  EXPECT_DOUBLE_EQ(path.first_anisotropy_modulus, 0.02);
+  EXPECT_DOUBLE_EQ(path.second_anisotropy_modulus, 0.02);
+  EXPECT_DOUBLE_EQ(path.octahedral_shear_modulus, -0.5);
   EXPECT_THROW(moduli_from_responses(isotropic, 0.0, deviatoric, 1e-5), Error);
 }
 
@@ -180,15 +188,21 @@ TEST_F(StrainProbeTest, ModuliConvergeToLinearResponse) {
       linear_response(probe().reference(), probe().reference_contacts(), scene_->normal);
   const ProbeModuli small = probe_moduli(probe(), 1e-6);
   const double tolerance = 1e-4 * linear.bulk_modulus;
-  EXPECT_NEAR(small.central.bulk_modulus, linear.bulk_modulus, tolerance);
-  EXPECT_NEAR(small.central.first_anisotropy_modulus, linear.first_anisotropy_modulus, tolerance);
-  EXPECT_NEAR(small.central.second_anisotropy_modulus, linear.second_anisotropy_modulus, tolerance);
-  EXPECT_NEAR(small.central.octahedral_shear_modulus, linear.octahedral_shear_modulus, tolerance);
+  // Path-projected deviatoric response (the default reading) ...
+  const ElasticModuli& path = linear.path_projected;
+  EXPECT_NEAR(small.central.bulk_modulus, path.bulk_modulus, tolerance);
+  EXPECT_NEAR(small.central.first_anisotropy_modulus, path.first_anisotropy_modulus, tolerance);
+  EXPECT_NEAR(small.central.second_anisotropy_modulus, path.second_anisotropy_modulus, tolerance);
+  EXPECT_NEAR(small.central.octahedral_shear_modulus, path.octahedral_shear_modulus, tolerance);
+  // ... and the Eq. (devQ) magnitude's change, the same definition on both sides.
+  const ElasticModuli& magnitude = small.magnitude_central;
+  EXPECT_NEAR(magnitude.second_anisotropy_modulus, linear.second_anisotropy_modulus, tolerance);
+  EXPECT_NEAR(magnitude.octahedral_shear_modulus, linear.octahedral_shear_modulus, tolerance);
   const ProbeModuli large = probe_moduli(probe(), 1e-4);
-  EXPECT_LT(std::abs(small.plus.bulk_modulus - linear.bulk_modulus),
-            std::abs(large.plus.bulk_modulus - linear.bulk_modulus));
-  EXPECT_LT(std::abs(small.plus.octahedral_shear_modulus - linear.octahedral_shear_modulus),
-            std::abs(large.plus.octahedral_shear_modulus - linear.octahedral_shear_modulus));
+  EXPECT_LT(std::abs(small.plus.bulk_modulus - path.bulk_modulus),
+            std::abs(large.plus.bulk_modulus - path.bulk_modulus));
+  EXPECT_LT(std::abs(small.plus.octahedral_shear_modulus - path.octahedral_shear_modulus),
+            std::abs(large.plus.octahedral_shear_modulus - path.octahedral_shear_modulus));
 }
 
 // Figure "elas": an elastic probe loaded and unloaded returns to the reference stress, to the
