@@ -469,13 +469,41 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
                      linear.rss};
   });
   const VectorXd no_product = VectorXd::Zero(fabric0.size());
-  const FitResult iso =
-      fit_nonlinear({what0 + ": (G/B)_ini vs F_v (Eq. (iso_GB))",
-                     {"ratio_max", "fabric_min", "fabric_scale"},
-                     initial,
-                     ratio0,
-                     {},
-                     [&](const VectorXd& p) { return ratio_model(p, fabric0, no_product); }});
+  FitResult iso;
+  try {
+    iso = fit_nonlinear({what0 + ": (G/B)_ini vs F_v (Eq. (iso_GB))",
+                         {"ratio_max", "fabric_min", "fabric_scale"},
+                         initial,
+                         ratio0,
+                         {},
+                         [&](const VectorXd& p) { return ratio_model(p, fabric0, no_product); }});
+  } catch (const Error& degenerate) {
+    // Few, scattered initial states (small N) need not show the saturation of Eq. (iso_GB):
+    // F_v^min and F_v^alpha are then held at the best values of the grid search and only
+    // (G/B)_max and g_I are fitted, with a note, instead of no shear modulus at all.
+    const double fabric_min = initial[1], fabric_scale = initial[2];
+    calibration.notes.push_back(std::string(degenerate.what()) +
+                                "; reduced Eq. (G) fit: F_v^min = " + format_number(fabric_min) +
+                                " and F_v^alpha = " + format_number(fabric_scale) +
+                                " held at the grid-search values, only (G/B)_max and g_I fitted");
+    NamedFit fit{"octahedral_shear_modulus",
+                 "Eq. (G) with (G/B)_ini from Eq. (iso_GB); F_v^min, F_v^alpha held (see notes)",
+                 d.description,
+                 fit_nonlinear({what + ": G/B vs sigma*_dev F_dev, F_v^min and F_v^alpha held",
+                                {"ratio_max", "g_I"},
+                                Eigen::Vector2d(initial[0], 0.0),
+                                ratio,
+                                {},
+                                [&](const VectorXd& p) {
+                                  const Eigen::Vector4d full(p[0], fabric_min, fabric_scale, p[1]);
+                                  return ratio_model(full, d.fabric, product);
+                                }}),
+                 {}};
+    model.shear_modulus = ShearModulusParameters{fit.result["ratio_max"], fabric_min, fabric_scale,
+                                                 fit.result["g_I"]};
+    calibration.fits.push_back(fit);
+    return;
+  }
   const VectorXd reduction =
       ratio_model(iso.value, d.fabric, VectorXd::Zero(d.fabric.size())) - ratio;
   const FitResult g_I = fit_proportional(what + ": (G/B)_ini - G/B vs sigma*_dev F_dev (Eq. (G))",

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -227,6 +228,9 @@ std::vector<ComparisonRow> paper_comparison(const Calibration& calibration) {
     for (const NamedFit& fit : calibration.fits) {
       if (fit.name != fit_name) continue;
       if (nu && (!fit.volume_fraction || std::abs(*fit.volume_fraction - *nu) > 5e-4)) continue;
+      const auto& names = fit.result.names;
+      if (std::find(names.begin(), names.end(), parameter) == names.end())
+        return "held, not fitted (see notes)";  // a reduced fit of degenerate data
       std::ostringstream out;
       out << std::setprecision(4) << fit.result[parameter] << " ± " << std::setprecision(2)
           << fit.result.error(parameter);
