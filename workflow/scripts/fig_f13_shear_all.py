@@ -46,10 +46,13 @@ c.plot(Fv_st, GB_st, "bo", ms=7, label=r"steady ($\varepsilon_{dev}$ ≥ %g)" % 
 lo = min(common.PAPER["Fv_min"], min(Fv_st + Fv_ini))
 hi = max(Fv_st + Fv_ini)
 grid = np.linspace(lo, hi + 0.3, 100)
-c.plot(grid, relations.initial_ratio(grid, ours), "-", color="orange",
+# Eq. (iso_GB) holds above jamming only (F_v >= F_v^min): below it the exponential runs away.
+mine = grid >= ours["Fv_min"]
+c.plot(grid[mine], relations.initial_ratio(grid[mine], ours), "-", color="orange",
        label="Eq. (iso_GB), our fit: (G/B)_max %.3g, F_v^min %.3g, F_v^α %.3g"
        % (ours["GB_max"], ours["Fv_min"], ours["Fv_alpha"]))
-c.plot(grid, relations.initial_ratio(grid, relations.PAPER_FIT), "r:",
+theirs = grid >= relations.PAPER_FIT["Fv_min"]
+c.plot(grid[theirs], relations.initial_ratio(grid[theirs], relations.PAPER_FIT), "r:",
        label="paper: (G/B)_max 0.51, F_v^min 4.2, F_v^α 1.9")
 c.axhline(common.PAPER["GB_max"], color="crimson", lw=0.6, ls="--")
 c.set(xlabel=r"$F_v$ [–]", ylabel=r"$G^{oct}/B$ [–]", title="(c)")
