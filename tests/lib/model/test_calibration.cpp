@@ -205,3 +205,39 @@ TEST(Calibration, ColumnErrorsNameFileColumnAndExpectation) {
 
 }  // namespace
 }  // namespace anisogran::model
+
+namespace anisogran::model {
+namespace {
+
+// Real small packings give initial states whose (G/B)_ini shows no saturation with F_v: a
+// constant ratio leaves F_v^min and F_v^alpha of Eq. (iso_GB) undetermined. The calibration
+// then holds them and fits (G/B)_max and g_I only, with a note, instead of failing.
+TEST(Calibration, ConstantInitialShearRatioFallsBackToTheReducedEquationG) {
+  const SyntheticTruth truth;
+  Inputs in = make_inputs(truth, 1, 0.0);
+  const double ratio = 0.4;
+  for (auto& table : in.moduli) {
+    Series& s = table.series;
+    const auto& bulk = s.column("bulk_modulus");
+    for (std::size_t k = 0; k < s.names.size(); ++k)
+      if (s.names[k] == "octahedral_shear_modulus")
+        for (std::size_t row = 0; row < bulk.size(); ++row) s.columns[k][row] = ratio * bulk[row];
+  }
+  const Calibration calibration = run(in);
+  const NamedFit* shear = nullptr;
+  for (const auto& fit : calibration.fits)
+    if (fit.name == "octahedral_shear_modulus") shear = &fit;
+  ASSERT_NE(shear, nullptr);
+  EXPECT_EQ(shear->result.names, (std::vector<std::string>{"ratio_max", "g_I"}));
+  EXPECT_NEAR(shear->result["ratio_max"], ratio, 1e-6);
+  EXPECT_NEAR(shear->result["g_I"], 0.0, 1e-6);
+  bool noted = false;
+  for (const auto& note : calibration.notes)
+    noted = noted || note.find("reduced Eq. (G) fit") != std::string::npos;
+  EXPECT_TRUE(noted);
+  ASSERT_TRUE(calibration.model.shear_modulus.has_value());
+  EXPECT_NEAR(calibration.model.shear_modulus->ratio_max, ratio, 1e-6);
+}
+
+}  // namespace
+}  // namespace anisogran::model
