@@ -41,19 +41,25 @@ def require(values, names, source):
 
 
 def bulk_modulus_along(nu, Fv, v):
-    """Eq. (B) along a branch with F_v(nu): x = ln(nu/nu_c), dlnF_v/dx = nu dlnF_v/dnu."""
+    """Eq. (B) along a branch with F_v(nu): x = ln(nu/nu_c), dlnF_v/dx = nu dlnF_v/dnu.
+    The measured ln F_v(x) is noisy row to row (finite N, dynamic rows), and Eq. (B) needs its
+    derivative: it is smoothed by a cubic in x first, and the line drawn on an even grid."""
     nu, Fv = np.asarray(nu, float), np.asarray(Fv, float)
     order = np.argsort(nu)
     nu, Fv = nu[order], Fv[order]
-    keep = (nu > v["nu_c"]) & (Fv > 0)
+    # Rows right at jamming (F_v jumps there) would dominate the cubic: start 1 % above nu_c.
+    keep = (nu > 1.01 * v["nu_c"]) & (Fv > 0)
     nu, Fv = nu[keep], Fv[keep]
     if len(nu) < 3:
         return nu, np.full_like(nu, np.nan)
-    x = np.log(nu / v["nu_c"])
-    slope = np.gradient(np.log(Fv), x)
+    coefficients = np.polyfit(np.log(nu / v["nu_c"]), np.log(Fv), 3)
+    x = np.linspace(np.log(nu.min() / v["nu_c"]), np.log(nu.max() / v["nu_c"]), 200)
+    Fv = np.exp(np.polyval(coefficients, x))
+    slope = np.polyval(np.polyder(coefficients), x)
     B = v["p0"] * Fv / (v["g3"] * v["nu_c"]) * (
         1 - 2 * v["gamma_p"] * x + x * (1 - v["gamma_p"] * x) * slope)
-    return Fv, B
+    rising = slope > 0  # where the smoothed F_v grows with nu (a cubic may turn back at an end)
+    return Fv[rising], B[rising]
 
 
 def initial_ratio(Fv, v):
