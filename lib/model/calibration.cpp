@@ -13,14 +13,14 @@ namespace {
 
 using Eigen::VectorXd;
 
+}  // namespace
+
 std::string format_number(double value) {
   std::ostringstream out;
   out.precision(6);
   out << value;
   return out.str();
 }
-
-}  // namespace
 
 std::vector<double> checked_column(const SourcedSeries& s, const std::string& name) {
   const Series& series = s.series;

@@ -20,6 +20,9 @@ struct SourcedSeries {
   Series series;
 };
 
+// A number as the error messages print it (6 significant digits).
+std::string format_number(double value);
+
 // A column by name, checked: present, non-dimensional (unit "1": every
 // quantity the model reads is scaled by k* or a pure number) and finite.
 // Error naming the file, the column, the value and the expectation otherwise.

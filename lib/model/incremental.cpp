@@ -3,20 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 #include "core/types.hpp"
 
 namespace anisogran::model {
 
 namespace {
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(8);
-  out << value;
-  return out.str();
-}
 
 // The integrated variables: P*, sigma*_dev, F_dev, ln nu, ln F_v.
 using Vector = Eigen::Matrix<double, 5, 1>;

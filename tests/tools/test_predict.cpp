@@ -146,5 +146,90 @@ TEST_F(PredictTool, OverridesAndMissingParameters) {
   EXPECT_FALSE(fs::exists(dir.file("m.h5")));
 }
 
+// States for --moduli-at: one column per name, one row per entry of rows.
+void write_states(const std::string& path, const std::vector<std::string>& names,
+                  const std::vector<std::vector<double>>& rows) {
+  Series states;
+  for (const auto& name : names) states.add_column(name, "1");
+  for (const auto& row : rows) states.append_row(row);
+  write_series_hdf5(path, states, Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}});
+}
+
+TEST_F(PredictTool, ModuliAtStatesWithThePaperTableEqualTheHandValues) {
+  const std::string states = dir.file("states.h5");
+  write_states(states,
+               {"volume_fraction", "isotropic_fabric", "isotropic_fabric_log_slope",
+                "deviatoric_fabric", "scaled_deviatoric_stress"},
+               {{0.706, 5.0, 3.0, 0.05, 0.02}, {0.8, 6.5, 1.5, 0.0, 0.0}});
+  const ToolResult r = run_tool("predict", {"--paper-table", "--moduli-at", states, "--out",
+                                            dir.file("m.h5"), "--csv", dir.file("m.csv")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir.file("m.csv")));
+  const Series m = read_series_hdf5(dir.file("m.h5"));
+  ASSERT_EQ(m.rows(), 2u);
+  EXPECT_EQ(m.column("volume_fraction")[1], 0.8);  // the states are passed through
+  // Table moduli_param: p0 = 0.0425, gamma_p = 0.2, nu_c = 0.658, g3 = 1.22; a_I = a_II = 1;
+  // (G/B)_max = 0.51, F_v^min = 4.2, F_v^alpha = 1.9, g_I = 130.
+  const double x = std::log(0.706 / 0.658);
+  const double bulk = 0.0425 * 5.0 / (1.22 * 0.658) * (1 - 0.4 * x + x * (1 - 0.2 * x) * 3.0);
+  const double initial_ratio = 0.51 * (1 - std::exp(-(5.0 - 4.2) / 1.9));
+  EXPECT_NEAR(m.column("model_bulk_modulus")[0], bulk, 1e-14);
+  EXPECT_NEAR(m.column("model_first_anisotropy_ratio")[0], 0.05, 1e-15);
+  EXPECT_NEAR(m.column("model_second_anisotropy_ratio")[0], 0.05, 1e-15);
+  EXPECT_NEAR(m.column("model_initial_shear_to_bulk_ratio")[0], initial_ratio, 1e-15);
+  EXPECT_NEAR(m.column("model_shear_to_bulk_ratio")[0], initial_ratio - 130 * 0.02 * 0.05, 1e-14);
+  // Without anisotropy the shear ratio is the initial one.
+  EXPECT_EQ(m.column("model_shear_to_bulk_ratio")[1],
+            m.column("model_initial_shear_to_bulk_ratio")[1]);
+}
+
+TEST_F(PredictTool, ModuliAtStatesEvaluateOnlyWhatColumnsAndParametersGive) {
+  const std::string states = dir.file("fabric_only.h5");
+  write_states(states, {"isotropic_fabric"}, {{4.5}, {5.5}});
+  ASSERT_EQ(run_tool("predict", {"--params", params, "--moduli-at", states, "--out",
+                                 dir.file("f.h5"), "--quiet"})
+                .exit_code,
+            0);
+  const Series f = read_series_hdf5(dir.file("f.h5"));
+  EXPECT_EQ(f.names,
+            (std::vector<std::string>{"isotropic_fabric", "model_initial_shear_to_bulk_ratio"}));
+  EXPECT_LT(f.column("model_initial_shear_to_bulk_ratio")[0],
+            f.column("model_initial_shear_to_bulk_ratio")[1]);
+
+  const std::string strain_only = dir.file("strain_only.h5");
+  write_states(strain_only, {"deviatoric_strain"}, {{0.1}});
+  const ToolResult none = run_tool(
+      "predict", {"--params", params, "--moduli-at", strain_only, "--out", dir.file("n.h5")});
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find("no relation can be evaluated"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find(strain_only), std::string::npos) << none.err;
+  EXPECT_FALSE(fs::exists(dir.file("n.h5")));
+
+  const std::string negative = dir.file("negative.h5");
+  write_states(negative, {"isotropic_fabric"}, {{4.5}, {-1.0}});
+  const ToolResult bad =
+      run_tool("predict", {"--paper-table", "--moduli-at", negative, "--out", dir.file("b.h5")});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("'isotropic_fabric' row 1 is -1 (expected > 0)"), std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir.file("b.h5")));
+}
+
+TEST_F(PredictTool, ModuliAtExcludesAPathAndNeedsParameters) {
+  const std::string states = dir.file("states.h5");
+  write_states(states, {"isotropic_fabric"}, {{5.0}});
+  EXPECT_EQ(run_tool("predict", {"--moduli-at", states, "--out", dir.file("x.h5")}).exit_code, 2);
+  EXPECT_EQ(run_tool("predict", {"--paper-table", "--params", params, "--moduli-at", states,
+                                 "--out", dir.file("x.h5")})
+                .exit_code,
+            2);
+  EXPECT_EQ(run_tool("predict", {"--paper-table", "--moduli-at", states, "--path", "dev:0.1",
+                                 "--out", dir.file("x.h5")})
+                .exit_code,
+            2);
+  EXPECT_EQ(run_tool("predict", {"--params", params, "--out", dir.file("x.h5")}).exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir.file("x.h5")));
+}
+
 }  // namespace
 }  // namespace anisogran::testing

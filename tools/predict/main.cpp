@@ -1,5 +1,6 @@
 // predict: integrates the incremental model, Eq. (delevolutionprop), along a
-// strain path from a measured or a given initial state (docs/model.md).
+// strain path from a measured or a given initial state; or, with --moduli-at,
+// evaluates the moduli relations at given states (docs/model.md).
 #include <cmath>
 
 #include "core/atomic_file.hpp"
@@ -7,6 +8,7 @@
 #include "core/provenance.hpp"
 #include "core/series.hpp"
 #include "model/incremental.hpp"
+#include "model/moduli_at_states.hpp"
 #include "model/parameters.hpp"
 
 using namespace anisogran;
@@ -16,13 +18,22 @@ int main(int argc, char** argv) {
                "predict"};
   CommonOptions options;
   add_common_options(app, options, static_cast<int>(Needs::out));
-  std::string parameters_path, path_text, csv;
+  std::string parameters_path, path_text, csv, moduli_at;
   model::ModelState initial;
   model::IntegrationOptions integration;
   double stress_ratio_max = 0, fabric_max = 0, fabric_rate = 0;
-  app.add_option("--params", parameters_path, "parameters YAML written by fit")
-      ->required()
-      ->check(CLI::ExistingFile);
+  auto* params = app.add_option("--params", parameters_path, "parameters YAML written by fit")
+                     ->check(CLI::ExistingFile);
+  bool paper_table = false;
+  auto* paper = app.add_flag("--paper-table", paper_table,
+                             "use the paper's Table moduli_param (with g3 = 1.22, (G/B)_max = "
+                             "0.51, F_v^min = 4.2, F_v^alpha = 1.9) instead of --params");
+  params->excludes(paper);
+  auto* moduli = app.add_option("--moduli-at", moduli_at,
+                                "instead of a path: Series (HDF5) of states; writes the moduli "
+                                "relations at each (Eq. B, A_1/B, A_2/B, iso_GB, G/B; "
+                                "docs/model.md)")
+                     ->check(CLI::ExistingFile);
   auto* in = app.add_option("--in", options.in,
                             "initial state as a one-row measurement Series (HDF5) with columns "
                             "scaled_pressure, scaled_deviatoric_stress, deviatoric_fabric, "
@@ -36,9 +47,11 @@ int main(int argc, char** argv) {
       app.add_option("--isotropic-fabric", initial.isotropic_fabric, "initial F_v"),
       app.add_option("--volume-fraction", initial.volume_fraction, "initial nu")};
   for (auto* option : given) option->excludes(in);
-  app.add_option("--path", path_text,
-                 "segments, e.g. dev:+0.4,dev:-0.8,dev:+0.4 (vol: for 3 eps_v)")
-      ->required();
+  auto* path_option = app.add_option(
+      "--path", path_text, "segments, e.g. dev:+0.4,dev:-0.8,dev:+0.4 (vol: for 3 eps_v)");
+  path_option->excludes(moduli);
+  in->excludes(moduli);
+  for (auto* option : given) option->excludes(moduli);
   app.add_option("--steps-per-unit-strain", integration.steps_per_unit_strain,
                  "output points per unit strain (each step is refined to --tolerance)")
       ->check(CLI::PositiveNumber)
@@ -59,16 +72,37 @@ int main(int argc, char** argv) {
       app.add_option("--beta-f", fabric_rate, "override beta_F")->check(CLI::PositiveNumber);
   app.add_option("--csv", csv, "also write the series as CSV");
   app.parse_complete_callback([&] {
+    if (!params->count() && !paper->count())
+      throw CLI::RequiredError("--params (or --paper-table)");
+    if (moduli->count()) return;
+    if (!path_option->count()) throw CLI::RequiredError("--path (or --moduli-at)");
     if (in->count()) return;
     for (auto* option : given)
       if (!option->count()) throw CLI::RequiredError(option->get_name() + " (or --in)");
   });
 
   return run_tool_main(app, argc, argv, [&] {
-    std::vector<std::string> inputs{parameters_path};
+    std::vector<std::string> inputs;
+    if (!parameters_path.empty()) inputs.push_back(parameters_path);
     if (!options.in.empty()) inputs.push_back(options.in);
+    if (!moduli_at.empty()) inputs.push_back(moduli_at);
     refuse_to_overwrite_inputs(options.out, inputs);
     if (!csv.empty()) refuse_to_overwrite_inputs(csv, inputs);
+    const model::ModelParameters fitted = parameters_path.empty()
+                                              ? model::paper_table_parameters()
+                                              : model::read_parameters_yaml(parameters_path);
+    const std::string parameters_name =
+        parameters_path.empty() ? "paper Table moduli_param" : parameters_path;
+
+    if (!moduli_at.empty()) {
+      Series series = model::moduli_at_states(fitted, {moduli_at, read_series_hdf5(moduli_at)});
+      series.attributes["parameters"] = parameters_name;
+      write_series_hdf5(options.out, series, make_provenance("predict", argc, argv, inputs));
+      if (!csv.empty()) write_series_csv(csv, series);
+      info(options, "predict: moduli at " + std::to_string(series.rows()) + " states written to " +
+                        options.out);
+      return;
+    }
     const auto path = model::parse_path(path_text);
 
     if (!options.in.empty()) {
@@ -80,7 +114,6 @@ int main(int argc, char** argv) {
       initial = {value("scaled_pressure"), value("scaled_deviatoric_stress"),
                  value("deviatoric_fabric"), value("isotropic_fabric"), value("volume_fraction")};
     }
-    const model::ModelParameters fitted = model::read_parameters_yaml(parameters_path);
     // Overrides apply first, so that the nu-relations are not needed when all three are given.
     model::ModelParameters used = fitted;
     if (s_max->count() && f_max->count() && beta->count()) {
@@ -97,7 +130,7 @@ int main(int argc, char** argv) {
     const auto points = model::integrate_path(incremental, initial, path);
     Series series = model::path_series(points);
     series.attributes["path"] = path_text;
-    series.attributes["parameters"] = parameters_path;
+    series.attributes["parameters"] = parameters_name;
     series.attributes["s_dev_max"] = std::to_string(parameters.evolution.stress_ratio_max);
     series.attributes["F_dev_max"] = std::to_string(parameters.evolution.deviatoric_fabric_max);
     series.attributes["beta_F"] = std::to_string(parameters.evolution.fabric_rate);

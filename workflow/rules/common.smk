@@ -218,6 +218,14 @@ def path_table(w, nu):
     return f"{RES}/path/w{w}/nu{nu}.h5"
 
 
+def moduli_states(wildcards):
+    """The states predict --moduli-at evaluates: the smoothed unloading branch, or the probed
+    states along the path at one nu (path table)."""
+    if wildcards.states == "unloading":
+        return f"{RES}/model/w{wildcards.w}/unloading_smoothed.h5"
+    return path_table(wildcards.w, wildcards.states[len("nu") :])
+
+
 FIT_PARAMS = f"{RES}/fit/params.yaml"
 FIT_H5 = f"{RES}/fit/params.h5"
 TABLE_PREFIX = f"{RES}/fit/table"

@@ -192,7 +192,8 @@ rule figure_F10:
         probes=path_probes('isotropic'),
         paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
         fit=FIT_PARAMS,
-        compression=f'{RES}/compress/w{W_MAIN}/unloading.h5',
+        branch_fit=f"{RES}/model/w{W_MAIN}/unloading_fit.h5",
+        branch_paper=f"{RES}/model/w{W_MAIN}/unloading_paper.h5",
     output:
         png=report(figure("F10", "png"), caption="../report/F10.rst", category="F10 bulk modulus"),
         pdf=figure("F10", "pdf"),
@@ -253,6 +254,9 @@ rule figure_F13:
         probes=path_probes('deviatoric'),
         paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
         fit=FIT_PARAMS,
+        model_states=[f"{RES}/model/w{W_MAIN}/nu{nu}_fit.h5" for nu in NU_MAIN],
+        branch_fit=f"{RES}/model/w{W_MAIN}/unloading_fit.h5",
+        branch_paper=f"{RES}/model/w{W_MAIN}/unloading_paper.h5",
     output:
         png=report(figure("F13", "png"), caption="../report/F13.rst", category="F13 octahedral shear modulus"),
         pdf=figure("F13", "pdf"),

@@ -59,3 +59,51 @@ rule predict_cyclic:
     shell:
         "{params.bin}/predict --params {input.params} --in {input.initial} --path '{params.path}'"
         " {params.extra} --out {output} > {log} 2>&1"
+
+
+rule smooth_unloading_branch:
+    """F_v(nu) of the unloading branch smoothed for Eq. (B), which needs d ln F_v / d(-eps_v):
+    a cubic in ln(nu) through the rows from 1 % above the fitted nu_c (row-to-row gradients of a
+    finite packing are noise)."""
+    input:
+        compression=f"{RES}/compress/w{{w}}/unloading.h5",
+        fit=FIT_PARAMS,
+    output:
+        f"{RES}/model/w{{w}}/unloading_smoothed.h5",
+    conda:
+        "../envs/python.yaml"
+    log:
+        log("smooth_unloading_branch", "w{w}"),
+    benchmark:
+        bench("smooth_unloading_branch", "w{w}")
+    threads: 1
+    script:
+        "../scripts/smooth_branch.py"
+
+
+rule model_moduli:
+    """The moduli relations (Eqs. B, A_1/B, A_2/B, iso_GB, G/B) with our fit or the paper's
+    Table 1, evaluated by predict at measured states: the lines of F10 and F13."""
+    input:
+        states=moduli_states,
+        fit=FIT_PARAMS,
+    output:
+        f"{RES}/model/w{{w}}/{{states}}_{{source}}.h5",
+    wildcard_constraints:
+        states="unloading|nu[0-9.]+",
+        source="fit|paper",
+    params:
+        bin=BIN,
+        parameters=lambda wildcards, input: (
+            "--paper-table" if wildcards.source == "paper" else f"--params {input.fit}"
+        ),
+    conda:
+        "../envs/tools.yaml"
+    log:
+        log("model_moduli", "w{w}_{states}_{source}"),
+    benchmark:
+        bench("model_moduli", "w{w}_{states}_{source}")
+    threads: 1
+    shell:
+        "{params.bin}/predict {params.parameters} --moduli-at {input.states} --out {output}"
+        " > {log} 2>&1"

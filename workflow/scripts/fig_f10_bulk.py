@@ -1,6 +1,7 @@
 """F10 (paper Figs. dPdepsv, bulkplot): (a) delta P* versus 3 delta eps_v for the states along
 the path at sweep.nu; (b) B versus F_v for the five nu with Eq. (B) along the unloading branch
-(our fit and Table 1); the paper's F_v^min = 4.2 and B^min = 0.22 marked."""
+(our fit and Table 1, evaluated by predict --moduli-at on the smoothed branch, rule model_moduli);
+the paper's F_v^min = 4.2 and B^min = 0.22 marked."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -23,12 +24,11 @@ for t in tables:
     b.plot(Fv[st], B[st], "o", mfc="none", ms=7, color=colours[nu])
 b.plot([], [], "ks", mfc="none", label="initial states")
 b.plot([], [], "ko", mfc="none", label="steady states")
-branch = common.read(smk.input.compression)
-relations.require(ours, ["p0", "gamma_p", "nu_c", "g3"], smk.input.fit)
-for values, style, name in ((ours, "k-", "Eq. (B), our fit"),
-                            (relations.PAPER_FIT, "r:", "Eq. (B), paper Table 1")):
-    Fv_line, B_line = relations.bulk_modulus_along(branch.col("nu"), branch.col("Fv"), values)
-    b.plot(Fv_line, B_line, style, lw=1, label=name)
+relations.require(ours, ["g3"], smk.input.fit)
+for path, style, name in ((smk.input.branch_fit, "k-", "Eq. (B), our fit"),
+                          (smk.input.branch_paper, "r:", "Eq. (B), paper Table 1")):
+    line = common.read(path)
+    b.plot(line.col("Fv"), line.col("model_bulk_modulus"), style, lw=1, label=name)
 b.plot([common.PAPER["Fv_min"]], [common.PAPER["B_min"]], "r*", ms=10,
        label=r"paper $F_v^{min}$ = 4.2, $B^{min}$ = 0.22")
 b.set(xlabel=r"isotropic fabric $F_v$ [–]", ylabel=r"bulk modulus $B$ [–]",

@@ -1,7 +1,8 @@
 """F13 (paper Fig. shear_all): (a) delta sigma*_dev versus delta eps_dev at sweep.nu; (b) G^oct
 versus eps_dev with Eq. (G); (c) G^oct/B versus F_v: initial (eps_dev <= initial_up_to) and
 steady averages, Eq. (iso_GB) ours and the paper's; (d) G^oct/B - (G^oct/B)_ini versus
-sigma*_dev F_dev with -g_I x (ours; paper 130 and 86)."""
+sigma*_dev F_dev with -g_I x (ours; paper 130 and 86). Eqs. (G) and (iso_GB) are evaluated by
+predict --moduli-at (rule model_moduli): at the probed states and along the unloading branch."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -14,6 +15,9 @@ import relations  # noqa: E402
 m = moduli_figures.setup()
 smk, p, tables, colours, ours = m.smk, m.params, m.tables, m.colours, m.ours
 relations.require(ours, ["GB_max", "Fv_min", "Fv_alpha", "g_I"], smk.input.fit)
+# predict --moduli-at output of each path table (the same rows, in the same order)
+model_of = {common.path_nu(table): common.read(q)
+            for table, q in zip(smk.input.paths, smk.input.model_states)}
 fig, axes = plt.subplots(2, 2, figsize=(10, 7.6))
 a, b, c, d = axes.flat
 m.path_probe_panel(a, "deviatoric", "dS", r"$\delta\varepsilon_{dev}$", r"$\delta\sigma^*_{dev}$", "G")
@@ -28,7 +32,9 @@ for t in tables:
     ini, st = m.initial_steady(t)
     b.plot(eps, G, "o", color=colours[nu], label=f"ν = {nu:g}")
     o = np.argsort(eps)
-    b.plot(eps[o], relations.shear_modulus(B, Fv, S, Fdev, ours)[o], "-", color=colours[nu], lw=1)
+    # Eq. (G) = B (G/B): the ratio of the model at the state times the state's measured B
+    G_model = B * model_of[nu].col("model_shear_to_bulk_ratio")
+    b.plot(eps[o], G_model[o], "-", color=colours[nu], lw=1)
     ratio = G / B
     c.plot(Fv, ratio, ".", color=colours[nu], alpha=0.5)
     Fv_ini.append(np.mean(Fv[ini]))
@@ -43,17 +49,18 @@ b.set(xlabel=r"$\varepsilon_{dev}$ [–]", ylabel=r"$G^{oct}$ [–]", title="(b)
 b.legend()
 c.plot(Fv_ini, GB_ini, "gs", ms=7, label=r"initial ($\varepsilon_{dev}$ ≤ %g)" % p.initial_up_to)
 c.plot(Fv_st, GB_st, "bo", ms=7, label=r"steady ($\varepsilon_{dev}$ ≥ %g)" % p.steady_from)
-lo = min(common.PAPER["Fv_min"], min(Fv_st + Fv_ini))
-hi = max(Fv_st + Fv_ini)
-grid = np.linspace(lo, hi + 0.3, 100)
-# Eq. (iso_GB) holds above jamming only (F_v >= F_v^min): below it the exponential runs away.
-mine = grid >= ours["Fv_min"]
-c.plot(grid[mine], relations.initial_ratio(grid[mine], ours), "-", color="orange",
-       label="Eq. (iso_GB), our fit: (G/B)_max %.3g, F_v^min %.3g, F_v^α %.3g"
-       % (ours["GB_max"], ours["Fv_min"], ours["Fv_alpha"]))
-theirs = grid >= relations.PAPER_FIT["Fv_min"]
-c.plot(grid[theirs], relations.initial_ratio(grid[theirs], relations.PAPER_FIT), "r:",
-       label="paper: (G/B)_max 0.51, F_v^min 4.2, F_v^α 1.9")
+# Eq. (iso_GB) along the unloading branch's F_v; it holds above jamming only (F_v >= F_v^min):
+# below it the exponential runs away.
+for path, values, style, label in (
+        (smk.input.branch_fit, ours, "-",
+         "Eq. (iso_GB), our fit: (G/B)_max %.3g, F_v^min %.3g, F_v^α %.3g"
+         % (ours["GB_max"], ours["Fv_min"], ours["Fv_alpha"])),
+        (smk.input.branch_paper, relations.PAPER_FIT, ":",
+         "paper: (G/B)_max 0.51, F_v^min 4.2, F_v^α 1.9")):
+    line = common.read(path)
+    above = line.col("Fv") >= values["Fv_min"]
+    c.plot(line.col("Fv")[above], line.col("model_initial_shear_to_bulk_ratio")[above], style,
+           color="orange" if values is ours else "red", label=label)
 c.axhline(common.PAPER["GB_max"], color="crimson", lw=0.6, ls="--")
 c.set(xlabel=r"$F_v$ [–]", ylabel=r"$G^{oct}/B$ [–]", title="(c)")
 c.legend(fontsize=6)

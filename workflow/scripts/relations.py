@@ -1,13 +1,7 @@
-"""The paper's moduli relations, evaluated for drawing lines in the figures with the fitted
-parameters of `fit` (params.yaml) or the paper's values. The reference implementation is
-lib/model/relations.cpp; these lines only draw its closed forms:
-  Eq. (B)      B = p0 F_v/(g3 nu_c) [1 - 2 gamma_p x + x (1 - gamma_p x) dlnF_v/dx], x = ln(nu/nu_c)
-  Eq. (A_1,2)  A = a B F_dev
-  Eq. (iso_GB) (G/B)_ini = (G/B)_max [1 - exp(-(F_v - F_v^min)/F_v^alpha)]   (sign fixed, DESIGN 3)
-  Eq. (G)      G = B [(G/B)_ini - g_I sigma*_dev F_dev]
-"""
-
-import numpy as np
+"""The fitted parameters of `fit` (params.yaml) by name, and the paper's, for the figures' labels
+and straight lines. The relations themselves (Eqs. B, iso_GB, G) are evaluated by the tools, once:
+`predict --moduli-at` (rule model_moduli, lib/model/moduli_at_states.cpp) writes the lines that
+F10 and F13 draw."""
 
 import common
 
@@ -38,36 +32,6 @@ def require(values, names, source):
     missing = [n for n in names if values.get(n) is None]
     if missing:
         raise common.WorkflowDataError(f"{source}: fitted parameters missing: {missing}")
-
-
-def bulk_modulus_along(nu, Fv, v):
-    """Eq. (B) along a branch with F_v(nu): x = ln(nu/nu_c), dlnF_v/dx = nu dlnF_v/dnu.
-    The measured ln F_v(x) is noisy row to row (finite N, dynamic rows), and Eq. (B) needs its
-    derivative: it is smoothed by a cubic in x first, and the line drawn on an even grid."""
-    nu, Fv = np.asarray(nu, float), np.asarray(Fv, float)
-    order = np.argsort(nu)
-    nu, Fv = nu[order], Fv[order]
-    # Rows right at jamming (F_v jumps there) would dominate the cubic: start 1 % above nu_c.
-    keep = (nu > 1.01 * v["nu_c"]) & (Fv > 0)
-    nu, Fv = nu[keep], Fv[keep]
-    if len(nu) < 3:
-        return nu, np.full_like(nu, np.nan)
-    coefficients = np.polyfit(np.log(nu / v["nu_c"]), np.log(Fv), 3)
-    x = np.linspace(np.log(nu.min() / v["nu_c"]), np.log(nu.max() / v["nu_c"]), 200)
-    Fv = np.exp(np.polyval(coefficients, x))
-    slope = np.polyval(np.polyder(coefficients), x)
-    B = v["p0"] * Fv / (v["g3"] * v["nu_c"]) * (
-        1 - 2 * v["gamma_p"] * x + x * (1 - v["gamma_p"] * x) * slope)
-    rising = slope > 0  # where the smoothed F_v grows with nu (a cubic may turn back at an end)
-    return Fv[rising], B[rising]
-
-
-def initial_ratio(Fv, v):
-    return v["GB_max"] * (1 - np.exp(-(np.asarray(Fv) - v["Fv_min"]) / v["Fv_alpha"]))
-
-
-def shear_modulus(B, Fv, S, Fdev, v):
-    return np.asarray(B) * (initial_ratio(Fv, v) - v["g_I"] * np.asarray(S) * np.asarray(Fdev))
 
 
 def evolution_at(params, nu):

@@ -1,0 +1,106 @@
+#include "model/moduli_at_states.hpp"
+
+#include <functional>
+
+#include "core/types.hpp"
+
+namespace anisogran::model {
+
+ModelParameters paper_table_parameters() {
+  ModelParameters paper;
+  // Table moduli_param; g3 of section 4.3 ("g3 ~ 1.22")
+  paper.bulk = BulkParameters{0.0425, 0.2, 0.658, 1.22};
+  paper.a_I = 1.0;
+  paper.a_II = 1.0;
+  // Eq. (iso_GB) values of the text, g_I of Table moduli_param (the text says ~86)
+  paper.shear_modulus = ShearModulusParameters{0.51, 4.2, 1.9, 130.0};
+  return paper;
+}
+
+namespace {
+
+// One output column: its name, the input columns it needs, whether the
+// parameters have what it needs, and its value at a row of those inputs.
+struct Relation {
+  const char* name;
+  std::vector<const char*> needs;
+  bool available;
+  std::function<double(const std::vector<double>&)> value;
+};
+
+}  // namespace
+
+Series moduli_at_states(const ModelParameters& p, const SourcedSeries& states) {
+  const ShearModulusParameters g = p.shear_modulus.value_or(ShearModulusParameters{});
+  const BulkParameters b = p.bulk.value_or(BulkParameters{});
+  const double a_I = p.a_I.value_or(0.0), a_II = p.a_II.value_or(0.0);
+  const std::vector<Relation> relations{
+      {"model_bulk_modulus",
+       {"volume_fraction", "isotropic_fabric", "isotropic_fabric_log_slope"},
+       p.bulk.has_value(),
+       [b](const std::vector<double>& in) { return bulk_modulus(b, in[1], in[0], in[2]); }},
+      {"model_first_anisotropy_ratio",
+       {"deviatoric_fabric"},
+       p.a_I.has_value(),
+       [a_I](const std::vector<double>& in) { return anisotropy_modulus(a_I, 1.0, in[0]); }},
+      {"model_second_anisotropy_ratio",
+       {"deviatoric_fabric"},
+       p.a_II.has_value(),
+       [a_II](const std::vector<double>& in) { return anisotropy_modulus(a_II, 1.0, in[0]); }},
+      {"model_initial_shear_to_bulk_ratio",
+       {"isotropic_fabric"},
+       p.shear_modulus.has_value(),
+       [g](const std::vector<double>& in) { return initial_shear_to_bulk_ratio(g, in[0]); }},
+      {"model_shear_to_bulk_ratio",
+       {"isotropic_fabric", "scaled_deviatoric_stress", "deviatoric_fabric"},
+       p.shear_modulus.has_value(),
+       [g](const std::vector<double>& in) {
+         return octahedral_shear_modulus(g, 1.0, in[0], in[1], in[2]);
+       }},
+  };
+
+  Series out;
+  for (std::size_t c = 0; c < states.series.names.size(); ++c)
+    out.add_column(states.series.names[c], states.series.units[c]);
+  std::vector<const Relation*> chosen;
+  std::vector<std::vector<std::vector<double>>> inputs;  // per chosen relation, per need
+  for (const Relation& r : relations) {
+    bool present = r.available;
+    for (const char* need : r.needs) present = present && states.series.has_column(need);
+    if (!present) continue;
+    std::vector<std::vector<double>> columns;
+    for (const char* need : r.needs) {
+      columns.push_back(checked_column(states, need));
+      const std::string name = need;
+      if (name == "volume_fraction" || name == "isotropic_fabric")
+        for (std::size_t row = 0; row < columns.back().size(); ++row)
+          if (!(columns.back()[row] > 0))
+            throw Error(states.source + ": column '" + name + "' row " + std::to_string(row) +
+                        " is " + format_number(columns.back()[row]) + " (expected > 0)");
+    }
+    chosen.push_back(&r);
+    inputs.push_back(std::move(columns));
+    out.add_column(r.name, "1");
+  }
+  if (chosen.empty())
+    throw Error(states.source +
+                ": no relation can be evaluated: the columns and the parameters together must "
+                "give one of bulk_modulus (volume_fraction, isotropic_fabric, "
+                "isotropic_fabric_log_slope; Eq. (B) fitted), the anisotropy ratios "
+                "(deviatoric_fabric; a_I, a_II), the shear ratios (isotropic_fabric [, "
+                "scaled_deviatoric_stress, deviatoric_fabric]; Eq. (iso_GB), Eq. (G))");
+  for (std::size_t row = 0; row < states.series.rows(); ++row) {
+    std::vector<double> values;
+    for (const auto& column : states.series.columns) values.push_back(column[row]);
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+      std::vector<double> in;
+      for (const auto& column : inputs[k]) in.push_back(column[row]);
+      values.push_back(chosen[k]->value(in));
+    }
+    out.append_row(values);  // throws on a non-finite value
+  }
+  out.attributes = states.series.attributes;
+  return out;
+}
+
+}  // namespace anisogran::model
