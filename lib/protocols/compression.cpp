@@ -62,12 +62,15 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
   Progress progress(loading ? "compress" : "decompress", total_steps, options.quiet);
   const std::int64_t first_step = simulation.step();
   bool relaxing = false;  // the series follows the compression, not the relaxations
+  // Progress counts the steps of the volume change only (the snapshots' relaxations are not in
+  // total_steps); their time is in the rate, so the ETA includes the relaxations to come.
+  std::int64_t relaxation_steps = 0;
   simulation.set_observer(interval, [&](const Simulation& running) {
     if (relaxing) return;
     const Measurement m = recorder.record(running, {0.0});
     std::ostringstream detail;
     detail << "nu = " << m.volume_fraction << ", P* = " << m.scaled_pressure;
-    progress.update(running.step() - first_step, detail.str());
+    progress.update(running.step() - first_step - relaxation_steps, detail.str());
   });
 
   for (std::size_t k = 0; k < stops.size(); ++k) {
@@ -83,6 +86,7 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
     if (is_snapshot || options.relax_at_end) {
       relaxing = true;
       result.relaxations.push_back(relax(simulation, options.relax_method, options.relax_criteria));
+      relaxation_steps += result.relaxations.back().steps;
       relaxing = false;
       if (!options.quiet)
         std::cerr << "compress: relaxed at nu = " << stops[k] << ": "
