@@ -276,7 +276,6 @@ rule figure_F14:
     input:
         dem=CYC_DEM,
         model=CYC_MODEL,
-        fit=FIT_PARAMS,
     output:
         png=report(figure("F14", "png"), caption="../report/F14.rst", category="F14 cyclic shear test"),
         pdf=figure("F14", "pdf"),

@@ -1,6 +1,7 @@
 """F14 (paper Fig. cyclic): P*, sigma*_dev, s_dev, F_dev versus eps_dev in the cyclic test at
 cyclic.nu: DEM loading (red), reversal and reloading (green), the model of predict (line); the
-paper's s_dev^max = 0.167, F_dev^max = 0.124, beta_F = 40.04 marked."""
+paper's s_dev^max = 0.167, F_dev^max = 0.124, beta_F = 40.04 marked beside the values the model
+used at cyclic.nu (attributes of predict's series)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -9,11 +10,11 @@ import numpy as np  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 smk = common.smk_setup()
-import relations  # noqa: E402
-
 dem = common.read(smk.input.dem)
-ours = relations.evolution_at(common.load_params(smk.input.fit), smk.params.cyclic_nu)
 model = common.read(smk.input.model)
+# s_dev^max, F_dev^max, beta_F as predict took them at the initial nu (from the fitted
+# nu-relations, or the shear series at that nu)
+ours = {k: float(model.attrs[k]) for k in ("s_dev_max", "F_dev_max", "beta_F")}
 eps = dem.col("eps_dev")
 if dem.has("leg"):  # shear --turning-points: leg 0 is the first loading
     loading = dem.col("leg") == dem.col("leg")[0]
@@ -34,13 +35,11 @@ for ax, key, name in ((axes.flat[2], "sdev_max", r"$s_{dev}^{max}$"),
     v = common.PAPER[key]
     ax.axhline(v, color="crimson", ls=":", lw=1, label=f"paper ±{name} = {v}")
     ax.axhline(-v, color="crimson", ls=":", lw=1)
-    if ours is not None:
-        mine = ours["s_dev_max" if key == "sdev_max" else "F_dev_max"]
-        ax.axhline(mine, color="k", ls="--", lw=0.8, label=f"our ±{name} = {mine:.3g}")
-        ax.axhline(-mine, color="k", ls="--", lw=0.8)
+    mine = ours["s_dev_max" if key == "sdev_max" else "F_dev_max"]
+    ax.axhline(mine, color="k", ls="--", lw=0.8, label=f"model's ±{name} = {mine:.3g}")
+    ax.axhline(-mine, color="k", ls="--", lw=0.8)
 axes.flat[3].set_title("(d) deviatoric fabric; " + r"$\beta_F$: paper %g" % common.PAPER["beta_F"]
-                       + ("" if ours is None else ", ours %.3g (ν = %g)"
-                          % (ours["beta_F"], ours["volume_fraction"])))
+                       + ", model's %.3g" % ours["beta_F"])
 for ax in axes.flat:
     ax.legend()
 

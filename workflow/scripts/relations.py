@@ -32,13 +32,3 @@ def require(values, names, source):
     missing = [n for n in names if values.get(n) is None]
     if missing:
         raise common.WorkflowDataError(f"{source}: fitted parameters missing: {missing}")
-
-
-def evolution_at(params, nu):
-    """s_dev^max, F_dev^max, beta_F of the shear series nearest to nu (model.shear_evolution),
-    or None when fit wrote none."""
-    rows = (params.get("model") or {}).get("shear_evolution") or []
-    if not rows:
-        return None
-    best = min(rows, key=lambda r: abs(float(r["volume_fraction"]) - float(nu)))
-    return {k: float(best[k]) for k in ("volume_fraction", "s_dev_max", "F_dev_max", "beta_F")}
