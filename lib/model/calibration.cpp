@@ -197,43 +197,54 @@ CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOp
     return out;
   };
 
-  const VectorXd pressure_start =
-      best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), [&](double nu_c) {
-        Eigen::MatrixXd design(n, 2);
-        for (Eigen::Index i = 0; i < n; ++i) {
-          const double x = strain_from_jamming(d.nu[i], nu_c);
-          const double scale = d.fabric[i] / (g3 * nu_c);
-          design(i, 0) = scale * x;
-          design(i, 1) = -scale * x * x;
-        }
-        const LinearSolution linear = solve_linear(design, d.pressure);
-        const double p0 = linear.coefficients[0];
-        return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
-                         linear.rss};
-      });
-  const FitResult pressure_alone =
-      fit_nonlinear({s.source + ": P* vs nu on the compression branch",
-                     {"p0", "gamma_p", "nu_c"},
-                     pressure_start,
-                     d.pressure,
-                     {},
-                     [&](const VectorXd& p) { return pressure_model(p[0], p[1], p[2]); }});
-  const double nu_c = pressure_alone["nu_c"];
+  // P* alone on the rows of d: started from the best nu_c on a grid below the rows (linear in
+  // p0 and p0 gamma_p there).
+  const auto fit_pressure_alone = [&] {
+    const VectorXd pressure_start =
+        best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), [&](double nu_c) {
+          Eigen::MatrixXd design(n, 2);
+          for (Eigen::Index i = 0; i < n; ++i) {
+            const double x = strain_from_jamming(d.nu[i], nu_c);
+            const double scale = d.fabric[i] / (g3 * nu_c);
+            design(i, 0) = scale * x;
+            design(i, 1) = -scale * x * x;
+          }
+          const LinearSolution linear = solve_linear(design, d.pressure);
+          const double p0 = linear.coefficients[0];
+          return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
+                           linear.rss};
+        });
+    return fit_nonlinear({s.source + ": P* vs nu on the compression branch",
+                          {"p0", "gamma_p", "nu_c"},
+                          pressure_start,
+                          d.pressure,
+                          {},
+                          [&](const VectorXd& p) { return pressure_model(p[0], p[1], p[2]); }});
+  };
+  FitResult pressure_alone = fit_pressure_alone();
+  double nu_c = pressure_alone["nu_c"];
   // C* and phi_r are defined above jamming only (their laws have (nu/nu_c - 1)^alpha): rows at
   // or below the fitted nu_c, whose small P* > 0 is marginal, leave the joint fit, with a note.
-  std::vector<Eigen::Index> above;
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (d.nu[i] > nu_c) above.push_back(i);
-  if (static_cast<Eigen::Index>(above.size()) < n) {
-    calibration.notes.push_back(
-        s.source + ": " + std::to_string(n - static_cast<Eigen::Index>(above.size())) +
-        " jammed rows at or below the fitted nu_c = " + format_number(nu_c) +
-        " left out of the C*, phi_r and joint compression fits");
+  // P* alone is fitted again on the rows kept, so that the start and the weights of the joint
+  // fit (relative_weights) describe those rows; repeated while its nu_c leaves rows behind.
+  Eigen::Index dropped = 0;
+  for (;;) {
+    std::vector<Eigen::Index> above;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (d.nu[i] > nu_c) above.push_back(i);
+    if (static_cast<Eigen::Index>(above.size()) == n) break;
+    dropped += n - static_cast<Eigen::Index>(above.size());
     d = CompressionData{d.nu(above),       d.pressure(above), d.coordination(above),
                         d.rattlers(above), d.fabric(above),   d.description};
     n = d.nu.size();
     require_several_volume_fractions(d.nu, s.source + " (compression, above nu_c)");
+    pressure_alone = fit_pressure_alone();
+    nu_c = pressure_alone["nu_c"];
   }
+  if (dropped > 0)
+    calibration.notes.push_back(
+        s.source + ": " + std::to_string(dropped) + " jammed rows at or below the fitted nu_c = " +
+        format_number(nu_c) + " left out of the C*, phi_r and joint compression fits");
   const VectorXd y = d.nu.array() / nu_c - 1.0;
 
   const VectorXd coordination_start = best_candidate(log_grid(0.05, 2.0, 40), [&](double alpha) {

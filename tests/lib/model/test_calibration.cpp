@@ -125,6 +125,32 @@ TEST(Calibration, UsesTheUnloadingBranch) {
   EXPECT_NE(c.find("compression_branch")->data.find("unloading"), std::string::npos);
 }
 
+// The end of an unloading run below jamming keeps a marginal P* > 0 on a few rows whose C* and
+// phi_r the jamming laws (nu/nu_c - 1)^alpha cannot describe: they leave the compression fits
+// (with a note) instead of biasing C0, phi_c and nu_c.
+TEST(Calibration, CompressionRowsAtOrBelowJammingLeaveTheFitsWithANote) {
+  const SyntheticTruth truth;
+  Inputs in = make_inputs(truth, 1, 0.0);
+  // volume_fraction, scaled_pressure, coordination_number, corrected_coordination_number,
+  // rattler_fraction, isotropic_fabric (Eq. (Fveqn) with the true g3: it holds on every row,
+  // being a moment of the size distribution), deviatoric_fabric
+  const double g3 = truth.compression.g3;
+  in.compression->series.append_row({0.655, 1e-9, 2.0, 4.0, 0.5, g3 * 0.655 * 4.0 * 0.5, 0.0});
+  in.compression->series.append_row({0.650, 1e-9, 1.4, 3.5, 0.6, g3 * 0.650 * 3.5 * 0.4, 0.0});
+  const Calibration c = calibrate(in.compression, {}, {});
+  bool noted = false;
+  for (const auto& note : c.notes)
+    noted = noted || note.find("2 jammed rows at or below the fitted nu_c") != std::string::npos;
+  EXPECT_TRUE(noted);
+  const FitResult& branch = c.find("compression_branch")->result;
+  for (const auto& [name, expected] :
+       {std::pair{"nu_c", truth.bulk.jamming_volume_fraction},
+        std::pair{"C0", truth.compression.coordination_at_jamming},
+        std::pair{"phi_c", truth.compression.rattlers_at_jamming},
+        std::pair{"p0", truth.bulk.p0}})
+    EXPECT_NEAR(branch[name], expected, 1e-6 * expected) << name;
+}
+
 void expect_error(const std::function<void()>& body, const std::vector<std::string>& fragments) {
   try {
     body();
