@@ -126,11 +126,14 @@ int main(int argc, char** argv) {
         const auto linear_start = std::chrono::steady_clock::now();
         const LinearResponse linear =
             linear_response(probe.reference(), probe.reference_contacts(), scene.normal);
+        // The readings of the table's (and the DEM line's) moduli: delta sigma_dev projected
+        // onto the shear path (the magnitude reading is in the table's magnitude_ columns).
+        const ElasticModuli& projected = linear.path_projected;
         summary << "\nprobe: linear response (" << seconds_since(linear_start)
-                << " s): B = " << linear.bulk_modulus
-                << ", A1 = " << linear.first_anisotropy_modulus
-                << ", A2 = " << linear.second_anisotropy_modulus
-                << ", Goct = " << linear.octahedral_shear_modulus;
+                << " s): B = " << projected.bulk_modulus
+                << ", A1 = " << projected.first_anisotropy_modulus
+                << ", A2 = " << projected.second_anisotropy_modulus
+                << ", Goct = " << projected.octahedral_shear_modulus;
         table = moduli_table(probe, dem, &linear);
       }
     } else {
