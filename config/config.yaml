@@ -11,7 +11,11 @@ results_root: results
 bin: build/bin             # the built tools (scripts/build.sh)
 scene: config/scenes/paper.yaml   # contact law, damping, time step (stored in every state)
 threads:
-  simulation: 2            # generate/compress/shear
+  # generate/compress/shear. At N = 1000 a second thread gains nothing on this machine
+  # (shear --to 0.003 of a dense state: 0.50 s on 1 thread, 0.54 s on 2, 2026-12-15), so the
+  # independent chains (w = 1, 2, 3; the shear runs) run side by side instead; results are
+  # bit-identical for any thread count. Use 2 or more from N ~ 5000 (N = 9261: x2.08).
+  simulation: 1
   probe: 1                 # relax/probe: many small independent jobs
 
 # --- sample ------------------------------------------------------------------------------------

@@ -54,11 +54,6 @@ BENCH = f"{RES}/benchmarks"
 SCENE = cfg("scene")
 THREADS_SIM = int(cfg("threads", "simulation", default=1))
 THREADS_PROBE = int(cfg("threads", "probe", default=1))
-# OpenMP threads waiting at a barrier sleep instead of spinning (libgomp's default spins, and it
-# reads the setting at start-up, so the tools cannot set it themselves): with one of 2 cores
-# busy elsewhere, a spinning team of 2 drops to half the speed of 1 thread (docs/engine.md,
-# "Threads on a busy machine"). A value set by the user wins.
-os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 # --- the grid ----------------------------------------------------------------------------------
 W_MAIN = fmt(cfg("polydispersity", default=3))
