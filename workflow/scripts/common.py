@@ -70,7 +70,9 @@ ALIASES = {
     "amplitude": ["amplitude", "strain_amplitude", "probe_amplitude"],
     "sign": ["sign", "probe_sign"],
     "dP": ["delta_scaled_pressure", "delta_P", "dP", "delta_pressure_scaled"],
-    "dS": ["delta_scaled_deviatoric_stress", "delta_sigma_dev", "dS", "delta_shear_stress_scaled"],
+    # the path component H0 : delta sigma* / |H0|, the reading of A2 and G^oct in probe --moduli
+    # (docs/linear_response.md); the magnitude change of older probe files as a fallback
+    "dS": ["delta_scaled_path_deviatoric_stress", "delta_scaled_deviatoric_stress"],
     "dFv": ["delta_isotropic_fabric", "delta_F_v", "dFv"],
     "dFdev": ["delta_deviatoric_fabric", "delta_F_dev", "dFdev"],
     "dCstar": ["delta_corrected_coordination_number", "delta_C_star", "dCstar"],
@@ -97,7 +99,7 @@ DESCRIPTION = {
     "Fv": "F_v = tr F",
     "Fdev": "F_dev",
     "dP": "delta P*",
-    "dS": "delta sigma*_dev",
+    "dS": "delta sigma*_dev (path component)",
     "B": "bulk modulus B",
     "G": "G^oct",
 }
