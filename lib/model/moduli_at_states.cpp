@@ -1,6 +1,7 @@
 #include "model/moduli_at_states.hpp"
 
 #include <functional>
+#include <map>
 
 #include "core/types.hpp"
 
@@ -59,29 +60,26 @@ Series moduli_at_states(const ModelParameters& p, const SourcedSeries& states) {
        }},
   };
 
-  Series out;
-  for (std::size_t c = 0; c < states.series.names.size(); ++c)
-    out.add_column(states.series.names[c], states.series.units[c]);
   std::vector<const Relation*> chosen;
-  std::vector<std::vector<std::vector<double>>> inputs;  // per chosen relation, per need
   for (const Relation& r : relations) {
     bool present = r.available;
     for (const char* need : r.needs) present = present && states.series.has_column(need);
-    if (!present) continue;
-    std::vector<std::vector<double>> columns;
-    for (const char* need : r.needs) {
-      columns.push_back(checked_column(states, need));
-      const std::string name = need;
-      if (name == "volume_fraction" || name == "isotropic_fabric")
-        for (std::size_t row = 0; row < columns.back().size(); ++row)
-          if (!(columns.back()[row] > 0))
-            throw Error(states.source + ": column '" + name + "' row " + std::to_string(row) +
-                        " is " + format_number(columns.back()[row]) + " (expected > 0)");
-    }
-    chosen.push_back(&r);
-    inputs.push_back(std::move(columns));
-    out.add_column(r.name, "1");
+    if (present) chosen.push_back(&r);
   }
+  // Each input column checked once (present, unit "1", finite; nu and F_v positive), whichever
+  // relations share it.
+  std::map<std::string, std::vector<double>> columns;
+  for (const Relation* r : chosen)
+    for (const char* need : r->needs) {
+      const std::string name = need;
+      if (columns.count(name)) continue;
+      const std::vector<double>& values = columns[name] = checked_column(states, name);
+      if (name == "volume_fraction" || name == "isotropic_fabric")
+        for (std::size_t row = 0; row < values.size(); ++row)
+          if (!(values[row] > 0))
+            throw Error(states.source + ": column '" + name + "' row " + std::to_string(row) +
+                        " is " + format_number(values[row]) + " (expected > 0)");
+    }
   if (chosen.empty())
     throw Error(states.source +
                 ": no relation can be evaluated: the columns and the parameters together must "
@@ -89,13 +87,17 @@ Series moduli_at_states(const ModelParameters& p, const SourcedSeries& states) {
                 "isotropic_fabric_log_slope; Eq. (B) fitted), the anisotropy ratios "
                 "(deviatoric_fabric; a_I, a_II), the shear ratios (isotropic_fabric [, "
                 "scaled_deviatoric_stress, deviatoric_fabric]; Eq. (iso_GB), Eq. (G))");
+  Series out;
+  for (std::size_t c = 0; c < states.series.names.size(); ++c)
+    out.add_column(states.series.names[c], states.series.units[c]);
+  for (const Relation* r : chosen) out.add_column(r->name, "1");
   for (std::size_t row = 0; row < states.series.rows(); ++row) {
     std::vector<double> values;
     for (const auto& column : states.series.columns) values.push_back(column[row]);
-    for (std::size_t k = 0; k < chosen.size(); ++k) {
+    for (const Relation* r : chosen) {
       std::vector<double> in;
-      for (const auto& column : inputs[k]) in.push_back(column[row]);
-      values.push_back(chosen[k]->value(in));
+      for (const char* need : r->needs) in.push_back(columns.at(need)[row]);
+      values.push_back(r->value(in));
     }
     out.append_row(values);  // throws on a non-finite value
   }
