@@ -73,6 +73,10 @@ load_unload:
   nu: [0.706, 0.812]
   strain: 0.31
   amplitudes: {small: 2.0e-6, medium: 3.0e-5, large: 1.0e-3}
+  # The path is drawn, so its strain must be slow: over 1000 steps (probe's default) the lag
+  # of dashpot and inertia makes a loop of 45 % of the response at any amplitude; 1e5 steps
+  # leave < 0.5 % below the elastic limit (docs/probes.md, "Rate of a drawn path").
+  options: {probe-steps: 100000}
 
 fabric_comparison: {nu: 0.685, w: [1, 2, 3]}   # F4
 

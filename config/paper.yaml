@@ -57,6 +57,7 @@ load_unload:
   nu: [0.706, 0.812]
   strain: 0.31
   amplitudes: {small: 2.0e-6, medium: 3.0e-5, large: 1.0e-3}
+  options: {probe-steps: 100000}   # slow drawn path (config.yaml, docs/probes.md)
 fabric_comparison: {nu: 0.685, w: [1, 2, 3]}
 cyclic:
   nu: 0.711

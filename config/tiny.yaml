@@ -49,6 +49,7 @@ load_unload:
   nu: [0.706]
   strain: 0.2
   amplitudes: {small: 2.0e-6, medium: 3.0e-5, large: 1.0e-3}
+  options: {probe-steps: 10000}   # slow drawn path (config.yaml, docs/probes.md)
 fabric_comparison: {nu: 0.685, w: [1, 3]}
 cyclic:
   nu: 0.711

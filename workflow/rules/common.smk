@@ -21,13 +21,27 @@ def cfg(*keys, default=None):
     return node
 
 
-def options(section):
-    """Extra command-line options from a config mapping {option: value}, e.g.
+# Options of one tool that exclude each other: a later section naming one drops the others.
+EXCLUSIVE_OPTIONS = [{"rate", "probe-steps"}]
+
+
+def options(*sections):
+    """Extra command-line options from config mappings {option: value}, e.g.
     {method: fire, kinetic-tolerance: 1e-8} -> '--method fire --kinetic-tolerance 1e-08'.
-    A value true gives a bare flag, false/None leaves the option out."""
+    A value true gives a bare flag, false/None leaves the option out. With several sections a
+    later one overrides the earlier ones key by key (and drops the options its keys exclude)."""
+    merged = {}
+    for section in sections:
+        for key, value in (cfg(*section, default={}) or {}).items():
+            key = key.replace("_", "-")
+            for group in EXCLUSIVE_OPTIONS:
+                if key in group:
+                    for other in group - {key}:
+                        merged.pop(other, None)
+            merged[key] = value
     parts = []
-    for key, value in (cfg(*section, default={}) or {}).items():
-        flag = f"--{key}".replace("_", "-")
+    for key, value in merged.items():
+        flag = f"--{key}"
         if value is True:
             parts.append(flag)
         elif value is False or value is None:

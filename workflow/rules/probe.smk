@@ -77,7 +77,7 @@ rule probe_load_unload:
         series=f"{RES}/loadunload/w{{w}}/nu{{nu}}/eps{{eps}}/{{mode}}/a{{amp}}.path.h5",
     params:
         bin=BIN,
-        extra=options(("probe", "options")),
+        extra=options(("probe", "options"), ("load_unload", "options")),
     conda:
         "../envs/tools.yaml"
     log:
