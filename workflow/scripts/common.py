@@ -49,47 +49,47 @@ PAPER = {
 }
 
 # --- column names ------------------------------------------------------------------------------
-# Quantity -> the column names that carry it, first match wins. Measurement columns are those of
-# lib/measures/measure.cpp; probe and moduli columns those of the probe tool.
-ALIASES = {
-    "time": ["time"],
-    "eps_dev": ["deviatoric_strain"],
-    "eps_v": ["volumetric_strain"],
-    "nu": ["volume_fraction"],
-    "P": ["scaled_pressure"],
-    "S": ["scaled_deviatoric_stress"],
-    "s_dev": ["stress_ratio"],
-    "Fv": ["isotropic_fabric"],
-    "Fdev": ["deviatoric_fabric"],
-    "C": ["coordination_number"],
-    "Cstar": ["corrected_coordination_number"],
-    "Cstar_p": ["reduced_coordination_number"],
-    "phi_r": ["rattler_fraction"],
-    "g3": ["g3"],
+# Quantity -> the column that carries it (a key not listed is a column name itself). Measurement
+# columns are those of lib/measures/measure.cpp; probe and moduli columns those of the probe tool.
+COLUMNS = {
+    "time": "time",
+    "eps_dev": "deviatoric_strain",
+    "eps_v": "volumetric_strain",
+    "nu": "volume_fraction",
+    "P": "scaled_pressure",
+    "S": "scaled_deviatoric_stress",
+    "s_dev": "stress_ratio",
+    "Fv": "isotropic_fabric",
+    "Fdev": "deviatoric_fabric",
+    "C": "coordination_number",
+    "Cstar": "corrected_coordination_number",
+    "Cstar_p": "reduced_coordination_number",
+    "phi_r": "rattler_fraction",
+    "g3": "g3",
     # probe rows (one per amplitude and sign)
-    "amplitude": ["amplitude", "strain_amplitude", "probe_amplitude"],
-    "sign": ["sign", "probe_sign"],
-    "dP": ["delta_scaled_pressure", "delta_P", "dP", "delta_pressure_scaled"],
+    "amplitude": "amplitude",
+    "sign": "sign",
+    "dP": "delta_scaled_pressure",
     # the path component H0 : delta sigma* / |H0|, the reading of A2 and G^oct in probe --moduli
-    # (docs/linear_response.md); the magnitude change of older probe files as a fallback
-    "dS": ["delta_scaled_path_deviatoric_stress", "delta_scaled_deviatoric_stress"],
-    "dFv": ["delta_isotropic_fabric", "delta_F_v", "dFv"],
-    "dFdev": ["delta_deviatoric_fabric", "delta_F_dev", "dFdev"],
-    "dCstar": ["delta_corrected_coordination_number", "delta_C_star", "dCstar"],
-    "dCstar_p": ["delta_reduced_coordination_number", "delta_C_star_p", "dCstar_p"],
+    # (docs/linear_response.md)
+    "dS": "delta_scaled_path_deviatoric_stress",
+    "dFv": "delta_isotropic_fabric",
+    "dFdev": "delta_deviatoric_fabric",
+    "dCstar": "delta_corrected_coordination_number",
+    "dCstar_p": "delta_reduced_coordination_number",
     # moduli (probe --moduli): DEM probes and linear response
-    "B": ["bulk_modulus", "B", "probe_bulk_modulus", "dem_bulk_modulus"],
-    "A1": ["first_anisotropy_modulus", "A1", "probe_first_anisotropy_modulus"],
-    "A2": ["second_anisotropy_modulus", "A2", "probe_second_anisotropy_modulus"],
-    "G": ["octahedral_shear_modulus", "Goct", "G_oct", "probe_octahedral_shear_modulus"],
-    "B_lin": ["linear_bulk_modulus", "linear_response_bulk_modulus", "B_linear"],
-    "A1_lin": ["linear_first_anisotropy_modulus", "linear_response_first_anisotropy_modulus"],
-    "A2_lin": ["linear_second_anisotropy_modulus", "linear_response_second_anisotropy_modulus"],
-    "G_lin": ["linear_octahedral_shear_modulus", "linear_response_octahedral_shear_modulus"],
-    "target_strain": ["target_strain"],
+    "B": "bulk_modulus",
+    "A1": "first_anisotropy_modulus",
+    "A2": "second_anisotropy_modulus",
+    "G": "octahedral_shear_modulus",
+    "B_lin": "linear_response_bulk_modulus",
+    "A1_lin": "linear_response_first_anisotropy_modulus",
+    "A2_lin": "linear_response_second_anisotropy_modulus",
+    "G_lin": "linear_response_octahedral_shear_modulus",
+    "target_strain": "target_strain",
     # load-unload probes
-    "probe_strain": ["applied_strain"],
-    "phase": ["half"],
+    "probe_strain": "applied_strain",
+    "phase": "half",
 }
 
 DESCRIPTION = {
@@ -128,20 +128,14 @@ class Series:
         self.rows = len(next(iter(self.columns.values()))) if self.columns else 0
 
     def has(self, key):
-        return self.name_of(key) is not None
-
-    def name_of(self, key):
-        for name in ALIASES.get(key, [key]):
-            if name in self.columns:
-                return name
-        return None
+        return COLUMNS.get(key, key) in self.columns
 
     def col(self, key):
-        name = self.name_of(key)
-        if name is None:
+        name = COLUMNS.get(key, key)
+        if name not in self.columns:
             raise WorkflowDataError(
-                f"{self.path}: no column for {DESCRIPTION.get(key, key)} "
-                f"(tried {ALIASES.get(key, [key])}; columns: {', '.join(self.names)})"
+                f"{self.path}: no column {name} ({DESCRIPTION.get(key, key)}); "
+                f"columns: {', '.join(self.names)}"
             )
         return self.columns[name]
 
@@ -150,17 +144,16 @@ class Series:
 
     def prefixed(self, prefix, key):
         """Column of quantity `key` in a gathered table (prefix_<column name>)."""
-        for name in ALIASES.get(key, [key]):
-            if f"{prefix}_{name}" in self.columns:
-                return self.columns[f"{prefix}_{name}"]
-        raise WorkflowDataError(
-            f"{self.path}: no column for {DESCRIPTION.get(key, key)} of the {prefix} states "
-            f"(tried {[prefix + '_' + n for n in ALIASES.get(key, [key])]}; "
-            f"columns: {', '.join(self.names)})"
-        )
+        name = f"{prefix}_{COLUMNS.get(key, key)}"
+        if name not in self.columns:
+            raise WorkflowDataError(
+                f"{self.path}: no column {name} ({DESCRIPTION.get(key, key)} of the {prefix} "
+                f"states); columns: {', '.join(self.names)}"
+            )
+        return self.columns[name]
 
     def has_prefixed(self, prefix, key):
-        return any(f"{prefix}_{n}" in self.columns for n in ALIASES.get(key, [key]))
+        return f"{prefix}_{COLUMNS.get(key, key)}" in self.columns
 
 
 def _text(value):
