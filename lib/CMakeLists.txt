@@ -38,6 +38,14 @@ anisogran_module(protocols anisogran_engine)
 anisogran_module(probes anisogran_protocols)
 anisogran_module(packing anisogran_measures)
 anisogran_module(model anisogran_core)
+# The paper's stated values are compiled in from config/paper_values.yaml (one source of truth,
+# also read by the workflow's figures).
+file(READ ${PROJECT_SOURCE_DIR}/config/paper_values.yaml ANISOGRAN_PAPER_VALUES)
+configure_file(model/paper_values.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_values.cpp
+               @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/config/paper_values.yaml)
+target_sources(anisogran_model PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_values.cpp)
 
 add_library(anisogran INTERFACE)
 target_link_libraries(anisogran INTERFACE anisogran_probes anisogran_model anisogran_packing)

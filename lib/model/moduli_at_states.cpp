@@ -4,18 +4,22 @@
 #include <map>
 
 #include "core/types.hpp"
+#include "model/paper_values.hpp"
 
 namespace anisogran::model {
 
 ModelParameters paper_table_parameters() {
-  ModelParameters paper;
+  const auto paper = [](const char* name) { return paper_value(name).value; };
+  ModelParameters p;
   // Table moduli_param; g3 of section 4.3 ("g3 ~ 1.22")
-  paper.bulk = BulkParameters{0.0425, 0.2, 0.658, 1.22};
-  paper.a_I = 1.0;
-  paper.a_II = 1.0;
+  p.bulk = BulkParameters{paper("p0"), paper("gamma_p"), paper("nu_c"), paper("g3")};
+  p.a_I = paper("a_I");
+  p.a_II = paper("a_II");
   // Eq. (iso_GB) values of the text, g_I of Table moduli_param (the text says ~86)
-  paper.shear_modulus = ShearModulusParameters{0.51, 4.2, 1.9, 130.0};
-  return paper;
+  p.shear_modulus =
+      ShearModulusParameters{paper("shear_to_bulk_ratio_max"), paper("isotropic_fabric_min"),
+                             paper("isotropic_fabric_scale"), paper("g_I")};
+  return p;
 }
 
 namespace {

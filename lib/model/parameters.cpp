@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/types.hpp"
+#include "model/paper_values.hpp"
 
 namespace anisogran::model {
 
@@ -271,30 +272,42 @@ std::vector<ComparisonRow> paper_comparison(const Calibration& calibration) {
         << " (Eq. (B) at nu_c)";
     minimum_bulk = out.str();
   }
+  const auto paper = [](const char* name) { return shown(paper_value(name)); };
   return {
-      {"p0 (Eq. (B))", value("bulk_modulus", "p0"), "0.0425", ""},
-      {"gamma_p (Eq. (B))", value("bulk_modulus", "gamma_p"), "≈ 0.2", ""},
-      {"nu_c (Eq. (B))", value("bulk_modulus", "nu_c"), "0.658", ""},
-      {"nu_c (compression branch)", value("compression_branch", "nu_c"), "", "0.658-0.6646"},
-      {"a_I (Eq. (A_1))", value("first_anisotropy_modulus", "a_I"), "1 ± 0.01", "≈ 0.66"},
-      {"a_II (Eq. (A_2))", value("second_anisotropy_modulus", "a_II"), "1 ± 0.02", ""},
-      {"g_I (Eq. (G))", value("octahedral_shear_modulus", "g_I"), "130 ± 3", "≈ 86"},
-      {"(G/B)_max (Eq. (iso_GB))", value("octahedral_shear_modulus", "ratio_max"), "", "≈ 0.51"},
-      {"F_v^min (Eq. (iso_GB))", value("octahedral_shear_modulus", "fabric_min"), "", "≈ 4.2"},
-      {"F_v^alpha (Eq. (iso_GB))", value("octahedral_shear_modulus", "fabric_scale"), "", "≈ 1.9"},
-      {"F_v at jamming", jamming_fabric, "", "4.2 (C* = 6, phi_c = 0.13)"},
-      {"B^min (at jamming)", minimum_bulk, "", "0.22"},
-      {"g3 (Eq. (Fveqn))", value("isotropic_fabric_scale", "g3"), "", "≈ 1.22"},
-      {"C0 = C* at jamming", value("compression_branch", "C0"), "", "6"},
-      {"phi_c (rattlers at jamming)", value("compression_branch", "phi_c"), "", "0.13"},
+      {"p0 (Eq. (B))", value("bulk_modulus", "p0"), paper("p0"), ""},
+      {"gamma_p (Eq. (B))", value("bulk_modulus", "gamma_p"), paper("gamma_p"), ""},
+      {"nu_c (Eq. (B))", value("bulk_modulus", "nu_c"), paper("nu_c"), ""},
+      {"nu_c (compression branch)", value("compression_branch", "nu_c"), "",
+       paper("jamming_volume_fraction_branch_low") + "-" +
+           paper("jamming_volume_fraction_branch_high")},
+      {"a_I (Eq. (A_1))", value("first_anisotropy_modulus", "a_I"), paper("a_I"),
+       paper("a_I_text")},
+      {"a_II (Eq. (A_2))", value("second_anisotropy_modulus", "a_II"), paper("a_II"), ""},
+      {"g_I (Eq. (G))", value("octahedral_shear_modulus", "g_I"), paper("g_I"), paper("g_I_text")},
+      {"(G/B)_max (Eq. (iso_GB))", value("octahedral_shear_modulus", "ratio_max"), "",
+       paper("shear_to_bulk_ratio_max")},
+      {"F_v^min (Eq. (iso_GB))", value("octahedral_shear_modulus", "fabric_min"), "",
+       paper("isotropic_fabric_min")},
+      {"F_v^alpha (Eq. (iso_GB))", value("octahedral_shear_modulus", "fabric_scale"), "",
+       paper("isotropic_fabric_scale")},
+      {"F_v at jamming", jamming_fabric, "",
+       paper("isotropic_fabric_at_jamming") + " (C* = " + paper("coordination_at_jamming") +
+           ", phi_c = " + paper("rattlers_at_jamming") + ")"},
+      {"B^min (at jamming)", minimum_bulk, "", paper("bulk_modulus_min")},
+      {"g3 (Eq. (Fveqn))", value("isotropic_fabric_scale", "g3"), "", paper("g3")},
+      {"C0 = C* at jamming", value("compression_branch", "C0"), "",
+       paper("coordination_at_jamming")},
+      {"phi_c (rattlers at jamming)", value("compression_branch", "phi_c"), "",
+       paper("rattlers_at_jamming")},
       {"s_dev^max at nu = 0.711",
        at_0711("stress_ratio_evolution", "s_dev_max", &ShearEvolution::stress_ratio_max), "",
-       "0.167"},
+       paper("stress_ratio_max_0711")},
       {"F_dev^max at nu = 0.711",
        at_0711("deviatoric_fabric_evolution", "F_dev_max", &ShearEvolution::deviatoric_fabric_max),
-       "", "0.124"},
+       "", paper("deviatoric_fabric_max_0711")},
       {"beta_F at nu = 0.711",
-       at_0711("deviatoric_fabric_evolution", "beta_F", &ShearEvolution::fabric_rate), "", "40.04"},
+       at_0711("deviatoric_fabric_evolution", "beta_F", &ShearEvolution::fabric_rate), "",
+       paper("fabric_rate_0711")},
   };
 }
 

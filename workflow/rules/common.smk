@@ -59,6 +59,10 @@ def _unique(values):
     return out
 
 
+# The paper's stated values (docs/model.md), read by the figures that mark them.
+PAPER_VALUES = os.path.normpath(os.path.join(workflow.basedir, "..", "config", "paper_values.yaml"))
+
+
 # --- folders -----------------------------------------------------------------------------------
 NAME = cfg("name", default="default")
 RES = os.path.join(cfg("results_root", default="results"), NAME)

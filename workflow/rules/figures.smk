@@ -1,5 +1,6 @@
 # Figures F1-F14 (DESIGN.md "Figures and table to reproduce"): one rule and one script each,
-# PNG (in the report) and PDF. Scripts read series HDF5 files (h5py) via scripts/common.py.
+# PNG (in the report) and PDF. Scripts read series HDF5 files (h5py) via scripts/common.py; the
+# figures that mark the paper's values depend on config/paper_values.yaml (PAPER_VALUES).
 
 
 PLOT_PARAMS = {
@@ -40,6 +41,7 @@ rule figure_F01:
 
 rule figure_F02:
     input:
+        paper=PAPER_VALUES,
         shear=[shear_series(W_MAIN, nu) for nu in NU_CHANGE],
         paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
     output:
@@ -114,6 +116,7 @@ rule figure_F05:
 
 rule figure_F06:
     input:
+        paper=PAPER_VALUES,
         probes=[probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
         path=path_table(W_MAIN, NU_SWEEP),
         fit=FIT_PARAMS,
@@ -134,6 +137,7 @@ rule figure_F06:
 
 rule figure_F07:
     input:
+        paper=PAPER_VALUES,
         probes=[probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
     output:
         png=report(figure("F07", "png"), caption="../report/F07.rst", category="F7 coordination change in probes"),
@@ -152,6 +156,7 @@ rule figure_F07:
 
 rule figure_F08:
     input:
+        paper=PAPER_VALUES,
         probes=[probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
         path=path_table(W_MAIN, NU_SWEEP),
     output:
@@ -189,6 +194,7 @@ rule figure_F09:
 
 rule figure_F10:
     input:
+        paper=PAPER_VALUES,
         probes=path_probes('isotropic'),
         paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
         fit=FIT_PARAMS,
@@ -211,6 +217,7 @@ rule figure_F10:
 
 rule figure_F11:
     input:
+        paper=PAPER_VALUES,
         probes=path_probes('deviatoric'),
         paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
         fit=FIT_PARAMS,
@@ -231,6 +238,7 @@ rule figure_F11:
 
 rule figure_F12:
     input:
+        paper=PAPER_VALUES,
         probes=path_probes('isotropic'),
         paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
         fit=FIT_PARAMS,
@@ -251,6 +259,7 @@ rule figure_F12:
 
 rule figure_F13:
     input:
+        paper=PAPER_VALUES,
         probes=path_probes('deviatoric'),
         paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
         fit=FIT_PARAMS,
@@ -274,6 +283,7 @@ rule figure_F13:
 
 rule figure_F14:
     input:
+        paper=PAPER_VALUES,
         dem=CYC_DEM,
         model=CYC_MODEL,
     output:

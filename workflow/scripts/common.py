@@ -4,7 +4,7 @@ per column, each with a "unit" attribute, the column order in the group attribut
 the column names of the tools, the paper's values, and figure output.
 
 A quantity a figure needs and a file lacks is an error naming the file, the quantity, the
-column names tried and the columns present; nothing is ever made up.
+column name expected and the columns present; nothing is ever made up.
 """
 
 import datetime
@@ -26,27 +26,12 @@ class WorkflowDataError(RuntimeError):
 
 
 # --- the paper's stated values (Kumar, Luding & Magnanimo 2014) ----------------------------------
-PAPER = {
-    "nu_d_p": 0.79,  # sign change of final - initial P* (Fig. changewithnu a)
-    "nu_d_F": 0.755,  # sign change of final - initial F_v (Fig. changewithnu b)
-    "Fv_min": 4.2,  # F_v at jamming
-    "B_min": 0.22,  # B at jamming
-    "GB_max": 0.51,  # (G/B)_max, Eq. (iso_GB)
-    "Fv_alpha": 1.9,  # F_v^alpha, Eq. (iso_GB)
-    "g3": 1.22,  # Eq. (Fveqn), w = 3
-    "sdev_max": 0.167,  # at nu = 0.711
-    "Fdev_max": 0.124,  # at nu = 0.711
-    "beta_F": 40.04,  # at nu = 0.711
-    "elastic_limit": 1e-4,  # probe amplitude where rearrangements start
-    "p0": 0.0425,  # Table 1
-    "gamma_p": 0.2,
-    "nu_c": 0.658,
-    "a_I": 1.0,  # Table 1 (text: 0.66)
-    "a_I_text": 0.66,
-    "a_II": 1.0,
-    "g_I": 130.0,  # Table 1 (text: 86)
-    "g_I_text": 86.0,
-}
+# config/paper_values.yaml, the file the tools compile in (lib/model/paper_values.hpp).
+PAPER_VALUES_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir,
+                                 "config", "paper_values.yaml")
+with open(PAPER_VALUES_FILE) as _f:
+    PAPER = {name: float(entry["value"]) for name, entry in yaml.safe_load(_f).items()}
+
 
 # --- column names ------------------------------------------------------------------------------
 # Quantity -> the column that carries it (a key not listed is a column name itself). Measurement

@@ -41,8 +41,8 @@ ab.set_ylabel(r"$\Delta B$ [–]", color="red")
 ab.grid(False)
 b.plot(nus, dF, "ko-", label=r"$\Delta F_v$ (final − initial)")
 b.axhline(0, color="grey", lw=0.8)
-for ax, y, paper, name in ((a, dP, common.PAPER["nu_d_p"], r"\nu_d^p"),
-                           (b, dF, common.PAPER["nu_d_F"], r"\nu_d^F")):
+for ax, y, paper, name in ((a, dP, common.PAPER["pressure_sign_change_volume_fraction"], r"\nu_d^p"),
+                           (b, dF, common.PAPER["fabric_sign_change_volume_fraction"], r"\nu_d^F")):
     ours = common.zero_crossing(nus, y)
     if ours is not None:
         ax.axvline(ours, color="k", ls="--", lw=1, label=f"ours ${name}$ = {ours:.3f}")

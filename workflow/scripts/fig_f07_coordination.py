@@ -28,7 +28,8 @@ for ax, (mode, eps, name) in zip(axes, panels):
         if (~pos).any():
             ax.plot(amp[~pos], y[~pos], style, mfc="none", alpha=0.6, label=label + " (−)")
     ax.axhline(0, color="grey", ls="--", lw=0.8)
-    common.paper_vline(ax, common.PAPER["elastic_limit"], "paper elastic limit 1e-4")
+    common.paper_vline(ax, common.PAPER["elastic_limit"],
+                      "paper elastic limit %g" % common.PAPER["elastic_limit"])
     ax.set_xscale("log")
     xlabel = r"$3\delta\varepsilon_v$" if mode == "isotropic" else r"$\delta\varepsilon_{dev}$"
     ax.set(xlabel=xlabel + " [–]", ylabel=r"$\delta C^*$, $\delta C^*_p$ [–]",

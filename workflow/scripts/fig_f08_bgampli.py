@@ -32,7 +32,8 @@ for ax, mode, key, modulus, label in (
             ax.plot(amp[neg], (y / amp)[neg], marker, mfc="none", color=colour, label=f"{name}, −")
         m = common.modulus_column(table, modulus)[common.state_row(table, eps)]
         ax.axhline(m, color=colour, ls="--", lw=1, label=f"{modulus} (probe --moduli) = {m:.3g}")
-    common.paper_vline(ax, common.PAPER["elastic_limit"], "paper elastic limit 1e-4")
+    common.paper_vline(ax, common.PAPER["elastic_limit"],
+                      "paper elastic limit %g" % common.PAPER["elastic_limit"])
     ax.set_xscale("log")
     xlabel = r"$3\delta\varepsilon_v$" if mode == "isotropic" else r"$\delta\varepsilon_{dev}$"
     ax.set(xlabel=xlabel + " [–]", ylabel=label + " [–]")

@@ -29,12 +29,13 @@ for path, style, name in ((smk.input.branch_fit, "k-", "Eq. (B), our fit"),
                           (smk.input.branch_paper, "r:", "Eq. (B), paper Table 1")):
     line = common.read(path)
     b.plot(line.col("Fv"), line.col("model_bulk_modulus"), style, lw=1, label=name)
-b.plot([common.PAPER["Fv_min"]], [common.PAPER["B_min"]], "r*", ms=10,
-       label=r"paper $F_v^{min}$ = 4.2, $B^{min}$ = 0.22")
+Fv_min, B_min = common.PAPER["isotropic_fabric_at_jamming"], common.PAPER["bulk_modulus_min"]
+b.plot([Fv_min], [B_min], "r*", ms=10,
+       label=r"paper $F_v^{min}$ = %g, $B^{min}$ = %g" % (Fv_min, B_min))
 b.set(xlabel=r"isotropic fabric $F_v$ [–]", ylabel=r"bulk modulus $B$ [–]",
-      title="(b) B versus F_v (g3: ours %.3g, paper 1.22)" % ours["g3"])
+      title="(b) B versus F_v (g3: ours %.3g, paper %g)" % (ours["g3"], common.PAPER["g3"]))
 lo = min(float(np.min(t.col("Fv"))) for t in tables)
 hi = max(float(np.max(t.col("Fv"))) for t in tables)
-b.set_xlim(min(lo, common.PAPER["Fv_min"]) - 0.2, hi + 0.3)
+b.set_xlim(min(lo, Fv_min) - 0.2, hi + 0.3)
 b.legend()
 m.save(fig, "F10 bulk modulus")

@@ -10,7 +10,8 @@ m = moduli_figures.setup()
 fig, (a, b) = m.two_panels()
 m.path_probe_panel(a, "deviatoric", "dP", r"$\delta\varepsilon_{dev}$", r"$\delta P^*$", "A1")
 m.anisotropy_panel(b, "A1", r"$A_1/B$ [–]", "A_1", "a_I", [
-    (common.PAPER["a_I"], "r:", dict(label="paper Table 1: a_I = 1")),
-    (common.PAPER["a_I_text"], "m--", dict(lw=0.8, label="paper text: a_I ≈ 0.66")),
+    (common.PAPER["a_I"], "r:", dict(label="paper Table 1: a_I = %g" % common.PAPER["a_I"])),
+    (common.PAPER["a_I_text"], "m--",
+     dict(lw=0.8, label="paper text: a_I ≈ %g" % common.PAPER["a_I_text"])),
 ])
 m.save(fig, "F11 first anisotropy modulus")

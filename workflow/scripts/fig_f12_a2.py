@@ -10,6 +10,6 @@ m = moduli_figures.setup()
 fig, (a, b) = m.two_panels()
 m.path_probe_panel(a, "isotropic", "dS", r"$3\delta\varepsilon_v$", r"$\delta\sigma^*_{dev}$", "A2")
 m.anisotropy_panel(b, "A2", r"$A_2/B$ [–]", "A_2", "a_II", [
-    (common.PAPER["a_II"], "r:", dict(label="paper Table 1: a_II = 1")),
+    (common.PAPER["a_II"], "r:", dict(label="paper Table 1: a_II = %g" % common.PAPER["a_II"])),
 ])
 m.save(fig, "F12 second anisotropy modulus")

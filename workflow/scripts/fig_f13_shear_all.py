@@ -14,7 +14,9 @@ import relations  # noqa: E402
 
 m = moduli_figures.setup()
 smk, p, tables, colours, ours = m.smk, m.params, m.tables, m.colours, m.ours
-relations.require(ours, ["GB_max", "Fv_min", "Fv_alpha", "g_I"], smk.input.fit)
+# the parameters of Eq. (iso_GB)
+ISO_GB = ("shear_to_bulk_ratio_max", "isotropic_fabric_min", "isotropic_fabric_scale")
+relations.require(ours, [*ISO_GB, "g_I"], smk.input.fit)
 # predict --moduli-at output of each path table (the same rows, in the same order)
 model_of = {common.path_nu(table): common.read(q)
             for table, q in zip(smk.input.paths, smk.input.model_states)}
@@ -54,21 +56,22 @@ c.plot(Fv_st, GB_st, "bo", ms=7, label=r"steady ($\varepsilon_{dev}$ ≥ %g)" % 
 for path, values, style, label in (
         (smk.input.branch_fit, ours, "-",
          "Eq. (iso_GB), our fit: (G/B)_max %.3g, F_v^min %.3g, F_v^α %.3g"
-         % (ours["GB_max"], ours["Fv_min"], ours["Fv_alpha"])),
+         % tuple(ours[k] for k in ISO_GB)),
         (smk.input.branch_paper, relations.PAPER_FIT, ":",
-         "paper: (G/B)_max 0.51, F_v^min 4.2, F_v^α 1.9")):
+         "paper: (G/B)_max %g, F_v^min %g, F_v^α %g"
+         % tuple(relations.PAPER_FIT[k] for k in ISO_GB))):
     line = common.read(path)
-    above = line.col("Fv") >= values["Fv_min"]
+    above = line.col("Fv") >= values["isotropic_fabric_min"]
     c.plot(line.col("Fv")[above], line.col("model_initial_shear_to_bulk_ratio")[above], style,
            color="orange" if values is ours else "red", label=label)
-c.axhline(common.PAPER["GB_max"], color="crimson", lw=0.6, ls="--")
+c.axhline(common.PAPER["shear_to_bulk_ratio_max"], color="crimson", lw=0.6, ls="--")
 c.set(xlabel=r"$F_v$ [–]", ylabel=r"$G^{oct}/B$ [–]", title="(c)")
 c.legend(fontsize=6)
 xmax = max(float(np.max(x)) for x in xs_all)
 x = np.linspace(0, xmax * 1.05, 50)
 d.plot(x, -ours["g_I"] * x, "k-", label=f"our g_I = {ours['g_I']:.3g}")
-d.plot(x, -common.PAPER["g_I"] * x, "r:", label="paper Table 1: g_I = 130")
-d.plot(x, -common.PAPER["g_I_text"] * x, "m--", lw=0.8, label="paper text: g_I ≈ 86")
+d.plot(x, -common.PAPER["g_I"] * x, "r:", label="paper Table 1: g_I = %g" % common.PAPER["g_I"])
+d.plot(x, -common.PAPER["g_I_text"] * x, "m--", lw=0.8, label="paper text: g_I ≈ %g" % common.PAPER["g_I_text"])
 d.set(xlabel=r"$\sigma^*_{dev} F_{dev}$ [–]", ylabel=r"$G^{oct}/B - (G^{oct}/B)_{ini}$ [–]",
       title="(d)")
 d.legend()

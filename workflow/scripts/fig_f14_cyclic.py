@@ -30,16 +30,17 @@ for ax, (key, label, title) in zip(axes.flat, panels):
     ax.plot(eps[~loading], y[~loading], "*", color="green", ms=3, label="DEM reversal, reloading")
     ax.plot(model.col("eps_dev"), model.col(key), "k-", lw=1.2, label="model (predict)")
     ax.set(xlabel=r"$\varepsilon_{dev}$ [–]", ylabel=label + " [–]", title=title)
-for ax, key, name in ((axes.flat[2], "sdev_max", r"$s_{dev}^{max}$"),
-                      (axes.flat[3], "Fdev_max", r"$F_{dev}^{max}$")):
+for ax, key, mine_key, name in (
+        (axes.flat[2], "stress_ratio_max_0711", "s_dev_max", r"$s_{dev}^{max}$"),
+        (axes.flat[3], "deviatoric_fabric_max_0711", "F_dev_max", r"$F_{dev}^{max}$")):
     v = common.PAPER[key]
     ax.axhline(v, color="crimson", ls=":", lw=1, label=f"paper ±{name} = {v}")
     ax.axhline(-v, color="crimson", ls=":", lw=1)
-    mine = ours["s_dev_max" if key == "sdev_max" else "F_dev_max"]
+    mine = ours[mine_key]
     ax.axhline(mine, color="k", ls="--", lw=0.8, label=f"model's ±{name} = {mine:.3g}")
     ax.axhline(-mine, color="k", ls="--", lw=0.8)
-axes.flat[3].set_title("(d) deviatoric fabric; " + r"$\beta_F$: paper %g" % common.PAPER["beta_F"]
-                       + ", model's %.3g" % ours["beta_F"])
+axes.flat[3].set_title("(d) deviatoric fabric; " + r"$\beta_F$: paper %g"
+                       % common.PAPER["fabric_rate_0711"] + ", model's %.3g" % ours["beta_F"])
 for ax in axes.flat:
     ax.legend()
 

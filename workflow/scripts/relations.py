@@ -17,15 +17,16 @@ def fitted(params, source):
         "g3": g("model.bulk_modulus.g3", "model.compression.g3", "bulk_modulus.g3"),
         "a_I": g("model.a_I", "a_I"),
         "a_II": g("model.a_II", "a_II"),
-        "GB_max": g("model.shear_modulus.ratio_max", "shear_modulus.ratio_max"),
-        "Fv_min": g("model.shear_modulus.fabric_min", "shear_modulus.fabric_min"),
-        "Fv_alpha": g("model.shear_modulus.fabric_scale", "shear_modulus.fabric_scale"),
+        "shear_to_bulk_ratio_max": g("model.shear_modulus.ratio_max", "shear_modulus.ratio_max"),
+        "isotropic_fabric_min": g("model.shear_modulus.fabric_min", "shear_modulus.fabric_min"),
+        "isotropic_fabric_scale": g("model.shear_modulus.fabric_scale", "shear_modulus.fabric_scale"),
         "g_I": g("model.shear_modulus.g_I", "shear_modulus.g_I"),
     }
 
 
-PAPER_FIT = {k: common.PAPER[k] for k in
-             ("p0", "gamma_p", "nu_c", "g3", "a_I", "a_II", "GB_max", "Fv_min", "Fv_alpha", "g_I")}
+PAPER_FIT = {k: common.PAPER[k] for k in ("p0", "gamma_p", "nu_c", "g3", "a_I", "a_II",
+                                          "shear_to_bulk_ratio_max", "isotropic_fabric_min",
+                                          "isotropic_fabric_scale", "g_I")}
 
 
 def require(values, names, source):
