@@ -45,8 +45,9 @@
 namespace anisogran {
 
 struct SimulationOptions {
-  // Verlet skin, m; absent: 0.3 <r>.
-  std::optional<double> skin;
+  // Verlet skin in mean radii <r> (speed only: the rebuild criterion keeps every contact; the
+  // results change at round-off, summation order). Measured in docs/engine.md ("Skin").
+  double skin_in_mean_radii = 0.3;
   // Reorder particles into cell order at every this many neighbour-list builds (0: never).
   int reorder_interval = 1;
   // Time step, s; absent: scene.time_step_fraction * t_c of the smallest pair (scene/scene.hpp).

@@ -35,6 +35,13 @@ void add_relax_options(CLI::App& app, RelaxCommandLine& relax) {
       ->capture_default_str();
 }
 
+void add_simulation_options(CLI::App& app, SimulationOptions& simulation) {
+  app.add_option("--skin", simulation.skin_in_mean_radii,
+                 "Verlet skin of the neighbour list in mean radii <r> (speed only)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
 std::pair<double, std::string> parse_value_equals_file(const std::string& word,
                                                        const std::string& option) {
   const auto equals = word.find('=');

@@ -11,6 +11,7 @@
 #include "core/series.hpp"
 #include "core/state.hpp"
 #include "engine/relax.hpp"
+#include "engine/simulation.hpp"
 
 namespace anisogran {
 
@@ -23,6 +24,9 @@ struct RelaxCommandLine {
 // --relax-method, --kinetic-tolerance, --force-tolerance, --reference-overlap, --max-relax-steps,
 // --check-interval: the equilibrium criterion of engine/relax.hpp.
 void add_relax_options(CLI::App& app, RelaxCommandLine& relax);
+
+// --skin: the neighbour list's Verlet skin (engine/simulation.hpp), a speed knob.
+void add_simulation_options(CLI::App& app, SimulationOptions& simulation);
 
 // "0.70=state.h5" -> (0.70, "state.h5"); throws Error naming the option and the word.
 std::pair<double, std::string> parse_value_equals_file(const std::string& word,

@@ -146,6 +146,42 @@ TEST(ShearTool, CyclicPathClosesAndNumbersItsLegs) {
   EXPECT_GT(reverse.step, read_state(at_turn).step);
 }
 
+// The Verlet skin is a speed knob: the rebuild criterion keeps every contact, so any skin gives
+// the same path up to the round-off of a different summation order.
+TEST(ShearTool, SkinChangesTheSpeedNotTheResult) {
+  ScratchDir dir;
+  const std::string jammed = dir.file("nu070.h5");
+  ASSERT_NO_FATAL_FAILURE(make_compressed(dir.file("c"), jammed, 300, 0.70, true, 2));
+  std::vector<PackingState> finals;
+  std::vector<std::map<std::string, double>> measured;
+  for (const std::string skin : {"0.05", "0.3", "1.5"}) {
+    const std::string out = dir.file("sheared_" + skin + ".h5");
+    run_ok("shear", {"--in", jammed, "--rate", "1000", "--to", "0.01", "--skin", skin, "--out", out,
+                     "--quiet"});
+    finals.push_back(read_state(out));
+    measured.push_back(measure_file(out));
+  }
+  const PackingState& reference = finals[1];  // the default skin
+  double mean_radius = 0;
+  for (double r : reference.particles.radius) mean_radius += r / reference.particles.size();
+  for (std::size_t k : {0u, 2u}) {
+    const PackingState& other = finals[k];
+    ASSERT_EQ(other.particles.size(), reference.particles.size());
+    double max_shift = 0;
+    for (std::size_t i = 0; i < reference.particles.size(); ++i)
+      max_shift = std::max(
+          max_shift,
+          reference.box.minimum_image(other.particles.position[i] - reference.particles.position[i])
+              .norm());
+    EXPECT_LT(max_shift, 1e-9 * mean_radius);
+    const auto &a = measured[1], &b = measured[k];
+    EXPECT_EQ(b.at("contact_pairs"), a.at("contact_pairs"));
+    EXPECT_GT(a.at("contact_pairs"), 0.0);
+    for (const char* name : {"scaled_pressure", "scaled_deviatoric_stress", "deviatoric_fabric"})
+      EXPECT_NEAR(b.at(name), a.at(name), 1e-9 * std::abs(a.at(name))) << name;
+  }
+}
+
 TEST(ShearTool, RefusesPathsItCannotFollowAndWritesNothing) {
   ScratchDir dir;
   const std::string gas = dir.file("gas.h5"), out = dir.file("out.h5");
@@ -165,6 +201,7 @@ TEST(ShearTool, RefusesPathsItCannotFollowAndWritesNothing) {
       {{"--to", "0"}, 1, {"turning point 1", "repeats"}},  // a leg of zero length
       {{"--to", "0.1", "--rate", "0"}, 1, {"--rate 0"}},
       {{"--to", "0.1", "--snapshot", "0.05"}, 1, {"expected VALUE=FILE"}},
+      {{"--to", "0.1", "--skin", "0"}, 2, {"--skin"}},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args{"--in", gas, "--out", out, "--series", series};

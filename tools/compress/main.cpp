@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
                  "steps between series rows (0: about 200 rows)")
       ->capture_default_str();
   add_relax_options(app, relax_line);
+  add_simulation_options(app, compression.simulation);
   return run_tool_main(app, argc, argv, [&] {
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);

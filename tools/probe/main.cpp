@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
       ->excludes(moduli_option);
   app.add_option("--csv", csv_path, "the output table as CSV");
   add_relax_options(app, relax_line);
+  add_simulation_options(app, options.simulation);
   app.callback([&] {
     if (!moduli && (!*mode_option || !*amplitudes_option))
       throw CLI::RequiredError("--mode and --amplitudes (or --moduli with --amplitude)");

@@ -20,12 +20,14 @@ int main(int argc, char** argv) {
   bool require_equilibrium = false;
   add_common_options(app, common, Needs::in | Needs::out | Needs::scene);
   add_relax_options(app, relax_line);
+  SimulationOptions simulation_options;
+  add_simulation_options(app, simulation_options);
   app.add_flag("--require-equilibrium", require_equilibrium,
                "fail (exit 1, no output) when the step limit stops the run");
   return run_tool_main(app, argc, argv, [&] {
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
-    Simulation simulation(initial, scene);
+    Simulation simulation(initial, scene, simulation_options);
     const RelaxResult result = relax(simulation, relax_line.method(), relax_line.criteria);
     if (result.stopped_by == RelaxStop::step_limit && require_equilibrium)
       throw Error(common.in + ": no equilibrium: " + describe(result));

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--series-interval", shear.series_interval,
                  "steps between series rows (0: about 400 rows)")
       ->capture_default_str();
+  add_simulation_options(app, shear.simulation);
   return run_tool_main(app, argc, argv, [&] {
     if (turning_points.empty() && !*to_option) throw Error("shear: give --to or --turning-points");
     shear.turning_points = turning_points.empty() ? std::vector<double>{to} : turning_points;
