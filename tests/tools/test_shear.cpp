@@ -162,8 +162,9 @@ TEST(ShearTool, SkinChangesTheSpeedNotTheResult) {
     measured.push_back(measure_file(out));
   }
   const PackingState& reference = finals[1];  // the default skin
-  double mean_radius = 0;
-  for (double r : reference.particles.radius) mean_radius += r / reference.particles.size();
+  double radius_sum = 0;
+  for (double r : reference.particles.radius) radius_sum += r;
+  const double mean_radius = radius_sum / static_cast<double>(reference.particles.size());
   for (std::size_t k : {0u, 2u}) {
     const PackingState& other = finals[k];
     ASSERT_EQ(other.particles.size(), reference.particles.size());
