@@ -103,7 +103,7 @@ void shear(benchmark::State& bench, const Scene& scene, const SimulationOptions&
 void BM_PaperShear(benchmark::State& bench) { shear(bench, paper_scene(true, false)); }
 void BM_NormalForceOnly(benchmark::State& bench) { shear(bench, paper_scene(false, false)); }
 void BM_PaperShearWithGravity(benchmark::State& bench) { shear(bench, paper_scene(true, true)); }
-// Skin scan: second argument is the skin in percent of <r> (the default, 30, is BM_PaperShear).
+// Skin scan: second argument is the skin in percent of <r> (the default, 15, is BM_PaperShear).
 void BM_PaperShearSkin(benchmark::State& bench) {
   SimulationOptions options;
   options.skin_in_mean_radii = static_cast<double>(bench.range(1)) / 100.0;
@@ -124,7 +124,7 @@ BENCHMARK(BM_NormalForceOnly)
     ->MinTime(3.0);
 BENCHMARK(BM_PaperShearSkin)
     ->Args({1, 10})
-    ->Args({1, 15})
+    ->Args({1, 30})
     ->Args({1, 50})
     ->Args({1, 80})
     ->UseRealTime()

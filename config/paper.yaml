@@ -22,17 +22,15 @@ compression:
   gas_rate: 100
   rate: 28.39
   series_interval: 0   # time steps between series rows; 0: the tool's default (~200-400 rows)
-  # Verlet skin 0.15 <r>: 12-35 % faster than the tools' 0.3 for a dense N = 9261 packing, speed
-  # only (docs/engine.md, "Skin: speed only")
-  options: {skin: 0.15}
+  options: {}
   # gas -> nu0 with --relax: nu0 is below jamming, where the relaxation criterion (E_kin/E_el)
   # may never be met; bound it (the state is then as relaxed as max-relax-steps allow)
-  initial_options: {max-relax-steps: 200000, skin: 0.15}
+  initial_options: {max-relax-steps: 200000}
 shear:
   rate: 28.39
   to: 0.45
   series_interval: 0
-  options: {skin: 0.15}
+  options: {}
 nu_main: [0.691, 0.706, 0.750, 0.781, 0.812]
 # F2: ΔP*, ΔF_v versus nu on a finer grid (shear only)
 nu_change: [0.66, 0.665, 0.67, 0.675, 0.68, 0.685, 0.69, 0.70, 0.71, 0.72, 0.73, 0.74, 0.755,
@@ -44,9 +42,9 @@ states:
             0.25, 0.26, 0.27, 0.28, 0.29, 0.30, 0.31, 0.32, 0.34, 0.36, 0.38, 0.40, 0.42]
   initial_up_to: 0.0065
   steady_from: 0.2
-relax: {skin: 0.15}
-moduli: {amplitude: 1.0e-6, options: {skin: 0.15}}
-probe: {options: {skin: 0.15}}
+relax: {}
+moduli: {amplitude: 1.0e-6, options: {}}
+probe: {options: {}}
 sweep:
   nu: 0.706
   strains: [0.0065, 0.31]

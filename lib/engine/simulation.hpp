@@ -46,8 +46,9 @@ namespace anisogran {
 
 struct SimulationOptions {
   // Verlet skin in mean radii <r> (speed only: the rebuild criterion keeps every contact; the
-  // results change at round-off, summation order). Measured in docs/engine.md ("Skin").
-  double skin_in_mean_radii = 0.3;
+  // results change at round-off, summation order). Measured in docs/engine.md ("Skin"): 0.15 is
+  // 12-35 % faster than 0.3 for a dense N = 9261 packing, 1-5 % for N <= 2000.
+  double skin_in_mean_radii = 0.15;
   // Reorder particles into cell order at every this many neighbour-list builds (0: never).
   int reorder_interval = 1;
   // Time step, s; absent: scene.time_step_fraction * t_c of the smallest pair (scene/scene.hpp).

@@ -19,18 +19,28 @@ namespace {
 
 class StrainProbeTest : public ::testing::Test {
  protected:
+  // The elastic-range tests need a packing in which no contact opens or closes under probes of
+  // up to kElasticAmplitude. Whether a given small packing is one depends on its realization
+  // (a contact of almost no overlap opens under any extension), and the realization on the
+  // round-off of the whole preparation (docs/engine.md, "Skin: speed only"), so the fixture
+  // takes the first seed whose packing is elastic there, rather than relying on one seed.
+  static constexpr double kElasticAmplitude = 2e-6;
   static void SetUpTestSuite() {
     scene_ = std::make_unique<Scene>(testing::paper_scene());
-    const PackingState gas = testing::random_packing(300, 3.0, 0.35, 7, true);
     CompressionOptions compression;
     compression.target_volume_fraction = 0.70;
     compression.volumetric_strain_rate = 1000.0;  // fast: only the relaxed end state matters
     compression.relax_at_end = true;
     compression.relax_method = RelaxMethod::fire;
     compression.quiet = true;
-    compressed_ =
-        std::make_unique<PackingState>(compress_isotropically(gas, *scene_, compression).state);
-    probe_ = std::make_unique<StrainProbe>(*compressed_, *scene_);
+    for (std::uint64_t seed = 7; seed < 17; ++seed) {
+      const PackingState gas = testing::random_packing(300, 3.0, 0.35, seed, true);
+      compressed_ =
+          std::make_unique<PackingState>(compress_isotropically(gas, *scene_, compression).state);
+      probe_ = std::make_unique<StrainProbe>(*compressed_, *scene_);
+      if (!probe_moduli(*probe_, kElasticAmplitude).contacts_changed()) return;
+    }
+    FAIL() << "no packing of seeds 7-16 is elastic at " << kElasticAmplitude;
   }
   static void TearDownTestSuite() {
     probe_.reset();
