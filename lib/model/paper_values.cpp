@@ -36,7 +36,8 @@ std::map<std::string, PaperValue> parse_paper_values(const std::string& yaml_tex
   if (!root.IsMap()) throw Error(source + ": expected a map of named values");
   std::map<std::string, PaperValue> values;
   for (const auto& entry : root) {
-    const std::string name = source + ": " + entry.first.as<std::string>();
+    const std::string key_of_entry = entry.first.as<std::string>();
+    const std::string name = source + ": " + key_of_entry;
     const YAML::Node& node = entry.second;
     if (!node.IsMap()) throw Error(name + ": expected {value: ..., where: ...}");
     if (!node["value"]) throw Error(name + ": no value");
@@ -59,7 +60,7 @@ std::map<std::string, PaperValue> parse_paper_values(const std::string& yaml_tex
         throw Error(where + ": unknown key (expected value, error, approximate, where)");
       }
     }
-    values[entry.first.as<std::string>()] = v;
+    values[key_of_entry] = v;
   }
   return values;
 }
