@@ -161,10 +161,8 @@ TEST(ShearTool, SkinChangesTheSpeedNotTheResult) {
     finals.push_back(read_state(out));
     measured.push_back(measure_file(out));
   }
-  const PackingState& reference = finals[1];  // the default skin
-  double radius_sum = 0;
-  for (double r : reference.particles.radius) radius_sum += r;
-  const double mean_radius = radius_sum / static_cast<double>(reference.particles.size());
+  const PackingState& reference = finals[1];                 // the default skin
+  const double mean_radius = measured[1].at("mean_radius");  // <r>, m
   for (std::size_t k : {0u, 2u}) {
     const PackingState& other = finals[k];
     ASSERT_EQ(other.particles.size(), reference.particles.size());

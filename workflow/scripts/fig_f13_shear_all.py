@@ -57,9 +57,9 @@ for path, values, style, label in (
         (smk.input.branch_fit, ours, "-",
          "Eq. (iso_GB), our fit: (G/B)_max %.3g, F_v^min %.3g, F_v^α %.3g"
          % tuple(ours[k] for k in ISO_GB)),
-        (smk.input.branch_paper, relations.PAPER_FIT, ":",
+        (smk.input.branch_paper, common.PAPER, ":",
          "paper: (G/B)_max %g, F_v^min %g, F_v^α %g"
-         % tuple(relations.PAPER_FIT[k] for k in ISO_GB))):
+         % tuple(common.PAPER[k] for k in ISO_GB))):
     line = common.read(path)
     above = line.col("Fv") >= values["isotropic_fabric_min"]
     c.plot(line.col("Fv")[above], line.col("model_initial_shear_to_bulk_ratio")[above], style,
@@ -70,8 +70,10 @@ c.legend(fontsize=6)
 xmax = max(float(np.max(x)) for x in xs_all)
 x = np.linspace(0, xmax * 1.05, 50)
 d.plot(x, -ours["g_I"] * x, "k-", label=f"our g_I = {ours['g_I']:.3g}")
-d.plot(x, -common.PAPER["g_I"] * x, "r:", label="paper Table 1: g_I = %g" % common.PAPER["g_I"])
-d.plot(x, -common.PAPER["g_I_text"] * x, "m--", lw=0.8, label="paper text: g_I ≈ %g" % common.PAPER["g_I_text"])
+d.plot(x, -common.PAPER["g_I"] * x, "r:",
+       label="paper Table 1: g_I = %g" % common.PAPER["g_I"])
+d.plot(x, -common.PAPER["g_I_text"] * x, "m--", lw=0.8,
+       label="paper text: g_I ≈ %g" % common.PAPER["g_I_text"])
 d.set(xlabel=r"$\sigma^*_{dev} F_{dev}$ [–]", ylabel=r"$G^{oct}/B - (G^{oct}/B)_{ini}$ [–]",
       title="(d)")
 d.legend()

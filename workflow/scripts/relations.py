@@ -1,7 +1,7 @@
-"""The fitted parameters of `fit` (params.yaml) by name, and the paper's, for the figures' labels
-and straight lines. The relations themselves (Eqs. B, iso_GB, G) are evaluated by the tools, once:
-`predict --moduli-at` (rule model_moduli, lib/model/moduli_at_states.cpp) writes the lines that
-F10 and F13 draw."""
+"""The fitted parameters of `fit` (params.yaml) by name (the paper's are common.PAPER, by the
+same names), for the figures' labels and straight lines. The relations themselves (Eqs. B,
+iso_GB, G) are evaluated by the tools, once: `predict --moduli-at` (rule model_moduli,
+lib/model/moduli_at_states.cpp) writes the lines that F10 and F13 draw."""
 
 import common
 
@@ -22,11 +22,6 @@ def fitted(params, source):
         "isotropic_fabric_scale": g("model.shear_modulus.fabric_scale", "shear_modulus.fabric_scale"),
         "g_I": g("model.shear_modulus.g_I", "shear_modulus.g_I"),
     }
-
-
-PAPER_FIT = {k: common.PAPER[k] for k in ("p0", "gamma_p", "nu_c", "g3", "a_I", "a_II",
-                                          "shear_to_bulk_ratio_max", "isotropic_fabric_min",
-                                          "isotropic_fabric_scale", "g_I")}
 
 
 def require(values, names, source):
