@@ -284,6 +284,8 @@ def bench(rule_name, pattern=""):
 
 
 def all_targets():
+    if cfg("study"):  # config/accuracy.yaml: the accuracy-cost study only (rules/accuracy.smk)
+        return study_targets()
     targets = [figure(f, ext) for f in ENABLED for ext in ("png", "pdf")]
     targets.extend(TABLE_FILES)
     targets.extend([FIT_PARAMS, f"{RES}/benchmarks.csv", figure_timings("png"), f"{RES}/report.html"])
