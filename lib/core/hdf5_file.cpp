@@ -1,10 +1,12 @@
 #include "core/hdf5_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
 
 #include "core/atomic_file.hpp"
+#include "core/provenance.hpp"
 #include "core/types.hpp"
 
 namespace anisogran::hdf5 {
@@ -14,6 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kParentGroup = "/provenance/parent_sha256";
+constexpr const char* kRunGroup = "/run";
 
 // Our messages replace HDF5's, which would otherwise print a stack trace on
 // stderr for every failed call (including the ones we expect, e.g. probing).
@@ -321,6 +324,9 @@ Provenance FileReader::provenance() const {
   provenance.tool_version = string_attribute("/", "tool_version");
   provenance.command_line = string_attribute("/", "command_line");
   provenance.created = string_attribute("/", "created");
+  if (exists(kRunGroup))
+    for (const auto& name : attribute_names(kRunGroup))
+      provenance.run_record[name] = float_attribute(kRunGroup, name);
   for (const auto& input : attribute_names(kParentGroup)) {
     const std::string hash = string_attribute(kParentGroup, input);
     if (!is_sha256_hex(hash))
@@ -480,6 +486,12 @@ void write_file(const std::string& path, const std::string& format, int format_v
   refuse_to_overwrite_inputs(path, inputs);
   if (provenance.tool.empty() || provenance.created.empty())
     throw Error(path + ": provenance has no tool or creation time (fill it with make_provenance)");
+  std::map<std::string, double> run_record = provenance.run_record;
+  run_record["wall_time_s"] = seconds_since_start();
+  for (const auto& [name, value] : run_record)
+    if (!std::isfinite(value))
+      throw Error(path + ": refusing to write: run record " + name + " is " +
+                  std::to_string(value) + " (expected a finite number)");
   write_file_atomically(path, [&](const std::string& temporary) {
     FileWriter writer(temporary, path);
     writer.string_attribute("/", "format", format);
@@ -491,6 +503,8 @@ void write_file(const std::string& path, const std::string& format, int format_v
     writer.group(kParentGroup);
     for (const auto& [input, hash] : provenance.parent_sha256)
       writer.string_attribute(kParentGroup, input, hash);
+    writer.group(kRunGroup);
+    for (const auto& [name, value] : run_record) writer.float_attribute(kRunGroup, name, value);
     fill(writer);
     writer.close();
   });

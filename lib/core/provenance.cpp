@@ -1,6 +1,7 @@
 #include "core/provenance.hpp"
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <ctime>
 #include <fstream>
@@ -10,6 +11,9 @@
 namespace anisogran {
 
 namespace {
+
+// Taken when the library is loaded, i.e. when the tool starts.
+const std::chrono::steady_clock::time_point program_start = std::chrono::steady_clock::now();
 
 // SHA-256 as specified by FIPS 180-4, section 6.2 (written here so that the
 // project needs no cryptography library for its provenance hashes).
@@ -143,6 +147,10 @@ std::string sha256_file(const std::string& path) {
   }
   if (in.bad()) throw Error("cannot read '" + path + "' to compute its SHA-256: read error");
   return hash.hex_digest();
+}
+
+double seconds_since_start() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - program_start).count();
 }
 
 std::string utc_now_iso8601() {

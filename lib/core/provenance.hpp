@@ -19,6 +19,9 @@ std::string sha256_bytes(const std::string& bytes);
 Provenance make_provenance(const std::string& tool, int argc, const char* const* argv,
                            const std::vector<std::string>& input_files);
 
+// Wall-clock seconds since the program started (the run record's wall_time_s).
+double seconds_since_start();
+
 // Current time, UTC, ISO 8601 (2026-12-12T06:54:35Z).
 std::string utc_now_iso8601();
 

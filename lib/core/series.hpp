@@ -14,8 +14,8 @@ namespace anisogran {
 inline constexpr int kSeriesFormatVersion = 1;
 
 struct Series {
-  std::vector<std::string> names;   // column order
-  std::vector<std::string> units;   // "1" for non-dimensional, SI otherwise
+  std::vector<std::string> names;  // column order
+  std::vector<std::string> units;  // "1" for non-dimensional, SI otherwise
   std::vector<std::vector<double>> columns;
   std::map<std::string, std::string> attributes;  // free text metadata (e.g. "mode": "isotropic")
 

@@ -13,10 +13,10 @@ namespace anisogran {
 
 struct Particles {
   std::vector<std::int64_t> id;
-  std::vector<double> radius;    // m
-  std::vector<double> mass;      // kg
-  std::vector<Vec3> position;    // m, wrapped into the box
-  std::vector<Vec3> velocity;    // m/s
+  std::vector<double> radius;  // m
+  std::vector<double> mass;    // kg
+  std::vector<Vec3> position;  // m, wrapped into the box
+  std::vector<Vec3> velocity;  // m/s
 
   std::size_t size() const { return radius.size(); }
   void resize(std::size_t n) {
@@ -33,17 +33,21 @@ struct Provenance {
   std::string tool;
   std::string tool_version;
   std::string command_line;
-  std::string created;  // UTC, ISO 8601
+  std::string created;                               // UTC, ISO 8601
   std::map<std::string, std::string> parent_sha256;  // input path -> SHA-256 hex
+  // The accuracy and cost of the run that wrote the file (attributes of /run, docs/format.md):
+  // what the tool measured of its own result (e.g. relax_kinetic_ratio). wall_time_s, the
+  // seconds from the tool's start to the write, is added by the writer.
+  std::map<std::string, double> run_record;
 };
 
 struct PackingState {
   PeriodicBox box;
   Particles particles;
-  std::string scene_yaml;   // the scene, verbatim, so that a state is self-describing
+  std::string scene_yaml;  // the scene, verbatim, so that a state is self-describing
   std::int64_t step = 0;
-  double time = 0.0;        // s
-  Provenance provenance;    // filled on read; set by write_state's caller through make_provenance
+  double time = 0.0;      // s
+  Provenance provenance;  // filled on read; set by write_state's caller through make_provenance
 };
 
 }  // namespace anisogran

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/state_io.hpp"
+#include "protocols/recorder.hpp"
 
 namespace anisogran {
 
@@ -89,9 +90,11 @@ void RunOutputs::write_snapshot(double value, PackingState snapshot,
 
 void RunOutputs::write(PackingState final_state, const Series& run_series,
                        const Provenance& provenance) const {
-  final_state.provenance = provenance;
+  Provenance recorded = provenance;
+  recorded.run_record.merge(path_run_record(run_series));
+  final_state.provenance = recorded;
   write_state(state, final_state);
-  if (!series.empty()) write_series_hdf5(series, run_series, provenance);
+  if (!series.empty()) write_series_hdf5(series, run_series, recorded);
   if (!csv.empty()) write_series_csv(csv, run_series);
 }
 
@@ -101,6 +104,13 @@ std::string describe(const RelaxResult& result) {
        << " after " << result.steps << " steps (E_kin/E_el = " << result.ratios.kinetic_ratio
        << ", max|f|/<f> = " << result.ratios.force_ratio << ")";
   return text.str();
+}
+
+std::map<std::string, double> relax_run_record(const RelaxResult& result) {
+  return {{"relax_steps", static_cast<double>(result.steps)},
+          {"relax_equilibrium", result.stopped_by == RelaxStop::equilibrium ? 1.0 : 0.0},
+          {"relax_kinetic_ratio", result.ratios.kinetic_ratio},
+          {"relax_force_ratio", result.ratios.force_ratio}};
 }
 
 }  // namespace anisogran

@@ -53,5 +53,8 @@ struct RunOutputs {
 
 // One line: "equilibrium after 12000 steps (E_kin/E_el = 3e-9, max|f|/<f> = 8e-5)".
 std::string describe(const RelaxResult& result);
+// The same as the output's run record (docs/format.md): relax_steps, relax_equilibrium (1 or 0),
+// relax_kinetic_ratio, relax_force_ratio.
+std::map<std::string, double> relax_run_record(const RelaxResult& result);
 
 }  // namespace anisogran

@@ -1,5 +1,7 @@
 #include "protocols/recorder.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace anisogran {
@@ -31,6 +33,18 @@ Measurement SeriesRecorder::record(const Simulation& simulation,
   row.insert(row.end(), extra_values.begin(), extra_values.end());
   series_.append_row(row);
   return measurement;
+}
+
+std::map<std::string, double> path_run_record(const Series& series) {
+  std::map<std::string, double> record;
+  if (series.rows() == 0) return record;
+  const std::vector<double>& overlap = series.column("max_relative_overlap");
+  const std::vector<double>& volume = series.column("box_volume");
+  double drift = 0;
+  for (double v : volume) drift = std::max(drift, std::abs(v / volume.front() - 1.0));
+  record["max_relative_overlap"] = *std::max_element(overlap.begin(), overlap.end());
+  record["volume_drift"] = drift;
+  return record;
 }
 
 }  // namespace anisogran

@@ -2,6 +2,7 @@
 // simulation's current state (the same code as the `measure` tool), plus the run's own columns.
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,12 @@ class SeriesRecorder {
   std::size_t extra_count_;
   Series series_;
 };
+
+// The accuracy of a driven run read off its series (the file's run record, docs/format.md):
+//   max_relative_overlap  largest overlap / <r> in any row;
+//   volume_drift          largest |V / V_first - 1| over the rows: 0 to round-off on an
+//                         isochoric path, the applied volume change on a compression.
+std::map<std::string, double> path_run_record(const Series& series);
 
 // The measurement of the simulation's current state, without recording it.
 Measurement measure_simulation(const Simulation& simulation);

@@ -23,7 +23,8 @@ struct ModelToolInputs {
                            Series series) {
       edit(kind, index, series);
       const std::string path = dir.file(name);
-      write_series_hdf5(path, series, Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}});
+      write_series_hdf5(path, series,
+                        Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}, {}});
       return path;
     };
     compression = write("compression.h5", "compression", 0, data.compression(truth));

@@ -78,7 +78,7 @@ TEST_F(PredictTool, MeasuredStateGivesTheSameResult) {
   state.append_row(
       {std::stod(std::to_string(pressure)), 0, 0, std::stod(std::to_string(fabric)), 0.711});
   write_series_hdf5(dir.file("state.h5"), state,
-                    Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}});
+                    Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}, {}});
   ASSERT_EQ(run_tool("predict", args({"--in", dir.file("state.h5")}, "dev:+0.2", dir.file("a.h5")))
                 .exit_code,
             0);
@@ -88,7 +88,7 @@ TEST_F(PredictTool, MeasuredStateGivesTheSameResult) {
 
   state.append_row({pressure, 0, 0, fabric, 0.711});
   write_series_hdf5(dir.file("two.h5"), state,
-                    Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}});
+                    Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}, {}});
   const ToolResult two =
       run_tool("predict", args({"--in", dir.file("two.h5")}, "dev:+0.2", dir.file("c.h5")));
   EXPECT_EQ(two.exit_code, 1);
@@ -99,7 +99,7 @@ TEST_F(PredictTool, MeasuredStateGivesTheSameResult) {
   state.columns[0].resize(1);
   for (auto& c : state.columns) c.resize(1);
   write_series_hdf5(dir.file("pa.h5"), state,
-                    Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}});
+                    Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}, {}});
   const ToolResult pa =
       run_tool("predict", args({"--in", dir.file("pa.h5")}, "dev:+0.2", dir.file("d.h5")));
   EXPECT_EQ(pa.exit_code, 1);
@@ -152,7 +152,7 @@ void write_states(const std::string& path, const std::vector<std::string>& names
   Series states;
   for (const auto& name : names) states.add_column(name, "1");
   for (const auto& row : rows) states.append_row(row);
-  write_series_hdf5(path, states, Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}});
+  write_series_hdf5(path, states, Provenance{"test", "0", "test", "2024-01-01T00:00:00Z", {}, {}});
 }
 
 TEST_F(PredictTool, ModuliAtStatesWithThePaperTableEqualTheHandValues) {

@@ -54,6 +54,14 @@ void expect_relaxed(const std::string& path, const std::string& input, double ki
   EXPECT_EQ(out.particles.radius, in.particles.radius);
   EXPECT_EQ(out.step, in.step + report.steps);
   EXPECT_EQ(out.provenance.tool, "relax");
+  // The run record carries the printed outcome: steps and residuals of the relaxed state.
+  const auto& record = out.provenance.run_record;
+  ASSERT_EQ(record.count("relax_steps"), 1u);
+  EXPECT_EQ(record.at("relax_steps"), static_cast<double>(report.steps));
+  EXPECT_EQ(record.at("relax_equilibrium"), report.outcome == "equilibrium" ? 1.0 : 0.0);
+  EXPECT_NEAR(record.at("relax_kinetic_ratio"), report.kinetic_ratio,
+              1e-5 * report.kinetic_ratio + 1e-300);
+  EXPECT_NEAR(record.at("relax_force_ratio"), report.force_ratio, 1e-5 * report.force_ratio);
   // Measured independently: below the tolerance, and equal to the reported ratio.
   const auto m = measure_file(path);
   ASSERT_FALSE(m.empty());

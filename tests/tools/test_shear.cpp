@@ -3,10 +3,12 @@
 // packing, and the requests it refuses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
+#include "core/hdf5_file.hpp"
 #include "core/series.hpp"
 #include "core/state_io.hpp"
 #include "measures/invariants.hpp"
@@ -58,6 +60,17 @@ TEST(ShearTool, MonotonicShearOfAJammedPacking) {
   EXPECT_NEAR(eps.front(), 0.0, 1e-15);
   EXPECT_NEAR(eps.back(), 0.1, 1e-12);
   for (std::size_t i = 1; i < eps.size(); ++i) EXPECT_GE(eps[i], eps[i - 1]) << "row " << i;
+  // The run record of the final state and the series: the run's own accuracy and cost.
+  const auto series_record =
+      hdf5::FileReader(series_path, "series", kSeriesFormatVersion).provenance().run_record;
+  for (const auto& record : {final_state.provenance.run_record, series_record}) {
+    ASSERT_EQ(record.count("volume_drift"), 1u);
+    EXPECT_LT(record.at("volume_drift"), 1e-12);  // isochoric: round-off only
+    EXPECT_DOUBLE_EQ(record.at("max_relative_overlap"),
+                     *std::max_element(series.column("max_relative_overlap").begin(),
+                                       series.column("max_relative_overlap").end()));
+    EXPECT_GT(record.at("wall_time_s"), 0.0);
+  }
   // On this path eps_dev = sqrt(2) eps_yy (measured from the start).
   const auto& eps_yy = series.column("box_strain_y");
   for (std::size_t i = 0; i < eps.size(); i += 50)

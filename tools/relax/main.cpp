@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
     if (!common.scene.empty()) inputs.push_back(common.scene);
     PackingState relaxed = simulation.state();
     relaxed.provenance = make_provenance("relax", argc, argv, inputs);
+    relaxed.provenance.run_record = relax_run_record(result);
     write_state(common.out, relaxed);
     // The outcome is always reported (stdout, machine-readable), --quiet or not.
     std::cout << "relax: " << to_string(relax_line.method()) << ": " << describe(result) << "\n";

@@ -170,6 +170,22 @@ TEST_F(StateFile, ParentHashesRoundTrip) {
   EXPECT_EQ(back.provenance.parent_sha256.at(path), sha256_file(path));
 }
 
+TEST_F(StateFile, RunRecordRoundTripsWithTheWriterWallTime) {
+  PackingState child = state;
+  child.provenance.run_record = {{"relax_steps", 12000.0}, {"relax_kinetic_ratio", 3.5e-9}};
+  const std::string out = dir.file("recorded.h5");
+  const double before = seconds_since_start();
+  write_state(out, child);
+  const double after = seconds_since_start();
+  const auto record = read_state(out).provenance.run_record;
+  ASSERT_EQ(record.size(), 3u);
+  EXPECT_EQ(record.at("relax_steps"), 12000.0);
+  EXPECT_EQ(record.at("relax_kinetic_ratio"), 3.5e-9);
+  // wall_time_s is taken at the write: between the two clock readings around it
+  EXPECT_GE(record.at("wall_time_s"), before);
+  EXPECT_LE(record.at("wall_time_s"), after);
+}
+
 TEST_F(StateFile, EveryMissingDatasetIsNamed) {
   for (const char* name :
        {"/scene", "/box/lengths", "/box/strain", "/particles/id", "/particles/radius",
@@ -449,6 +465,9 @@ TEST_F(StateWrite, NonFiniteValuesAreRefusedAndLeaveNothing) {
   bad = state;
   bad.time = NAN;
   expect_refused(bad, "refusing to write: attribute 'time' of /");
+  bad = state;
+  bad.provenance.run_record["volume_drift"] = NAN;
+  expect_refused(bad, "refusing to write: run record volume_drift is nan");
 }
 
 TEST_F(StateWrite, InconsistentStatesAreRefusedAndLeaveNothing) {

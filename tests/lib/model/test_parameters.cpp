@@ -23,7 +23,8 @@ TEST(Parameters, YamlRoundTripIsExact) {
   testing::ScratchDir dir;
   {
     std::ofstream out(dir.file("p.yaml"));
-    out << calibration_yaml(c, Provenance{"fit", "0.1.0", "fit ...", "2024-01-01T00:00:00Z", {}});
+    out << calibration_yaml(c,
+                            Provenance{"fit", "0.1.0", "fit ...", "2024-01-01T00:00:00Z", {}, {}});
   }
   const ModelParameters m = read_parameters_yaml(dir.file("p.yaml"));
   EXPECT_EQ(m.bulk->p0, c.model.bulk->p0);
