@@ -37,6 +37,12 @@ constexpr double kFireDecrease = 0.5;
 constexpr double kFireAlphaStart = 0.1;
 constexpr double kFireAlphaShrink = 0.99;
 constexpr double kFireMaximumStepFactor = 10.0;
+// An absolute bound on FIRE's step: 10 dt alone exceeds the stability limit of velocity Verlet
+// on a dense contact network (whose highest frequency is a few times a single pair's) once the
+// scene's step is above ~0.03 t_c: at the allowed 0.1-0.2 t_c, FIRE's 1-2 t_c blew up a
+// relaxation at nu = 0.72 (docs/hard_cases.md). 0.2 t_c,min is FIRE's step at the default
+// fraction 0.02, which is unchanged.
+constexpr double kFireMaximumContactFraction = 0.2;
 
 }  // namespace
 
@@ -64,6 +70,12 @@ RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteri
     result.steps = simulation.advance_until(stop, criteria.check_interval, criteria.max_steps);
   } else {
     const double md_step = simulation.time_step();
+    // (compared with a margin, so that at the default fraction the bound is exactly 10 dt)
+    const double contact_bound =
+        kFireMaximumContactFraction * simulation.smallest_contact_duration();
+    const double max_step = kFireMaximumStepFactor * md_step > contact_bound * (1 + 1e-9)
+                                ? std::max(md_step, contact_bound)
+                                : kFireMaximumStepFactor * md_step;
     double dt = md_step, alpha = kFireAlphaStart;
     int since_negative = 0;
     bool done = stop(simulation);
@@ -73,7 +85,7 @@ RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteri
       if (simulation.power() > 0) {
         simulation.mix_velocities(alpha);
         if (++since_negative > kFireMinimumSteps) {
-          dt = std::min(dt * kFireIncrease, kFireMaximumStepFactor * md_step);
+          dt = std::min(dt * kFireIncrease, max_step);
           alpha *= kFireAlphaShrink;
         }
       } else {

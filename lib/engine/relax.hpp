@@ -51,7 +51,7 @@ struct RelaxResult {
 
 // Holds the box (any strain path is ended) and runs until the criteria hold or max_steps.
 // FIRE uses the standard parameters (N_min = 5, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1,
-// f_alpha = 0.99, dt_max = 10 dt) starting from the simulation's time step, which it restores.
+// f_alpha = 0.99, dt_max = 10 dt, at most max(dt, 0.2 t_c of the smallest pair)) starting from the simulation's time step, which it restores.
 RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria = {});
 
 }  // namespace anisogran

@@ -59,9 +59,18 @@ Simulation::Simulation(const PackingState& state, const Scene& scene,
     throw Error("simulation: time step " + std::to_string(dt_) + " s; expected > 0");
   rebuild();
   compute_forces();
+  // Coincident centres would give 0/0 forces that the blow-up check reports only later, with
+  // advice about the time step; name them now.
+  require_distinct_centres(force_loop_->contacts(force_input(), particles_), particles_.id,
+                           particles_.radius);
 }
 
 Simulation::~Simulation() = default;
+
+double Simulation::smallest_contact_duration() const {
+  const double smallest_mass = *std::min_element(particles_.mass.begin(), particles_.mass.end());
+  return anisogran::time_step(scene_, smallest_mass) / scene_.time_step_fraction;
+}
 
 void Simulation::set_strain_path(const StrainPath& path) {
   path_ = path;

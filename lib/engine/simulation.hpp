@@ -89,6 +89,8 @@ class Simulation {
   void set_observer(std::int64_t every, std::function<void(const Simulation&)> observer);
 
   double time_step() const { return dt_; }  // s
+  // t_c of the smallest pair (scene/scene.hpp), s: the time scale the step must resolve.
+  double smallest_contact_duration() const;
   // Changes the step (FIRE does); not while a strain path is being followed.
   void set_time_step(double dt);
   std::int64_t step() const { return step_; }

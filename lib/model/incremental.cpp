@@ -150,11 +150,43 @@ Eigen::Matrix2d IncrementalModel::tangent_stiffness(const ModelState& s) const {
   return k;
 }
 
+double lowest_volume_fraction(const IncrementalParameters& p) {
+  return std::max(p.compression.jamming_volume_fraction, p.bulk.jamming_volume_fraction);
+}
+
+std::string describe(const PathSegment& segment) {
+  return std::string(segment.kind == PathSegment::Kind::deviatoric ? "dev:" : "vol:") +
+         (segment.strain > 0 ? "+" : "") + format_number(segment.strain);
+}
+
 std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState& initial,
                                       const std::vector<PathSegment>& path) {
-  require_valid(initial, "initial state");
   const IncrementalParameters& p = model.parameters();
   const IntegrationOptions& options = model.options();
+  const double lowest_nu = lowest_volume_fraction(p);
+  const std::string domain = "the fitted nu_c = " + format_number(lowest_nu) +
+                             " (compression branch " +
+                             format_number(p.compression.jamming_volume_fraction) + ", Eq. (B) " +
+                             format_number(p.bulk.jamming_volume_fraction) + ")";
+  // Below jamming C* = C0 + C1 (nu/nu_c - 1)^alpha has no real value: no moduli, no model.
+  if (!(initial.volume_fraction > lowest_nu))
+    throw Error("initial state: volume fraction nu = " + format_number(initial.volume_fraction) +
+                ", expected above " + domain +
+                ": the model describes jammed states only (--volume-fraction or --in)");
+  require_valid(initial, "initial state");
+
+  // Every segment's output points are counted before any work, so an absurd amount is refused
+  // at once instead of overflowing the step count.
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double points = std::ceil(std::abs(path[k].strain) * options.steps_per_unit_strain);
+    if (!(points <= options.max_output_points))
+      throw Error("--path segment " + std::to_string(k + 1) + " '" + describe(path[k]) +
+                  "' needs " + format_number(points) +
+                  " output points at --steps-per-unit-strain " +
+                  format_number(options.steps_per_unit_strain) + ", more than the limit " +
+                  format_number(options.max_output_points) +
+                  " (expected a smaller amount or fewer steps per unit strain)");
+  }
 
   // Rates with respect to the magnitude of the strain along a segment.
   const auto rate = [&](const Vector& y, const PathSegment& segment, int sign) {
@@ -191,37 +223,71 @@ std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState&
   };
   record();
 
-  for (const PathSegment& segment : path) {
+  long heun_steps = 0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const PathSegment& segment = path[k];
+    const std::string name =
+        "--path segment " + std::to_string(k + 1) + " '" + describe(segment) + "'";
     const int sign = segment.strain > 0 ? 1 : -1;
     if (segment.kind == PathSegment::Kind::deviatoric) model.set_direction(to_state(y), sign);
     const double length = std::abs(segment.strain);
-    const auto steps = static_cast<long>(std::ceil(length * options.steps_per_unit_strain - 1e-9));
-    const double output_step = length / static_cast<double>(std::max(steps, 1L));
+    const auto steps =
+        std::max(1L, static_cast<long>(std::ceil(length * options.steps_per_unit_strain - 1e-9)));
+    const double output_step = length / static_cast<double>(steps);
     double step = output_step;
-    for (long n = 0; n < std::max(steps, 1L); ++n) {
+    for (long n = 0; n < steps; ++n) {
       double done = 0;
       while (done < output_step) {
+        const std::string where = name + " at eps_dev = " + format_number(deviatoric) +
+                                  ", 3 eps_v = " + format_number(volumetric);
+        if (++heun_steps > options.max_steps)
+          throw Error(where + ": more than " + std::to_string(options.max_steps) +
+                      " integration steps in all (expected a shorter path, fewer "
+                      "--steps-per-unit-strain or a looser --tolerance)");
         const double h = std::min(step, output_step - done);
         // Heun (explicit trapezoidal rule, order 2); its difference to the
         // Euler predictor estimates the local error.
         const Vector k1 = rate(y, segment, sign);
         const Vector predictor = y + h * k1;
+        // A volumetric leg that would carry the predictor out of the jammed range: the step is
+        // shortened (the rates have no value there); if the state itself is at the edge, the
+        // segment unjams it.
+        const bool outside = !(std::exp(predictor[3]) > lowest_nu) || !(predictor[0] > 0);
+        if (outside && !(h > 1e-12 * output_step))
+          throw Error(where + ": the state unjams (nu = " + format_number(std::exp(y[3])) +
+                      ", P* = " + format_number(y[0]) + " reaching " + domain +
+                      " or P* <= 0); the model describes jammed states only (expected a "
+                      "smaller amount)");
+        if (outside) {
+          step = 0.5 * h;
+          continue;
+        }
         const Vector k2 = rate(predictor, segment, sign);
         const Vector next = y + 0.5 * h * (k1 + k2);
         double error = 0;
+        bool error_finite = true;
         if (options.tolerance > 0)
-          for (int i = 0; i < 5; ++i)
-            error = std::max(error, 0.5 * h * std::abs(k2[i] - k1[i]) /
-                                        (options.tolerance * std::max(std::abs(y[i]), scale[i])));
-        const std::string where = "predict at eps_dev = " + format_number(deviatoric) +
-                                  ", 3 eps_v = " + format_number(volumetric);
-        if (!next.allFinite() || !(error <= 1.0)) {
+          for (int i = 0; i < 5; ++i) {
+            const double e = 0.5 * h * std::abs(k2[i] - k1[i]) /
+                             (options.tolerance * std::max(std::abs(y[i]), scale[i]));
+            error_finite = error_finite && std::isfinite(e);
+            error = std::max(error, e);
+          }
+        const bool next_outside = !(std::exp(next[3]) > lowest_nu) || !(next[0] > 0);
+        if (!next.allFinite() || !error_finite || !(error <= 1.0) || next_outside) {
+          if (next_outside && !(h > 1e-12 * output_step))
+            throw Error(where + ": the state unjams (nu = " + format_number(std::exp(y[3])) +
+                        ", P* = " + format_number(y[0]) + " reaching " + domain +
+                        " or P* <= 0); the model describes jammed states only (expected a "
+                        "smaller amount)");
           if (!(h > 1e-12 * output_step) || options.tolerance == 0)
             throw Error(where +
                         ": the step cannot be made small enough for a finite, accurate "
                         "state (step " +
                         format_number(h) + ")");
-          step = h * (std::isfinite(error) ? std::max(0.1, 0.9 / std::sqrt(error)) : 0.1);
+          step = h * (error_finite && std::isfinite(error) && error > 0
+                          ? std::max(0.1, 0.9 / std::sqrt(error))
+                          : 0.1);
           continue;
         }
         y = next;

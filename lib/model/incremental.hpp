@@ -62,6 +62,11 @@ struct IntegrationOptions {
   // segment that starts at steady state (S = 0) then gets S_sigma = S/floor = 0,
   // a finite, fully plastic response, instead of 0/0.
   double isotropy_floor = 1e-3;
+  // Bounds so that no path can run without end: output points per segment
+  // (amount x steps_per_unit_strain) and Heun steps (accepted or rejected) over
+  // the whole path. Beyond either: Error naming --path (or --steps-per-unit-strain).
+  double max_output_points = 1e7;
+  long max_steps = 100'000'000;
 };
 
 // The model with its reference isotropies: references are reset at the start
@@ -106,9 +111,20 @@ struct PathPoint {
   Moduli moduli;
 };
 
+// The lowest volume fraction at which the fitted relations hold: the larger of
+// the nu_c of the compression branch (C*, phi_r) and of Eq. (B). At or below it
+// C* = C0 + C1 (nu/nu_c - 1)^alpha has no real value and the model no moduli.
+double lowest_volume_fraction(const IncrementalParameters& parameters);
+
+// "dev:+0.4", as --path spells a segment.
+std::string describe(const PathSegment& segment);
+
 // Integrates Eq. (delevolutionprop) along the segments with Heun's method
 // (explicit, order 2). Returns the initial point and one point per output step.
-// Error for a non-positive pressure (unjammed), a non-finite state or a step
+// Error for an initial nu at or below lowest_volume_fraction (the model holds
+// for jammed states only), a segment that leaves that range or reaches P* <= 0
+// (unjamming, named as the --path segment), a non-finite state, a segment with
+// more than max_output_points, more than max_steps Heun steps in all, or a step
 // that the error control cannot make small enough.
 std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState& initial,
                                       const std::vector<PathSegment>& path);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "measures/coordination.hpp"
 #include "measures/invariants.hpp"
 
 namespace anisogran {
@@ -163,7 +164,14 @@ ProbeStage StrainProbe::stage(Simulation& simulation, ProbeMode mode, double inc
     simulation.advance_path();
     simulation.set_observer(0, {});
   }
-  result.relaxation = relax(simulation, options_.relax_method, options_.relax_criteria);
+  // The force criterion max|f|/<f> is relative to the whole contact force, but a probe of
+  // amplitude a changes the forces by ~ a <r>/<delta> ~ 100 a of it: at a = 1e-9 the default
+  // 1e-9 left 1 % of the perturbation unrelaxed and Goct off by 0.5 % (docs/hard_cases.md).
+  // So the tolerance follows the probe: at most 1e-3 a (unchanged for a >= 1e-6).
+  RelaxCriteria criteria = options_.relax_criteria;
+  if (probe_strain != 0)
+    criteria.force_ratio = std::min(criteria.force_ratio, 1e-3 * std::abs(probe_strain));
+  result.relaxation = relax(simulation, options_.relax_method, criteria);
   const ContactList contacts = simulation.contacts();
   result.measurement = measure(simulation.state(), contacts, scene_);
   result.response =
@@ -238,6 +246,18 @@ ProbeModuli probe_moduli(const StrainProbe& probe, double amplitude) {
   if (!(amplitude > 0 && std::isfinite(amplitude))) {
     std::ostringstream message;
     message << "probe: --amplitude " << amplitude << " must be a positive strain";
+    throw Error(message.str());
+  }
+  // Below jamming no particle carries load: every delta P*, delta sigma*_dev is zero and the
+  // moduli are not "zero" but undefined (the linear response finds no rigid network either).
+  const Coordination network = coordination(
+      contacts_per_particle(probe.reference().particles.size(), probe.reference_contacts()));
+  if (network.non_rattlers == 0) {
+    std::ostringstream message;
+    message << "moduli: the relaxed state is not jammed (" << probe.reference_contacts().size()
+            << " contacts, all " << probe.reference().particles.size()
+            << " particles rattlers with fewer than 4 contacts, P* = 0): B, A_1, A_2, Goct "
+               "are undefined; expected a state above jamming (compress it further)";
     throw Error(message.str());
   }
   ProbeModuli m;

@@ -64,6 +64,44 @@ std::vector<Stop> plan_stops(double start, const ShearOptions& options) {
   return stops;
 }
 
+// The periodic neighbour search needs every box length above twice the interaction range
+// 2 r_max + skin. On this path L_y = L_y0 exp(-d/sqrt 2) and L_x = L_x0 exp(+d/sqrt 2) with
+// d = eps_dev - eps_dev(start), so the reachable eps_dev form an interval around the start; a
+// turning point outside it is refused before any step, naming the option.
+void check_box_reach(const PackingState& initial, double start, const ShearOptions& options) {
+  const auto& radius = initial.particles.radius;
+  if (radius.empty()) return;  // the simulation reports it
+  double largest = 0, sum = 0;
+  for (double r : radius) {
+    largest = std::max(largest, r);
+    sum += r;
+  }
+  const double skin =
+      options.simulation.skin_in_mean_radii * sum / static_cast<double>(radius.size());
+  const double limit = 2.0 * (2.0 * largest + skin);
+  const Vec3& lengths = initial.box.lengths;
+  if (!(lengths.x() > limit) || !(lengths.y() > limit)) return;  // the neighbour list reports it
+  // A margin of 1e-9 so that a path ending exactly at the bound is refused here, not at a rebuild.
+  const double up = start + std::sqrt(2.0) * std::log(lengths.y() / limit) * (1.0 - 1e-9);
+  const double down = start - std::sqrt(2.0) * std::log(lengths.x() / limit) * (1.0 - 1e-9);
+  for (std::size_t k = 0; k < options.turning_points.size(); ++k) {
+    const double to = options.turning_points[k];
+    if (to > down && to < up) continue;
+    const double d = to - start;
+    const bool y_axis = d > 0;
+    const double shrunk =
+        (y_axis ? lengths.y() : lengths.x()) * std::exp(-std::abs(d) / std::sqrt(2.0));
+    std::ostringstream message;
+    message << "shear: --to/--turning-points eps_dev = " << to;
+    if (options.turning_points.size() > 1) message << " (turning point " << k + 1 << ")";
+    message << " would shrink the box to L_" << (y_axis ? 'y' : 'x') << " = " << shrunk
+            << " m, not more than twice the interaction range " << limit / 2.0
+            << " m (2 r_max + skin): the periodic images would interact; expected eps_dev in ("
+            << down << ", " << up << ") from this state (a larger packing reaches further)";
+    throw Error(message.str());
+  }
+}
+
 }  // namespace
 
 ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
@@ -76,6 +114,7 @@ ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
   if (options.turning_points.empty()) throw Error("shear: the path has no turning point (--to)");
   const double start = path_deviatoric_strain(initial.box.strain);
   const std::vector<Stop> stops = plan_stops(start, options);
+  check_box_reach(initial, start, options);
 
   Simulation simulation(initial, scene, options.simulation);
   double path_length = 0;

@@ -35,8 +35,9 @@ struct ShearResult {
 
 using ShearSnapshotCallback = std::function<void(double deviatoric_strain, const PackingState&)>;
 
-// Throws Error for a non-positive rate, an empty path, a leg of zero length, or a snapshot
-// the path never reaches.
+// Throws Error for a non-positive rate, an empty path, a leg of zero length, a snapshot the
+// path never reaches, or a turning point beyond the box's limit (a box length would fall to
+// twice the neighbour range 2 r_max + skin): checked before the first step.
 ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
                             const ShearOptions& options,
                             const ShearSnapshotCallback& on_snapshot = {});

@@ -29,7 +29,13 @@ int main(int argc, char** argv) {
   return run_tool_main(app, argc, argv, [&] {
     const PackingState state = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, state, common.in);
-    const Measurement measurement = measure(state, find_contacts(state, scene), scene);
+    const Measurement measurement = [&] {
+      try {
+        return measure(state, find_contacts(state, scene), scene);
+      } catch (const Error& e) {
+        throw Error(common.in + ": " + e.what());  // every run-time failure names the input
+      }
+    }();
     Series series;
     for (const auto& [name, unit] : measurement_columns()) series.add_column(name, unit);
     series.append_row(measurement_row(measurement));

@@ -106,7 +106,15 @@ int main(int argc, char** argv) {
     options.relax_criteria = relax_line.criteria;
     if (*rate_option) options.strain_rate = rate;
 
-    const StrainProbe probe(initial, scene, options);
+    // Every run-time failure below names the input.
+    const auto named = [&](const auto& work) {
+      try {
+        return work();
+      } catch (const Error& e) {
+        throw Error(common.in + ": " + e.what());
+      }
+    };
+    const StrainProbe probe = named([&] { return StrainProbe(initial, scene, options); });
     info(common, "probe: reference relaxed: " + describe(probe.reference_relaxation()));
     std::ostringstream summary;
     Series table;
@@ -114,7 +122,7 @@ int main(int argc, char** argv) {
     SeriesRecorder* path_recorder = series_path.empty() ? nullptr : &path;
     if (moduli) {
       const auto dem_start = std::chrono::steady_clock::now();
-      const ProbeModuli dem = probe_moduli(probe, amplitude);
+      const ProbeModuli dem = named([&] { return probe_moduli(probe, amplitude); });
       const double dem_seconds = seconds_since(dem_start);
       summary << "probe: DEM (4 probes, " << dem_seconds << " s): B = " << dem.central.bulk_modulus
               << ", A1 = " << dem.central.first_anisotropy_modulus
@@ -125,8 +133,9 @@ int main(int argc, char** argv) {
         table = moduli_table(probe, dem, nullptr);
       } else {
         const auto linear_start = std::chrono::steady_clock::now();
-        const LinearResponse linear =
-            linear_response(probe.reference(), probe.reference_contacts(), scene.normal);
+        const LinearResponse linear = named([&] {
+          return linear_response(probe.reference(), probe.reference_contacts(), scene.normal);
+        });
         // The readings of the table's (and the DEM line's) moduli: delta sigma_dev projected
         // onto the shear path (the magnitude reading is in the table's magnitude_ columns).
         const ElasticModuli& projected = linear.path_projected;

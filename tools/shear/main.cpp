@@ -46,10 +46,16 @@ int main(int argc, char** argv) {
     if (!common.scene.empty()) inputs.push_back(common.scene);
     const Provenance provenance = make_provenance("shear", argc, argv, inputs);
     outputs.refuse_inputs(inputs);
-    const ShearResult result =
-        shear_undrained(initial, scene, shear, [&](double strain, const PackingState& snapshot) {
-          outputs.write_snapshot(strain, snapshot, provenance);
-        });
+    const ShearResult result = [&] {
+      try {
+        return shear_undrained(initial, scene, shear,
+                               [&](double strain, const PackingState& snapshot) {
+                                 outputs.write_snapshot(strain, snapshot, provenance);
+                               });
+      } catch (const Error& e) {
+        throw Error(common.in + ": " + e.what());  // every run-time failure names the input
+      }
+    }();
     outputs.write(result.state, result.series, provenance);
     std::ostringstream summary;
     summary << "shear: wrote " << common.out << " (" << result.series.rows() << " series rows)";
