@@ -35,6 +35,27 @@ foreach(source ${tool_tests})
   add_dependencies(${name} ${ANISOGRAN_TOOL_NAMES})  # tool tests run bin/<tool> (often several)
 endforeach()
 
+# --- hard cases (label "hard"; docs/hard_cases.md) ---------------------------------------------
+# Numerically hard inputs (near jamming, high compression, tiny probes, long shear, degenerate
+# inputs, the model's edges, degenerate fits): each case asserts stability and a correct outcome,
+# and has its own time limit so that nothing can hang. `ctest -L hard` runs them alone.
+file(GLOB hard_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hard/test_*.cpp)
+foreach(source ${hard_tests})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE anisogran anisogran_test_support GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${ANISOGRAN_WARNINGS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_dependencies(${name} ${ANISOGRAN_TOOL_NAMES})
+  target_compile_definitions(${name} PRIVATE
+    ANISOGRAN_HARD_INPUTS="${CMAKE_BINARY_DIR}/hard-inputs")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 120 LABELS hard FIXTURES_REQUIRED hard_inputs)
+endforeach()
+add_test(NAME hard_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hard/make_inputs.sh
+                                  ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/hard-inputs)
+set_tests_properties(hard_inputs PROPERTIES TIMEOUT 120 LABELS hard FIXTURES_SETUP hard_inputs)
+
 # --- workflow smoke test (owner: workflow; tests/workflow/smoke.sh) ------------------------------
 # Runs the whole Snakemake DAG on config/tiny.yaml into a temporary folder and checks every
 # output; exit 77 (skipped) while a tool is not built.

@@ -41,9 +41,21 @@ static std::string quote(const std::string& word) {
   return quoted + "'";
 }
 
+static ToolResult run_command(std::string command, const std::vector<std::string>& args);
+
 ToolResult run_tool(const std::string& tool, const std::vector<std::string>& args) {
+  return run_command(quote(std::string(ANISOGRAN_BIN_DIR) + "/" + tool), args);
+}
+
+ToolResult run_tool_limited(const std::string& tool, const std::vector<std::string>& args,
+                            int seconds) {
+  return run_command("timeout " + std::to_string(seconds) + " " +
+                         quote(std::string(ANISOGRAN_BIN_DIR) + "/" + tool),
+                     args);
+}
+
+static ToolResult run_command(std::string command, const std::vector<std::string>& args) {
   ScratchDir capture;
-  std::string command = quote(std::string(ANISOGRAN_BIN_DIR) + "/" + tool);
   for (const auto& arg : args) command += " " + quote(arg);
   command += " >" + quote(capture.file("out")) + " 2>" + quote(capture.file("err"));
   int status = std::system(command.c_str());

@@ -29,6 +29,10 @@ struct ToolResult {
 
 // Runs bin/<tool> with the given arguments (no shell quoting needed for plain words).
 ToolResult run_tool(const std::string& tool, const std::vector<std::string>& args);
+// The same under coreutils `timeout`: killed after `seconds` (exit code 124), so a hang is a
+// failed check rather than a stuck test.
+ToolResult run_tool_limited(const std::string& tool, const std::vector<std::string>& args,
+                            int seconds);
 
 // Path of a file under the source tree (e.g. "config/scenes/paper.yaml").
 std::string source_path(const std::string& relative);
