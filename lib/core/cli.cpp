@@ -2,11 +2,74 @@
 
 #include <omp.h>
 
+#include <cmath>
 #include <iostream>
 
-#include "core/types.hpp"
-
 namespace anisogran {
+
+namespace {
+
+bool read_number(const std::string& word, double& value) {
+  return CLI::detail::lexical_cast(word, value);
+}
+
+// CLI11's type names (CLI::detail::type_name): "FLOAT" for floating-point options (and their
+// vectors), "UINT" for unsigned integers.
+const CLI::Validator& finite_number() {
+  static const CLI::Validator validator(
+      [](std::string& word) -> std::string {
+        double value = 0;
+        if (read_number(word, value) && !std::isfinite(value))
+          return "expected a finite number, got '" + word + "'";
+        return {};
+      },
+      "", "FINITE");
+  return validator;
+}
+
+const CLI::Validator& unsigned_integer() {
+  static const CLI::Validator validator(
+      [](std::string& word) -> std::string {
+        const auto first = word.find_first_not_of(" \t");
+        if (first != std::string::npos && word[first] == '-')
+          return "expected a whole number >= 0, got '" + word + "'";
+        return {};
+      },
+      "", "UNSIGNED");
+  return validator;
+}
+
+// "<tool>: " at the start of a library message would name the tool twice.
+std::string without_tool_prefix(const std::string& message, const std::string& tool) {
+  const std::string prefix = tool + ": ";
+  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+}
+
+}  // namespace
+
+const CLI::Validator& positive_number() {
+  static const CLI::Validator validator(
+      [](std::string& word) -> std::string {
+        double value = 0;
+        if (!read_number(word, value) || !std::isfinite(value) || !(value > 0))
+          return "expected a number > 0, got '" + word + "'";
+        return {};
+      },
+      "POSITIVE", "POSITIVE");
+  return validator;
+}
+
+const CLI::Validator& non_negative_number() {
+  static const CLI::Validator validator(
+      [](std::string& word) -> std::string {
+        double value = 0;
+        if (!read_number(word, value) || !std::isfinite(value) || !(value >= 0))
+          return "expected a number >= 0, got '" + word + "'";
+        return {};
+      },
+      "NONNEGATIVE", "NONNEGATIVE");
+  return validator;
+}
 
 void add_common_options(CLI::App& app, CommonOptions& options, int needs) {
   if (needs & static_cast<int>(Needs::in))
@@ -19,13 +82,19 @@ void add_common_options(CLI::App& app, CommonOptions& options, int needs) {
   if (needs & static_cast<int>(Needs::seed))
     app.add_option("--seed", options.seed, "random seed")->capture_default_str();
   app.add_option("--threads", options.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   app.add_flag("--quiet", options.quiet, "print nothing but errors");
 }
 
 int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
   const std::string tool = app.get_name();
+  for (CLI::Option* option : app.get_options()) {
+    const std::string type = option->get_type_name();  // "FLOAT", "FLOAT:POSITIVE", ...
+    const std::string base = type.substr(0, type.find(':'));
+    if (base == "FLOAT") option->check(finite_number());
+    if (base == "UINT") option->check(unsigned_integer());
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -35,7 +104,8 @@ int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << tool << ": error: " << e.what() << " (see " << tool << " --help)\n";
+    std::cerr << tool << ": error: " << without_tool_prefix(e.what(), tool) << " (see " << tool
+              << " --help)\n";
     return 2;
   }
   try {
@@ -43,8 +113,12 @@ int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void
       omp_set_num_threads(threads->as<int>());
     body();
     return 0;
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": error: " << without_tool_prefix(e.what(), tool) << " (see " << tool
+              << " --help)\n";
+    return 2;
   } catch (const Error& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
+    std::cerr << tool << ": error: " << without_tool_prefix(e.what(), tool) << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << tool << ": error: unexpected failure: " << e.what() << "\n";

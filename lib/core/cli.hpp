@@ -1,14 +1,25 @@
 // Command-line conventions shared by every tool (CLI11):
 //   --in FILE, --out FILE, --scene FILE (tools that simulate), --seed, --threads, --quiet.
-// Exit codes: 0 success; 1 a run-time failure (bad input file, unstable run);
-// 2 a usage error (bad option). Errors are printed as "<tool>: error: <message>".
+// Exit codes (docs/errors.md): 0 success; 2 anything wrong on the command line, found by CLI11
+// or by the tool before any work (a value out of range, a missing input file, an output that
+// cannot be written or that clashes with another path: UsageError); 1 a run-time failure (a
+// broken input file, an unstable run, a failed write). Errors are one line,
+// "<tool>: error: <message>", the tool named once.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 
+#include "core/types.hpp"
+
 namespace anisogran {
+
+// A command-line error that the tool finds itself: exit code 2, like CLI11's own checks.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
 
 struct CommonOptions {
   std::string in;
@@ -27,7 +38,15 @@ constexpr int operator|(int a, Needs b) { return a | static_cast<int>(b); }
 // --quiet are always added.
 void add_common_options(CLI::App& app, CommonOptions& options, int needs);
 
-// Parses, applies --threads, runs body, and maps exceptions to messages and exit codes.
+// Validators whose messages say what is expected ("expected a number > 0, got '0'"), instead of
+// CLI11's ranges up to DBL_MAX. Each also refuses NaN and infinities.
+const CLI::Validator& positive_number();
+const CLI::Validator& non_negative_number();
+
+// Parses and runs body, mapping exceptions to one-line messages and exit codes. Before parsing,
+// every floating-point option of app gets a check that refuses NaN and infinities and every
+// unsigned one a check that refuses a minus sign (CLI11 would wrap -5 to 2^64 - 5). Applies
+// --threads.
 int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
 
 // Message on stderr unless quiet.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <charconv>
 #include <stdexcept>
 #include <string>
 
@@ -17,5 +18,13 @@ class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
+
+// The shortest text that reads back as the same double ("1e-08", "0.4"), for attributes and
+// messages (std::to_string prints six decimals: 1e-8 -> "0.000000").
+inline std::string exact_number(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
 
 }  // namespace anisogran

@@ -87,7 +87,7 @@ double largest_radius(double mean_radius, double polydispersity) {
   return polydispersity * smallest_radius(mean_radius, polydispersity);
 }
 
-PackingState generate_gas(const GasParameters& p) {
+void check_gas_parameters(const GasParameters& p) {
   require(p.particle_count >= 2 && p.particle_count <= 100'000'000, "--n",
           static_cast<double>(p.particle_count), "2 <= N <= 1e8");
   require(std::isfinite(p.mean_radius) && p.mean_radius > 0, "--radius", p.mean_radius,
@@ -100,6 +100,10 @@ PackingState generate_gas(const GasParameters& p) {
           "--nu", p.volume_fraction, "0 < nu < 0.5 (a gas; compress to go denser)");
   require(std::isfinite(p.velocity_rms) && p.velocity_rms >= 0, "--velocity", p.velocity_rms,
           "a root-mean-square velocity >= 0 m/s");
+}
+
+PackingState generate_gas(const GasParameters& p) {
+  check_gas_parameters(p);
 
   RandomStream random(p.seed);
   const std::size_t n = p.particle_count;

@@ -28,6 +28,9 @@ struct GasParameters {
 double smallest_radius(double mean_radius, double polydispersity);
 double largest_radius(double mean_radius, double polydispersity);
 
+// Throws Error naming the option (--n, --w, ...) and the range when a parameter is out of range.
+void check_gas_parameters(const GasParameters& parameters);
+
 // Throws Error naming the parameter when a request is out of range or cannot be
 // placed without overlap.
 PackingState generate_gas(const GasParameters& parameters);

@@ -61,10 +61,10 @@ void add_moduli(Row& row, const std::string& prefix, const ElasticModuli& m,
 void add_settings(Series& series, const StrainProbe& probe) {
   const ProbeOptions& o = probe.options();
   series.attributes["relax_method"] = to_string(o.relax_method);
-  series.attributes["kinetic_tolerance"] = std::to_string(o.relax_criteria.kinetic_ratio);
-  series.attributes["force_tolerance"] = std::to_string(o.relax_criteria.force_ratio);
+  series.attributes["kinetic_tolerance"] = exact_number(o.relax_criteria.kinetic_ratio);
+  series.attributes["force_tolerance"] = exact_number(o.relax_criteria.force_ratio);
   series.attributes["strain_rate"] =
-      o.strain_rate ? std::to_string(*o.strain_rate) + " 1/s"
+      o.strain_rate ? exact_number(*o.strain_rate) + " 1/s"
                     : "amplitude / (" + std::to_string(o.probe_steps) + " time steps)";
   series.attributes["reference_relax_steps"] = std::to_string(probe.reference_relaxation().steps);
 }

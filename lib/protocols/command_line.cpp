@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/state_io.hpp"
 
 namespace anisogran {
@@ -15,30 +17,30 @@ void add_relax_options(CLI::App& app, RelaxCommandLine& relax) {
       ->capture_default_str();
   app.add_option("--kinetic-tolerance", relax.criteria.kinetic_ratio,
                  "equilibrium when E_kin/E_el is below this ...")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   app.add_option("--force-tolerance", relax.criteria.force_ratio,
                  "... and max|f_i| / mean contact force is below this")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   app.add_option("--reference-overlap", relax.criteria.reference_overlap,
                  "floor of both denominators below jamming: a contact at this overlap / <r>")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   app.add_option("--max-relax-steps", relax.criteria.max_steps,
                  "give up relaxing after this many steps")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   app.add_option("--check-interval", relax.criteria.check_interval,
                  "steps between two checks of the equilibrium criterion")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
 }
 
 void add_simulation_options(CLI::App& app, SimulationOptions& simulation) {
   app.add_option("--skin", simulation.skin_in_mean_radii,
                  "Verlet skin of the neighbour list in mean radii <r> (speed only)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
 }
 
@@ -46,7 +48,7 @@ std::pair<double, std::string> parse_value_equals_file(const std::string& word,
                                                        const std::string& option) {
   const auto equals = word.find('=');
   if (equals == std::string::npos || equals == 0 || equals + 1 == word.size())
-    throw Error(option + " '" + word + "': expected VALUE=FILE, e.g. 0.70=state.h5");
+    throw UsageError(option + " '" + word + "': expected VALUE=FILE, e.g. 0.70=state.h5");
   const std::string number = word.substr(0, equals);
   std::size_t used = 0;
   double value = 0;
@@ -56,7 +58,7 @@ std::pair<double, std::string> parse_value_equals_file(const std::string& word,
     used = 0;
   }
   if (used != number.size() || !std::isfinite(value))
-    throw Error(option + " '" + word + "': '" + number + "' is not a number");
+    throw UsageError(option + " '" + word + "': '" + number + "' is not a finite number");
   return {value, word.substr(equals + 1)};
 }
 
@@ -70,15 +72,17 @@ std::map<double, std::string> RunOutputs::snapshots() const {
   std::map<double, std::string> files;
   for (const auto& word : snapshot_words) {
     auto [value, file] = parse_value_equals_file(word, "--snapshot");
-    files[value] = file;
+    if (!files.emplace(value, file).second)
+      throw UsageError("--snapshot '" + word + "': a second snapshot at the same value (" +
+                       files.at(value) + ")");
   }
   return files;
 }
 
-void RunOutputs::refuse_inputs(const std::vector<std::string>& inputs) const {
-  for (const auto& [value, file] : snapshots()) refuse_to_overwrite_inputs(file, inputs);
-  for (const std::string* output : {&state, &series, &csv})
-    if (!output->empty()) refuse_to_overwrite_inputs(*output, inputs);
+void RunOutputs::plan(OutputPlan& plan) const {
+  plan.output("--out", state).output("--series", series).output("--csv", csv);
+  for (const auto& word : snapshot_words)
+    plan.output("--snapshot " + word, parse_value_equals_file(word, "--snapshot").second);
 }
 
 void RunOutputs::write_snapshot(double value, PackingState snapshot,

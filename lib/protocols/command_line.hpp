@@ -15,6 +15,8 @@
 
 namespace anisogran {
 
+class OutputPlan;
+
 struct RelaxCommandLine {
   std::string method_word = "damped";
   RelaxCriteria criteria;
@@ -28,7 +30,7 @@ void add_relax_options(CLI::App& app, RelaxCommandLine& relax);
 // --skin: the neighbour list's Verlet skin (engine/simulation.hpp), a speed knob.
 void add_simulation_options(CLI::App& app, SimulationOptions& simulation);
 
-// "0.70=state.h5" -> (0.70, "state.h5"); throws Error naming the option and the word.
+// "0.70=state.h5" -> (0.70, "state.h5"); throws UsageError naming the option and the word.
 std::pair<double, std::string> parse_value_equals_file(const std::string& word,
                                                        const std::string& option);
 
@@ -44,8 +46,8 @@ struct RunOutputs {
   void add_options(CLI::App& app, const std::string& snapshot_help);
   // The snapshot values and files; throws Error on a malformed word.
   std::map<double, std::string> snapshots() const;
-  // Before the run: no output may be an input (the CSV writer cannot check for itself).
-  void refuse_inputs(const std::vector<std::string>& inputs) const;
+  // Registers --out, --series, --csv and every --snapshot file (UsageError on a malformed word).
+  void plan(OutputPlan& plan) const;
   void write_snapshot(double value, PackingState snapshot, const Provenance& provenance) const;
   void write(PackingState final_state, const Series& run_series,
              const Provenance& provenance) const;

@@ -145,6 +145,7 @@ TEST(CompressTool, DecompressionIsTheUnloadingBranch) {
 struct Refused {
   std::vector<std::string> args;
   std::string message;  // a fragment of the error
+  int exit_code = 1;    // 2: judged from the command line alone (docs/errors.md)
 };
 
 TEST(CompressTool, RefusesRequestsItCannotMeetAndWritesNothing) {
@@ -152,19 +153,20 @@ TEST(CompressTool, RefusesRequestsItCannotMeetAndWritesNothing) {
   const std::string gas = dir.file("gas.h5");
   ASSERT_NO_FATAL_FAILURE(make_gas(gas, 50, 3.0, 0.3, 1));
   const std::string out = dir.file("out.h5"), series = dir.file("s.h5");
-  const std::string snap = dir.file("snap.h5");
+  const std::string snap = dir.file("snap.h5"), snap2 = dir.file("snap2.h5");
   const std::vector<Refused> cases{
       {{"--nu", "0.5", "--snapshot", "0.6=" + snap}, "--snapshot at nu = 0.6"},  // past target
       {{"--nu", "0.5", "--snapshot", "0.2=" + snap}, "--snapshot at nu = 0.2"},  // before start
       {{"--nu", "0.5", "--snapshot", "0.5=" + snap}, "--snapshot at nu = 0.5"},  // the target
-      {{"--nu", "0.2", "--snapshot", "0.25=" + snap, "--snapshot", "0.35=" + snap},
+      {{"--nu", "0.2", "--snapshot", "0.25=" + snap, "--snapshot", "0.35=" + snap2},
        "--snapshot at nu = 0.35"},  // unloading
-      {{"--nu", "0.5", "--snapshot", "0.4"}, "expected VALUE=FILE"},
-      {{"--nu", "0.5", "--snapshot", "x=" + snap}, "'x' is not a number"},
-      {{"--nu", "1.5"}, "--nu 1.5"},
-      {{"--nu", "0"}, "--nu 0"},
-      {{"--nu", "0.5", "--rate", "0"}, "--rate 0"},
-      {{"--nu", "0.5", "--rate", "-5"}, "--rate -5"},
+      {{"--nu", "0.5", "--snapshot", "0.4"}, "expected VALUE=FILE", 2},
+      {{"--nu", "0.5", "--snapshot", "x=" + snap}, "'x' is not a finite number", 2},
+      {{"--nu", "1.5"}, "--nu: expected a volume fraction in (0, 1), got '1.5'", 2},
+      {{"--nu", "0"}, "--nu: expected a volume fraction in (0, 1), got '0'", 2},
+      {{"--nu", "0.5", "--rate", "0"}, "--rate: expected a number > 0, got '0'", 2},
+      {{"--nu", "0.5", "--rate", "-5"}, "--rate: expected a number > 0, got '-5'", 2},
+      {{"--nu", "0.5", "--snapshot", "0.4=" + snap, "--snapshot", "0.45=" + snap}, "same file", 2},
   };
   for (const Refused& refused : cases) {
     std::vector<std::string> args{"--in", gas, "--out", out, "--series", series};
@@ -172,7 +174,7 @@ TEST(CompressTool, RefusesRequestsItCannotMeetAndWritesNothing) {
     std::string label;
     for (const auto& word : refused.args) label += word + " ";
     const ToolResult r = run_tool("compress", args);
-    EXPECT_EQ(r.exit_code, 1) << label << r.err;
+    EXPECT_EQ(r.exit_code, refused.exit_code) << label << r.err;
     EXPECT_TRUE(contains(r.err, "compress: error: ")) << label << r.err;
     EXPECT_TRUE(contains(r.err, refused.message)) << label << r.err;
     EXPECT_FALSE(fs::exists(out)) << label;
@@ -188,7 +190,7 @@ TEST(CompressTool, RefusesRequestsItCannotMeetAndWritesNothing) {
   EXPECT_TRUE(contains(r.err, "--relax-method")) << r.err;
   EXPECT_FALSE(fs::exists(out));
 
-  // Never over the input, whichever output names it; refused before the run.
+  // Never over the input, whichever output names it; refused before the run (exit 2).
   const std::string before = file_bytes(gas);
   for (const std::vector<std::string>& output : {std::vector<std::string>{"--out", gas},
                                                  {"--out", out, "--series", gas},
@@ -197,7 +199,7 @@ TEST(CompressTool, RefusesRequestsItCannotMeetAndWritesNothing) {
     std::vector<std::string> args{"--in", gas, "--nu", "0.5", "--rate", "5000"};
     args.insert(args.end(), output.begin(), output.end());
     r = run_tool("compress", args);
-    EXPECT_EQ(r.exit_code, 1) << output[output.size() - 2];
+    EXPECT_EQ(r.exit_code, 2) << output[output.size() - 2];
     EXPECT_TRUE(contains(r.err, gas)) << r.err;
     EXPECT_TRUE(file_bytes(gas) == before) << output[output.size() - 2];
     EXPECT_FALSE(fs::exists(out));

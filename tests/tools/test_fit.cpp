@@ -98,12 +98,13 @@ TEST(FitTool, ModuliAtOneVolumeFractionIsAnError) {
 
 TEST(FitTool, UsageErrors) {
   ScratchDir dir;
-  expect_failure({"--out", dir.file("p.yaml")}, dir.file("p.yaml"), {"nothing to fit"});
+  // All exit 2, the tool's own checks included (docs/errors.md, C2, O5).
+  expect_failure({"--out", dir.file("p.yaml")}, dir.file("p.yaml"), {"nothing to fit"}, 2);
   expect_failure({"--moduli", dir.file("absent.h5"), "--out", dir.file("p.yaml")},
                  dir.file("p.yaml"), {"absent.h5"}, 2);
   const ModelToolInputs inputs(dir);
   expect_failure({"--shear", inputs.shear[0], "--out", inputs.shear[0]}, "/nonexistent",
-                 {"refusing"});
+                 {"is the input"}, 2);
 }
 
 }  // namespace

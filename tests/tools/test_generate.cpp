@@ -98,16 +98,17 @@ struct BadOption {
   int exit_code;
 };
 
+// Every one a command-line error (exit 2), whether CLI11 or generate finds it (docs/errors.md).
 TEST(GenerateTool, RefusesBadOptionsWithOneMessageAndNoOutput) {
   const std::vector<BadOption> cases{
-      {{"--w", "0.5"}, "--w", 1},    // r_max < r_min
-      {{"--w", "11"}, "--w", 1},     // outside 1..10
-      {{"--nu", "0.9"}, "--nu", 1},  // not a gas
-      {{"--nu", "0"}, "--nu", 1},
-      {{"--n", "1"}, "--n", 1},  // N >= 2
-      {{"--radius", "-1e-3"}, "--radius", 1},
-      {{"--density", "0"}, "--density", 1},
-      {{"--velocity", "-1"}, "--velocity", 1},
+      {{"--w", "0.5"}, "--w", 2},    // r_max < r_min
+      {{"--w", "11"}, "--w", 2},     // outside 1..10
+      {{"--nu", "0.9"}, "--nu", 2},  // not a gas
+      {{"--nu", "0"}, "--nu", 2},
+      {{"--n", "1"}, "--n", 2},  // N >= 2
+      {{"--radius", "-1e-3"}, "--radius", 2},
+      {{"--density", "0"}, "--density", 2},
+      {{"--velocity", "-1"}, "--velocity", 2},
       {{"--bogus", "3"}, "--bogus", 2},  // unknown option: a usage error
       {{"--n", "ten"}, "--n", 2},        // not a number: a usage error
   };
@@ -141,14 +142,14 @@ TEST(GenerateTool, NeverWritesOverItsSceneInput) {
   fs::copy_file(source_path("config/scenes/paper.yaml"), scene);
   const std::string before = file_bytes(scene);
   const ToolResult r = run_tool("generate", {"--n", "50", "--scene", scene, "--out", scene});
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;  // refused before the run (docs/errors.md, O5)
   EXPECT_TRUE(contains(r.err, "scene.yaml")) << r.err;
   EXPECT_TRUE(file_bytes(scene) == before);
   // The same through another spelling of the path.
   fs::create_directory(dir.path() / "sub");
   const std::string other = (dir.path() / "sub" / ".." / "scene.yaml").string();
   const ToolResult r2 = run_tool("generate", {"--n", "50", "--scene", scene, "--out", other});
-  EXPECT_EQ(r2.exit_code, 1) << r2.err;
+  EXPECT_EQ(r2.exit_code, 2) << r2.err;
   EXPECT_TRUE(file_bytes(scene) == before);
 
   // With a distinct output the scene is stored and recorded as the input.

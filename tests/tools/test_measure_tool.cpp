@@ -94,7 +94,7 @@ TEST(MeasureTool, FilesThatAreNotStatesAreErrorsNamingTheFile) {
 
   const std::string missing = dir.file("missing.h5");
   r = run_tool("measure", {"--in", missing, "--out", dir.file("m.h5")});
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);  // a missing input is a command-line error (docs/errors.md, C3)
   EXPECT_TRUE(contains(r.err, missing)) << r.err;
   EXPECT_TRUE(contains(r.err, "no such file")) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("m.h5")));
@@ -119,11 +119,11 @@ TEST(MeasureTool, NeverWritesOverItsInput) {
   ASSERT_NO_FATAL_FAILURE(make_gas(gas, 50));
   const std::string before = file_bytes(gas);
   ToolResult r = run_tool("measure", {"--in", gas, "--out", gas});
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);  // refused before the run (docs/errors.md, O5)
   EXPECT_TRUE(contains(r.err, gas)) << r.err;
   EXPECT_TRUE(file_bytes(gas) == before);
   r = run_tool("measure", {"--in", gas, "--csv", gas});
-  EXPECT_EQ(r.exit_code, 1) << "the CSV would overwrite the input";
+  EXPECT_EQ(r.exit_code, 2) << "the CSV would overwrite the input";
   EXPECT_TRUE(contains(r.err, gas)) << r.err;
   EXPECT_TRUE(file_bytes(gas) == before);
   EXPECT_NO_THROW(read_state(gas));

@@ -110,7 +110,7 @@ TEST_F(PredictTool, MeasuredStateGivesTheSameResult) {
 TEST_F(PredictTool, BadPathIsAnError) {
   for (const std::string path : {"dev:+0.4,shear:1", "dev:", "dev:0.4,"}) {
     const ToolResult r = run_tool("predict", args(initial(), path, dir.file("x.h5")));
-    EXPECT_EQ(r.exit_code, 1) << path;
+    EXPECT_EQ(r.exit_code, 2) << path;  // a command-line value (docs/errors.md, C2)
     EXPECT_NE(r.err.find("--path"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir.file("x.h5")));
   }

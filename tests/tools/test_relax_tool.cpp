@@ -71,7 +71,8 @@ TEST_F(RelaxTool, DampedDynamicsReachesEquilibriumAndSaysSo) {
   ASSERT_GT(m0.at("kinetic_energy") / m0.at("elastic_energy"), 1e-6) << "input already relaxed";
 
   const std::string out = dir.file("relaxed.h5");
-  const ToolResult r = run_ok("relax", {"--in", compressed, "--out", out, "--quiet"});
+  // Without --quiet: the report line is on stdout (--quiet silences it, docs/errors.md C7).
+  const ToolResult r = run_ok("relax", {"--in", compressed, "--out", out});
   const Report report = parse_report(r.out);
   EXPECT_EQ(report.method, "damped") << r.out;
   EXPECT_EQ(report.outcome, "equilibrium") << r.out;
@@ -128,7 +129,7 @@ TEST_F(RelaxTool, BadOptionsAndOwnInput) {
   const std::string before = file_bytes(compressed);
   const ToolResult r =
       run_tool("relax", {"--in", compressed, "--out", compressed, "--max-relax-steps", "10"});
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);  // refused before the run (docs/errors.md, O5)
   EXPECT_TRUE(file_bytes(compressed) == before);
 }
 

@@ -193,13 +193,14 @@ TEST(ShearTool, RefusesPathsItCannotFollowAndWritesNothing) {
   };
   const std::vector<Case> cases{
       {{"--to", "0.1", "--turning-points", "0.1,-0.1"}, 2, {"--to", "--turning-points"}},
-      {{}, 1, {"--to", "--turning-points"}},
+      {{}, 2, {"--to", "--turning-points"}},
       {{"--to", "0.1", "--snapshot", "0.2=" + snap}, 1, {"--snapshot at eps_dev = 0.2", "never"}},
       {{"--turning-points", "0.1,-0.1", "--snapshot", "-0.2=" + snap}, 1, {"eps_dev = -0.2"}},
       {{"--turning-points", "0.1,0.1"}, 1, {"turning point 2", "repeats"}},
       {{"--to", "0"}, 1, {"turning point 1", "repeats"}},  // a leg of zero length
-      {{"--to", "0.1", "--rate", "0"}, 1, {"--rate 0"}},
-      {{"--to", "0.1", "--snapshot", "0.05"}, 1, {"expected VALUE=FILE"}},
+      {{"--to", "0.1", "--rate", "0"}, 2, {"--rate: expected a number > 0, got '0'"}},
+      {{"--to", "0.1", "--snapshot", "0.05"}, 2, {"expected VALUE=FILE"}},
+      {{"--to", "nan"}, 2, {"--to", "expected a finite number, got 'nan'"}},
       {{"--to", "0.1", "--skin", "0"}, 2, {"--skin"}},
   };
   for (const Case& c : cases) {
@@ -216,7 +217,7 @@ TEST(ShearTool, RefusesPathsItCannotFollowAndWritesNothing) {
     EXPECT_FALSE(fs::exists(series)) << label;
     EXPECT_FALSE(fs::exists(snap)) << label;
   }
-  // Never over the input, whichever output names it; refused before the run.
+  // Never over the input, whichever output names it; refused before the run (exit 2).
   const std::string before = file_bytes(gas);
   for (const std::vector<std::string>& output : {std::vector<std::string>{"--out", gas},
                                                  {"--out", out, "--series", gas},
@@ -225,7 +226,7 @@ TEST(ShearTool, RefusesPathsItCannotFollowAndWritesNothing) {
     std::vector<std::string> args{"--in", gas, "--to", "0.1"};
     args.insert(args.end(), output.begin(), output.end());
     const ToolResult r = run_tool("shear", args);
-    EXPECT_EQ(r.exit_code, 1) << output[output.size() - 2];
+    EXPECT_EQ(r.exit_code, 2) << output[output.size() - 2];
     EXPECT_TRUE(contains(r.err, gas)) << r.err;
     EXPECT_TRUE(file_bytes(gas) == before) << output[output.size() - 2];
     EXPECT_FALSE(fs::exists(out));

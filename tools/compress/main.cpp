@@ -6,11 +6,25 @@
 #include <sstream>
 
 #include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "protocols/command_line.hpp"
 #include "protocols/compression.hpp"
 #include "scene/scene_of_state.hpp"
+
+namespace {
+
+const CLI::Validator kVolumeFraction(
+    [](std::string& word) -> std::string {
+      double value = 0;
+      if (!CLI::detail::lexical_cast(word, value) || !(value > 0 && value < 1))
+        return "expected a volume fraction in (0, 1), got '" + word + "'";
+      return {};
+    },
+    "(0, 1)", "VOLUME_FRACTION");
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace anisogran;
@@ -21,29 +35,36 @@ int main(int argc, char** argv) {
   RelaxCommandLine relax_line;
   RunOutputs outputs;
   add_common_options(app, common, Needs::in | Needs::out | Needs::scene);
-  app.add_option("--nu", compression.target_volume_fraction, "target volume fraction")->required();
+  app.add_option("--nu", compression.target_volume_fraction, "target volume fraction")
+      ->required()
+      ->check(kVolumeFraction);
   app.add_option("--rate", compression.volumetric_strain_rate,
                  "volumetric true strain rate |d eps_v/dt| [1/s] (each axis: a third)")
+      ->check(positive_number())
       ->capture_default_str();
   app.add_flag("--relax", compression.relax_at_end, "relax the state at the target");
   outputs.add_options(
       app, "NU=FILE: write the relaxed state at volume fraction NU on the way (repeatable)");
   app.add_option("--series-interval", compression.series_interval,
                  "steps between series rows (0: about 200 rows)")
+      ->check(non_negative_number())
       ->capture_default_str();
   add_relax_options(app, relax_line);
   add_simulation_options(app, compression.simulation);
   return run_tool_main(app, argc, argv, [&] {
+    outputs.state = common.out;
+    OutputPlan plan;
+    plan.input("--in", common.in).input("--scene", common.scene);
+    outputs.plan(plan);
+    plan.check();  // before anything is read or computed
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
     const Provenance provenance = make_provenance("compress", argc, argv, inputs);
 
-    outputs.state = common.out;
     for (const auto& [nu, file] : outputs.snapshots())
       compression.snapshot_volume_fractions.push_back(nu);
-    outputs.refuse_inputs(inputs);
     compression.relax_method = relax_line.method();
     compression.relax_criteria = relax_line.criteria;
     compression.quiet = common.quiet;

@@ -6,6 +6,7 @@
 #include "core/atomic_file.hpp"
 #include "core/atomic_text.hpp"
 #include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
 #include "model/calibration.hpp"
@@ -30,27 +31,27 @@ int main(int argc, char** argv) {
   app.add_option("--out-h5", out_h5, "also write the parameters as a Series (HDF5)");
   app.add_option("--table", table, "write the comparison with the paper to PREFIX.md, PREFIX.csv");
   auto* g3_option = app.add_option("--g3", g3, "fix g3 of Eq. (Fveqn) instead of fitting it")
-                        ->check(CLI::PositiveNumber);
+                        ->check(positive_number());
   app.add_option("--initial-strain-limit", calibration_options.initial_strain_limit,
                  "probed states with |eps_dev| up to this start the Eq. (iso_GB) fit")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
 
   return run_tool_main(app, argc, argv, [&] {
     if (compression.empty() && moduli.empty() && shear.empty())
-      throw Error("nothing to fit: give --compression, --moduli or --shear");
+      throw UsageError("nothing to fit: give --compression, --moduli or --shear");
     if (g3_option->count()) calibration_options.g3 = g3;
 
     std::vector<std::string> inputs = moduli;
     inputs.insert(inputs.end(), shear.begin(), shear.end());
     if (!compression.empty()) inputs.push_back(compression);
-    std::vector<std::string> outputs{options.out};
-    if (!out_h5.empty()) outputs.push_back(out_h5);
-    if (!table.empty()) {
-      outputs.push_back(table + ".md");
-      outputs.push_back(table + ".csv");
-    }
-    for (const auto& output : outputs) refuse_to_overwrite_inputs(output, inputs);
+    OutputPlan plan;
+    plan.input("--compression", compression);
+    for (const auto& path : moduli) plan.input("--moduli", path);
+    for (const auto& path : shear) plan.input("--shear", path);
+    plan.output("--out", options.out).output("--out-h5", out_h5);
+    if (!table.empty()) plan.output("--table", table + ".md").output("--table", table + ".csv");
+    plan.check();  // before anything is read or fitted
 
     const auto read = [](const std::string& path) {
       return model::SourcedSeries{path, read_series_hdf5(path)};

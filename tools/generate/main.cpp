@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "packing/gas.hpp"
@@ -32,6 +33,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   return run_tool_main(app, argc, argv, [&] {
     gas.seed = common.seed;
+    try {
+      check_gas_parameters(gas);
+    } catch (const Error& e) {
+      throw UsageError(e.what());  // an option out of range: a command-line error
+    }
+    OutputPlan plan;
+    plan.input("--scene", common.scene).output("--out", common.out);
+    plan.check();  // before anything is computed
     PackingState state = generate_gas(gas);
     std::vector<std::string> inputs;
     if (common.scene.empty()) {

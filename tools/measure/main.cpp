@@ -4,6 +4,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
 #include "core/state_io.hpp"
@@ -27,6 +28,10 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv, "output CSV file (one header line, one row)");
   app.add_flag("--text", text, "print the measurement as aligned text on stdout");
   return run_tool_main(app, argc, argv, [&] {
+    OutputPlan plan;
+    plan.input("--in", common.in).input("--scene", common.scene);
+    plan.output("--out", common.out).output("--csv", csv);
+    plan.check();  // before anything is read or computed
     const PackingState state = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, state, common.in);
     const Measurement measurement = [&] {
@@ -42,7 +47,6 @@ int main(int argc, char** argv) {
     series.attributes["source"] = common.in;
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
-    if (!csv.empty()) refuse_to_overwrite_inputs(csv, inputs);  // CSV has no provenance check
     if (!common.out.empty())
       write_series_hdf5(common.out, series, make_provenance("measure", argc, argv, inputs));
     if (!csv.empty()) write_series_csv(csv, series);

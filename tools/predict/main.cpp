@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
 #include "model/incremental.hpp"
@@ -54,22 +55,21 @@ int main(int argc, char** argv) {
   for (auto* option : given) option->excludes(moduli);
   app.add_option("--steps-per-unit-strain", integration.steps_per_unit_strain,
                  "output points per unit strain (each step is refined to --tolerance)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   app.add_option("--tolerance", integration.tolerance,
                  "local error bound per step, relative; 0: fixed steps")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   app.add_option("--isotropy-floor", integration.isotropy_floor,
                  "floor on the reference isotropies S_sigma^I, S_F^I")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   auto* s_max = app.add_option("--sdev-max", stress_ratio_max, "override s_dev^max")
-                    ->check(CLI::PositiveNumber);
+                    ->check(positive_number());
   auto* f_max =
-      app.add_option("--fdev-max", fabric_max, "override F_dev^max")->check(CLI::PositiveNumber);
-  auto* beta =
-      app.add_option("--beta-f", fabric_rate, "override beta_F")->check(CLI::PositiveNumber);
+      app.add_option("--fdev-max", fabric_max, "override F_dev^max")->check(positive_number());
+  auto* beta = app.add_option("--beta-f", fabric_rate, "override beta_F")->check(positive_number());
   app.add_option("--csv", csv, "also write the series as CSV");
   app.parse_complete_callback([&] {
     if (!params->count() && !paper->count())
@@ -86,8 +86,19 @@ int main(int argc, char** argv) {
     if (!parameters_path.empty()) inputs.push_back(parameters_path);
     if (!options.in.empty()) inputs.push_back(options.in);
     if (!moduli_at.empty()) inputs.push_back(moduli_at);
-    refuse_to_overwrite_inputs(options.out, inputs);
-    if (!csv.empty()) refuse_to_overwrite_inputs(csv, inputs);
+    OutputPlan plan;
+    plan.input("--params", parameters_path).input("--in", options.in);
+    plan.input("--moduli-at", moduli_at);
+    plan.output("--out", options.out).output("--csv", csv);
+    plan.check();  // before anything is read or integrated
+    // The path is a command-line value: a malformed one is a usage error (exit 2).
+    const auto path = [&] {
+      try {
+        return moduli_at.empty() ? model::parse_path(path_text) : decltype(model::parse_path("")){};
+      } catch (const Error& e) {
+        throw UsageError(e.what());  // parse_path's messages name --path
+      }
+    }();
     const model::ModelParameters fitted = parameters_path.empty()
                                               ? model::paper_table_parameters()
                                               : model::read_parameters_yaml(parameters_path);
@@ -103,7 +114,6 @@ int main(int argc, char** argv) {
                         options.out);
       return;
     }
-    const auto path = model::parse_path(path_text);
 
     if (!options.in.empty()) {
       const model::SourcedSeries measured{options.in, read_series_hdf5(options.in)};
@@ -131,9 +141,9 @@ int main(int argc, char** argv) {
     Series series = model::path_series(points);
     series.attributes["path"] = path_text;
     series.attributes["parameters"] = parameters_name;
-    series.attributes["s_dev_max"] = std::to_string(parameters.evolution.stress_ratio_max);
-    series.attributes["F_dev_max"] = std::to_string(parameters.evolution.deviatoric_fabric_max);
-    series.attributes["beta_F"] = std::to_string(parameters.evolution.fabric_rate);
+    series.attributes["s_dev_max"] = exact_number(parameters.evolution.stress_ratio_max);
+    series.attributes["F_dev_max"] = exact_number(parameters.evolution.deviatoric_fabric_max);
+    series.attributes["beta_F"] = exact_number(parameters.evolution.fabric_rate);
     write_series_hdf5(options.out, series, make_provenance("predict", argc, argv, inputs));
     if (!csv.empty()) write_series_csv(csv, series);
     info(options,

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
 #include "core/state_io.hpp"
@@ -80,10 +81,10 @@ int main(int argc, char** argv) {
   auto* rate_option = app.add_option("--rate", rate,
                                      "rate of the applied strain, d(3 eps_v)/dt or d(eps_dev)/dt "
                                      "[1/s]; default: a over --probe-steps time steps")
-                          ->check(CLI::PositiveNumber);
+                          ->check(positive_number());
   app.add_option("--probe-steps", options.probe_steps,
                  "time steps over which the strain is applied (rate a / (steps dt))")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->excludes(rate_option)
       ->capture_default_str();
   app.add_option("--series", series_path, "P*, sigma*_dev, ... along every probe's path (HDF5)")
@@ -97,6 +98,10 @@ int main(int argc, char** argv) {
     if (moduli && !*amplitude_option) throw CLI::RequiredError("--amplitude (with --moduli)");
   });
   return run_tool_main(app, argc, argv, [&] {
+    OutputPlan plan;
+    plan.input("--in", common.in).input("--scene", common.scene);
+    plan.output("--out", common.out).output("--csv", csv_path).output("--series", series_path);
+    plan.check();  // before anything is read, relaxed or probed
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
     std::vector<std::string> inputs{common.in};

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "engine/relax.hpp"
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
   app.add_flag("--require-equilibrium", require_equilibrium,
                "fail (exit 1, no output) when the step limit stops the run");
   return run_tool_main(app, argc, argv, [&] {
+    OutputPlan plan;
+    plan.input("--in", common.in).input("--scene", common.scene).output("--out", common.out);
+    plan.check();  // before anything is read or computed
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
     Simulation simulation(initial, scene, simulation_options);
@@ -36,7 +40,8 @@ int main(int argc, char** argv) {
     PackingState relaxed = simulation.state();
     relaxed.provenance = make_provenance("relax", argc, argv, inputs);
     write_state(common.out, relaxed);
-    // The outcome is always reported (stdout, machine-readable), --quiet or not.
-    std::cout << "relax: " << to_string(relax_line.method()) << ": " << describe(result) << "\n";
+    // The outcome on stdout (one machine-readable line), unless --quiet.
+    if (!common.quiet)
+      std::cout << "relax: " << to_string(relax_line.method()) << ": " << describe(result) << "\n";
   });
 }

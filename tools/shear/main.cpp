@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/cli.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "protocols/command_line.hpp"
@@ -23,7 +24,9 @@ int main(int argc, char** argv) {
   std::vector<double> turning_points;
   RunOutputs outputs;
   add_common_options(app, common, Needs::in | Needs::out | Needs::scene);
-  app.add_option("--rate", shear.strain_rate, "strain rate eps_dot [1/s]")->capture_default_str();
+  app.add_option("--rate", shear.strain_rate, "strain rate eps_dot [1/s]")
+      ->check(positive_number())
+      ->capture_default_str();
   auto* to_option = app.add_option("--to", to, "final eps_dev of a monotonic path");
   app.add_option("--turning-points", turning_points,
                  "eps_dev at the end of each leg, e.g. 0.4,-0.4,0 (load, reverse, reload)")
@@ -32,12 +35,17 @@ int main(int argc, char** argv) {
   outputs.add_options(app, "EPS=FILE: write the state when eps_dev first reaches EPS (repeatable)");
   app.add_option("--series-interval", shear.series_interval,
                  "steps between series rows (0: about 400 rows)")
+      ->check(non_negative_number())
       ->capture_default_str();
   add_simulation_options(app, shear.simulation);
   return run_tool_main(app, argc, argv, [&] {
-    if (turning_points.empty() && !*to_option) throw Error("shear: give --to or --turning-points");
+    if (turning_points.empty() && !*to_option) throw UsageError("give --to or --turning-points");
     shear.turning_points = turning_points.empty() ? std::vector<double>{to} : turning_points;
     outputs.state = common.out;
+    OutputPlan plan;
+    plan.input("--in", common.in).input("--scene", common.scene);
+    outputs.plan(plan);
+    plan.check();  // before anything is read or computed
     for (const auto& [strain, file] : outputs.snapshots()) shear.snapshot_strains.push_back(strain);
     shear.quiet = common.quiet;
     const PackingState initial = read_state(common.in);
@@ -45,7 +53,6 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
     const Provenance provenance = make_provenance("shear", argc, argv, inputs);
-    outputs.refuse_inputs(inputs);
     const ShearResult result = [&] {
       try {
         return shear_undrained(initial, scene, shear,
