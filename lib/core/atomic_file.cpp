@@ -3,7 +3,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <random>
@@ -23,6 +25,54 @@ std::string temporary_path_for(const std::string& path) {
   name << path << ".tmp-" << ::getpid() << "-" << std::hex << device() << device();
   return name.str();
 }
+
+// The temporary being written, for the signal handler: a kill during the write (SIGINT, SIGTERM,
+// SIGHUP) removes it before the process dies of the signal, so no "<path>.tmp-..." stays behind.
+// One slot: the tools write one file at a time, from one thread.
+char g_temporary[4096];
+volatile std::sig_atomic_t g_writing = 0;
+
+extern "C" void remove_temporary_and_reraise(int signal_number) {
+  if (g_writing) ::unlink(g_temporary);  // async-signal-safe
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+void install_signal_handlers_once() {
+  static const bool installed = [] {
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction previous {};
+      ::sigaction(signal_number, nullptr, &previous);
+      if (previous.sa_handler != SIG_DFL) continue;  // ignored or handled by someone else
+      struct sigaction action {};
+      action.sa_handler = remove_temporary_and_reraise;
+      sigemptyset(&action.sa_mask);
+      ::sigaction(signal_number, &action, nullptr);
+    }
+    return true;
+  }();
+  (void)installed;
+}
+
+// Registers the temporary for the handler while it exists (from before its creation until it is
+// renamed or removed).
+class TemporaryGuard {
+ public:
+  explicit TemporaryGuard(const std::string& temporary) {
+    install_signal_handlers_once();
+    if (temporary.size() >= sizeof g_temporary) return;  // too long to register: not guarded
+    temporary.copy(g_temporary, temporary.size());
+    g_temporary[temporary.size()] = '\0';
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    g_writing = 1;
+  }
+  ~TemporaryGuard() {
+    g_writing = 0;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+  }
+  TemporaryGuard(const TemporaryGuard&) = delete;
+  TemporaryGuard& operator=(const TemporaryGuard&) = delete;
+};
 
 // fsync so that the rename cannot be made durable before the data are.
 void flush_to_disk(const std::string& path) {
@@ -46,6 +96,7 @@ void write_file_atomically(const std::string& path,
   if (fs::is_directory(path)) throw Error(path + ": cannot write: it is a folder");
 
   const std::string temporary = temporary_path_for(path);
+  const TemporaryGuard guard(temporary);
   try {
     write(temporary);
     flush_to_disk(temporary);

@@ -12,7 +12,9 @@ namespace anisogran {
 // folder (so that the final rename stays on one file system), flushes it to disk
 // and renames it over path. write must have closed the file when it returns. If
 // write throws, or flushing or renaming fails, the temporary is removed and an
-// Error (or write's exception) propagates; path is then left untouched.
+// Error (or write's exception) propagates; path is then left untouched. A SIGINT, SIGTERM or
+// SIGHUP during the write removes the temporary before the process ends by that signal (a
+// handler is installed on the first write, for signals whose disposition is the default).
 void write_file_atomically(const std::string& path,
                            const std::function<void(const std::string& temporary_path)>& write);
 

@@ -1,5 +1,10 @@
 #include "core/hdf5_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -334,9 +339,13 @@ Provenance FileReader::provenance() const {
 // ---------------------------------------------------------------- writing
 
 FileWriter::FileWriter(const std::string& file_path, const std::string& reported_path)
-    : reported_path_(reported_path) {
+    : file_path_(file_path), reported_path_(reported_path) {
   silence_automatic_error_printing();
-  file_ = file_handle(H5Fcreate(file_path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT));
+  // In memory: grows in steps of 1 MiB, never written by HDF5 (close() writes the image).
+  Handle access = property_list_handle(H5Pcreate(H5P_FILE_ACCESS));
+  if (!access.valid() || H5Pset_fapl_core(access.get(), 1 << 20, 0) < 0)
+    throw Error(reported_path + ": cannot set up the file in memory" + detail());
+  file_ = file_handle(H5Fcreate(file_path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()));
   if (!file_.valid()) throw Error(reported_path + ": cannot create the file" + detail());
 }
 
@@ -470,7 +479,31 @@ void FileWriter::int64_dataset(const std::string& dataset,
 }
 
 void FileWriter::close() {
+  if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0)
+    throw Error(reported_path_ + ": cannot complete the file" + detail());
+  const ssize_t size = H5Fget_file_image(file_.get(), nullptr, 0);
+  if (size < 0) throw Error(reported_path_ + ": cannot complete the file" + detail());
+  std::vector<char> image(static_cast<std::size_t>(size));
+  if (H5Fget_file_image(file_.get(), image.data(), image.size()) != size)
+    throw Error(reported_path_ + ": cannot complete the file" + detail());
   if (file_.close() < 0) throw Error(reported_path_ + ": cannot complete the file" + detail());
+
+  const int descriptor = ::open(file_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (descriptor < 0)
+    throw Error(reported_path_ + ": cannot create the file: " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < image.size()) {
+    const ssize_t n = ::write(descriptor, image.data() + written, image.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int saved = n < 0 ? errno : ENOSPC;
+      ::close(descriptor);
+      throw Error(reported_path_ + ": cannot write: " + std::strerror(saved));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::close(descriptor) != 0)
+    throw Error(reported_path_ + ": cannot write: " + std::strerror(errno));
 }
 
 void write_file(const std::string& path, const std::string& format, int format_version,

@@ -62,8 +62,11 @@ class FileReader {
 
 class FileWriter {
  public:
-  // Creates a new file at file_path; messages name reported_path (the final
-  // name of a file written under a temporary name).
+  // Builds a new file in memory (HDF5's core driver, no backing store) that close() writes to
+  // file_path with plain POSIX writes: a full disk or any other I/O failure is reported by
+  // close() as an Error, and HDF5 itself never holds a half-written file on disk (an HDF5
+  // file whose flush fails stays open in the library and crashed the process at exit).
+  // Messages name reported_path (the final name of a file written under a temporary name).
   FileWriter(const std::string& file_path, const std::string& reported_path);
 
   void group(const std::string& name);
@@ -80,7 +83,8 @@ class FileWriter {
                        const std::vector<hsize_t>& shape);
   void int64_dataset(const std::string& dataset, const std::vector<std::int64_t>& values);
 
-  // Flushes and closes; throws if HDF5 cannot complete the file.
+  // Completes the file image, closes it in HDF5 and writes it to file_path; throws Error naming
+  // reported_path and the system's reason (e.g. "No space left on device") on failure.
   void close();
 
   [[noreturn]] void fail(const std::string& object, const std::string& problem) const;
@@ -88,6 +92,7 @@ class FileWriter {
  private:
   Handle open_object(const std::string& object) const;
 
+  std::string file_path_;
   std::string reported_path_;
   Handle file_;
 };
