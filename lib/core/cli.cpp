@@ -39,10 +39,15 @@ const CLI::Validator& unsigned_integer() {
   return validator;
 }
 
-// "<tool>: " at the start of a library message would name the tool twice.
-std::string without_tool_prefix(const std::string& message, const std::string& tool) {
+// A library message may start with "<tool>: " ("shear: turning point 2 repeats ..."), also after
+// the input file the tool put in front ("in.h5: shear: ..."): both would name the tool twice.
+std::string without_tool_prefix(std::string message, const std::string& tool) {
   const std::string prefix = tool + ": ";
-  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+  if (message.rfind(prefix, 0) == 0) message.erase(0, prefix.size());
+  const std::string inner = ": " + prefix;
+  for (auto at = message.find(inner); at != std::string::npos; at = message.find(inner, at + 2))
+    message.erase(at + 2, prefix.size());
+  return message;
 }
 
 }  // namespace

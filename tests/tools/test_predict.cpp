@@ -132,7 +132,7 @@ TEST_F(PredictTool, OverridesAndMissingParameters) {
   for (const char* extra : {"--sdev-max", "0.2", "--fdev-max", "0.1", "--beta-f", "30"})
     a.push_back(extra);
   ASSERT_EQ(run_tool("predict", a).exit_code, 0);
-  EXPECT_EQ(read_series_hdf5(dir.file("o.h5")).attributes.at("beta_F"), "30.000000");
+  EXPECT_EQ(read_series_hdf5(dir.file("o.h5")).attributes.at("beta_F"), "30");
 
   const ModelToolInputs inputs(dir);
   ASSERT_EQ(

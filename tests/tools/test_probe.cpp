@@ -67,9 +67,9 @@ TEST_F(ProbeTool, SweepWritesOneRowPerAmplitudeAndSign) {
                            "delta_reduced_coordination_number", "contacts_changed", "relax_steps"})
     EXPECT_TRUE(s.has_column(name)) << name;
   EXPECT_EQ(s.attributes.at("mode"), "isotropic");
-  // Exact numbers (docs/errors.md, C8): the default tolerances 1e-8 and 1e-4, not "0.000000".
-  EXPECT_EQ(std::stod(s.attributes.at("kinetic_tolerance")), 1e-8);
-  EXPECT_EQ(std::stod(s.attributes.at("force_tolerance")), 1e-4);
+  // Exact numbers (docs/errors.md, C8): probe's default tolerances, not "0.000000".
+  EXPECT_EQ(s.attributes.at("kinetic_tolerance"), "1e-12");
+  EXPECT_EQ(s.attributes.at("force_tolerance"), "1e-09");
   EXPECT_NEAR(s.column("volume_fraction")[0], 0.70, 1e-12);
   const auto& applied = s.column("applied_strain");
   EXPECT_EQ(applied, (std::vector<double>{1e-6, -1e-6, 2e-6, -2e-6}));
