@@ -32,15 +32,21 @@ void expect_no_temporary_after(int signal_number) {
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   EXPECT_TRUE(WIFSIGNALED(status)) << "the child should die of the signal, status " << status;
-  if (WIFSIGNALED(status)) EXPECT_EQ(WTERMSIG(status), signal_number);
+  if (WIFSIGNALED(status)) {
+    EXPECT_EQ(WTERMSIG(status), signal_number);
+  }
   EXPECT_TRUE(fs::is_empty(dir.path())) << "a temporary or the output was left behind";
 }
 
-TEST(AtomicFile, SigtermDuringTheWriteLeavesNoTemporary) { expect_no_temporary_after(SIGTERM); }
+TEST(AtomicFileSignals, SigtermDuringTheWriteLeavesNoTemporary) {
+  expect_no_temporary_after(SIGTERM);
+}
 
-TEST(AtomicFile, SigintDuringTheWriteLeavesNoTemporary) { expect_no_temporary_after(SIGINT); }
+TEST(AtomicFileSignals, SigintDuringTheWriteLeavesNoTemporary) {
+  expect_no_temporary_after(SIGINT);
+}
 
-TEST(AtomicFile, AWriteAfterAnotherStillCompletes) {
+TEST(AtomicFileSignals, AWriteAfterAnotherStillCompletes) {
   ScratchDir dir;
   for (const char* text : {"one", "two"})
     write_file_atomically(dir.file("x.txt"),
