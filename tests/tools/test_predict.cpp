@@ -110,7 +110,7 @@ TEST_F(PredictTool, MeasuredStateGivesTheSameResult) {
 TEST_F(PredictTool, BadPathIsAnError) {
   for (const std::string path : {"dev:+0.4,shear:1", "dev:", "dev:0.4,"}) {
     const ToolResult r = run_tool("predict", args(initial(), path, dir.file("x.h5")));
-    EXPECT_EQ(r.exit_code, 1) << path;
+    EXPECT_EQ(r.exit_code, 2) << path;  // a command-line value (docs/errors.md, C2)
     EXPECT_NE(r.err.find("--path"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir.file("x.h5")));
   }
@@ -132,7 +132,7 @@ TEST_F(PredictTool, OverridesAndMissingParameters) {
   for (const char* extra : {"--sdev-max", "0.2", "--fdev-max", "0.1", "--beta-f", "30"})
     a.push_back(extra);
   ASSERT_EQ(run_tool("predict", a).exit_code, 0);
-  EXPECT_EQ(read_series_hdf5(dir.file("o.h5")).attributes.at("beta_F"), "30.000000");
+  EXPECT_EQ(read_series_hdf5(dir.file("o.h5")).attributes.at("beta_F"), "30");
 
   const ModelToolInputs inputs(dir);
   ASSERT_EQ(
