@@ -65,4 +65,20 @@ fi
 
 /usr/bin/python3 "$top/tests/workflow/check_outputs.py" "$tmp/results/tiny" \
   "$tmp/results/tiny/report.html" $snakemake_report
+
+# The accuracy-cost study (config/accuracy.yaml) at smoke-test size: every rule of
+# rules/accuracy.smk runs, and its table, runs and figures are well formed.
+echo "smoke: the accuracy study on config/accuracy_tiny.yaml" >&2
+study=(snakemake --snakefile "$top/workflow/Snakefile" --directory "$tmp/work"
+       --configfile "$top/config/tiny.yaml" "$top/config/accuracy.yaml" "$top/config/accuracy_tiny.yaml"
+       --config "results_root=$tmp/results" "bin=$bin" "scene=$top/config/scenes/paper.yaml")
+start=$(date +%s)
+if ! "${study[@]}" --cores "$cores" --rerun-incomplete --show-failed-logs > "$tmp/study.txt" 2>&1; then
+  tail -n 60 "$tmp/study.txt" >&2
+  echo "smoke: the accuracy study FAILED (KEEP=1 to keep $tmp)" >&2
+  exit 1
+fi
+echo "smoke: study done in $(( $(date +%s) - start )) s" >&2
+/usr/bin/python3 "$top/tests/workflow/check_study.py" "$tmp/results/accuracy_tiny/study" \
+  "$top/config/accuracy_tiny.yaml"
 echo "smoke: PASS" >&2

@@ -44,6 +44,7 @@ QUANTITIES = {
     "contacts_changed": ("contacts changed by the probes", "probe"),
     "relax_steps": ("relaxation steps", "relax"),
 }
+SCALE_OF = {"G_dem_minus_lin": "G_lin"}  # relative deviations of a difference: to this quantity
 MAIN = ["S_shear", "Fdev_shear", "S_relaxed", "Fdev_relaxed", "B_lin", "G_lin", "G"]
 STAGES = ["prep", "shear", "relax", "probe"]
 
@@ -188,7 +189,10 @@ for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config
                 deviation = mean - best_mean
                 dev_sem = math.hypot(sem, best_sem) if math.isfinite(best_sem) else sem
             scatter = float(np.std([r["q"][key] for r in group], ddof=1)) if len(group) > 1 else math.nan
-            scale = abs(best_mean) if best_mean else math.nan
+            # a difference is scaled by the quantity it is the difference of
+            scale_key = SCALE_OF.get(key, key)
+            scale_mean, _ = mean_sem([r["q"][scale_key] for r in best.values()])
+            scale = abs(scale_mean) if scale_mean else math.nan
             bias = math.isfinite(dev_sem) and abs(deviation) > 2 * dev_sem
             rows.append({
                 "knob": knob, "value": value, "realizations": len(group),
@@ -219,7 +223,7 @@ def percent(r):
     d, s = 100 * r["relative_deviation"], 100 * r["relative_deviation_sem"]
     if not math.isfinite(d):
         return ""
-    text = f"{d:+.1f} ± {s:.1f} %" if math.isfinite(s) else f"{d:+.1f} % (1 real.)"
+    text = f"{d:+.2g} ± {s:.2g} %" if math.isfinite(s) else f"{d:+.2g} % (1 real.)"
     return f"**{text}**" if r["verdict"] == "bias" else text
 
 
@@ -246,7 +250,8 @@ lines += ["", "Realization scatter at the reference setting (standard deviation 
 ref_rows = [r for r in rows if r["reference"] and r["knob"] == STUDY_KNOBS[0]]
 for r in ref_rows:
     if r["quantity"] in MAIN and r["mean"]:
-        lines.append(f"- {QUANTITIES[r['quantity']][0]}: {r['mean']:.5g}, scatter {100 * r['scatter'] / abs(r['mean']):.1f} %")
+        lines.append(f"- {QUANTITIES[r['quantity']][0]}: {r['mean']:.5g}, scatter "
+                     f"{100 * r['scatter'] / abs(r['mean']):.2g} %")
 with open(smk.output.md + ".tmp", "w") as f:
     f.write("\n".join(lines) + "\n")
 os.replace(smk.output.md + ".tmp", smk.output.md)
