@@ -122,6 +122,9 @@ int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void
     std::cerr << tool << ": error: " << without_tool_prefix(e.what(), tool) << " (see " << tool
               << " --help)\n";
     return 2;
+  } catch (const Interrupted& e) {
+    std::cerr << tool << ": " << without_tool_prefix(e.what(), tool) << "\n";
+    return kInterruptedExitCode;
   } catch (const Error& e) {
     std::cerr << tool << ": error: " << without_tool_prefix(e.what(), tool) << "\n";
     return 1;

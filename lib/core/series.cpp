@@ -111,19 +111,22 @@ const std::vector<double>& Series::column(const std::string& name) const {
   return columns[static_cast<std::size_t>(found - names.begin())];
 }
 
+void write_series_group(hdf5::FileWriter& writer, const std::string& group, const Series& series) {
+  writer.group(group);
+  writer.string_array_attribute(group, kColumnsAttribute, series.names);
+  for (const auto& [key, value] : series.attributes) writer.string_attribute(group, key, value);
+  for (std::size_t c = 0; c < series.names.size(); ++c) {
+    const std::string dataset = group + "/" + series.names[c];
+    writer.float64_dataset(dataset, series.columns[c], {series.columns[c].size()});
+    writer.string_attribute(dataset, "unit", series.units[c]);
+  }
+}
+
 void write_series_hdf5(const std::string& path, const Series& series,
                        const Provenance& provenance) {
   check_series(series, path);
-  hdf5::write_file(path, kFormat, kSeriesFormatVersion, provenance, [&](hdf5::FileWriter& writer) {
-    writer.group(kGroup);
-    writer.string_array_attribute(kGroup, kColumnsAttribute, series.names);
-    for (const auto& [key, value] : series.attributes) writer.string_attribute(kGroup, key, value);
-    for (std::size_t c = 0; c < series.names.size(); ++c) {
-      const std::string dataset = std::string(kGroup) + "/" + series.names[c];
-      writer.float64_dataset(dataset, series.columns[c], {series.columns[c].size()});
-      writer.string_attribute(dataset, "unit", series.units[c]);
-    }
-  });
+  hdf5::write_file(path, kFormat, kSeriesFormatVersion, provenance,
+                   [&](hdf5::FileWriter& writer) { write_series_group(writer, kGroup, series); });
 }
 
 Series read_series_hdf5(const std::string& path) {
@@ -131,15 +134,19 @@ Series read_series_hdf5(const std::string& path) {
   // The provenance header is required like the columns, although a Series does
   // not carry it: a file without it is incomplete.
   reader.provenance();
+  return read_series_group(reader, kGroup);
+}
+
+Series read_series_group(const hdf5::FileReader& reader, const std::string& group) {
   Series series;
-  const std::vector<std::string> names = reader.string_array_attribute(kGroup, kColumnsAttribute);
-  const std::string columns_label = std::string("attribute 'columns' of ") + kGroup;
+  const std::vector<std::string> names = reader.string_array_attribute(group, kColumnsAttribute);
+  const std::string columns_label = "attribute 'columns' of " + group;
   if (names.empty()) reader.fail(columns_label, "lists no columns");
   for (const auto& name : names) {
     if (const std::string problem = column_name_problem(name); !problem.empty())
       reader.fail(columns_label, "column name \"" + name + "\" " + problem);
     if (series.has_column(name)) reader.fail(columns_label, "lists \"" + name + "\" twice");
-    const std::string dataset = std::string(kGroup) + "/" + name;
+    const std::string dataset = group + "/" + name;
     auto values = reader.float64_dataset(dataset);
     if (values.shape.size() != 1)
       reader.fail("dataset " + dataset,
@@ -147,7 +154,7 @@ Series read_series_hdf5(const std::string& path) {
     if (!series.columns.empty() && values.values.size() != series.rows())
       reader.fail("dataset " + dataset, "has " + std::to_string(values.values.size()) +
                                             " rows, expected " + std::to_string(series.rows()) +
-                                            " like " + kGroup + "/" + names.front());
+                                            " like " + group + "/" + names.front());
     for (std::size_t r = 0; r < values.values.size(); ++r)
       if (!std::isfinite(values.values[r]))
         reader.fail("dataset " + dataset, "row " + std::to_string(r) + " is " +
@@ -157,8 +164,8 @@ Series read_series_hdf5(const std::string& path) {
     series.units.push_back(reader.string_attribute(dataset, "unit"));
     series.columns.push_back(std::move(values.values));
   }
-  for (const auto& key : reader.attribute_names(kGroup))
-    if (key != kColumnsAttribute) series.attributes[key] = reader.string_attribute(kGroup, key);
+  for (const auto& key : reader.attribute_names(group))
+    if (key != kColumnsAttribute) series.attributes[key] = reader.string_attribute(group, key);
   return series;
 }
 

@@ -36,4 +36,13 @@ void write_series_hdf5(const std::string& path, const Series& series, const Prov
 Series read_series_hdf5(const std::string& path);
 void write_series_csv(const std::string& path, const Series& series);
 
+namespace hdf5 {
+class FileWriter;
+class FileReader;
+}  // namespace hdf5
+// The columns, units and attributes of a series as one group of an HDF5 file (the series file's
+// /series; a checkpoint's). The reader checks what read_series_hdf5 checks.
+void write_series_group(hdf5::FileWriter& writer, const std::string& group, const Series& series);
+Series read_series_group(const hdf5::FileReader& reader, const std::string& group);
+
 }  // namespace anisogran

@@ -19,6 +19,14 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+// A run stopped by SIGINT or SIGTERM at a safe point (engine/checkpoint.hpp), after its final
+// checkpoint: the tools exit with kInterruptedExitCode (docs/errors.md).
+class Interrupted : public Error {
+ public:
+  using Error::Error;
+};
+inline constexpr int kInterruptedExitCode = 3;
+
 // The shortest text that reads back as the same double ("1e-08", "0.4"), for attributes and
 // messages (std::to_string prints six decimals: 1e-8 -> "0.000000").
 inline std::string exact_number(double value) {

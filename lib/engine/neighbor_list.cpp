@@ -42,6 +42,45 @@ std::array<double, 81> NeighborList::image_shifts(const Vec3& lengths) {
   return shift;
 }
 
+NeighborList::Saved NeighborList::saved() const {
+  return {range_, builds_,  reference_lengths_, reference_position_,
+          first_, partner_, partner_first_,     partner_pairs_,
+          image_};
+}
+
+void NeighborList::restore(const Saved& saved, std::size_t particle_count) {
+  const std::size_t pairs = saved.partner.size();
+  const bool consistent = saved.reference_position.size() == 3 * particle_count &&
+                          saved.first.size() == particle_count + 1 &&
+                          saved.partner_first.size() == particle_count + 1 &&
+                          saved.image.size() == pairs && saved.partner_pairs.size() == pairs;
+  if (!consistent)
+    throw Error("neighbour list: the saved list does not fit " + std::to_string(particle_count) +
+                " particles");
+  const auto in_range = [&](const std::vector<std::int32_t>& indices, std::size_t bound) {
+    return std::all_of(indices.begin(), indices.end(), [&](std::int32_t k) {
+      return k >= 0 && static_cast<std::size_t>(k) < bound;
+    });
+  };
+  const auto offsets = [&](const std::vector<std::int32_t>& first) {
+    return first.front() == 0 && static_cast<std::size_t>(first.back()) == pairs &&
+           std::is_sorted(first.begin(), first.end());
+  };
+  if (!offsets(saved.first) || !offsets(saved.partner_first) ||
+      !in_range(saved.partner, particle_count) || !in_range(saved.partner_pairs, pairs) ||
+      std::any_of(saved.image.begin(), saved.image.end(), [](std::uint8_t c) { return c >= 27; }))
+    throw Error("neighbour list: the saved list has an index out of range");
+  range_ = saved.range;
+  builds_ = saved.builds;
+  reference_lengths_ = saved.reference_lengths;
+  reference_position_ = saved.reference_position;
+  first_ = saved.first;
+  partner_ = saved.partner;
+  partner_first_ = saved.partner_first;
+  partner_pairs_ = saved.partner_pairs;
+  image_ = saved.image;
+}
+
 bool NeighborList::valid(double max_displacement_squared, const Vec3& lengths) const {
   const double stretch = (lengths.array() / reference_lengths_.array()).minCoeff();
   return 2.0 * std::sqrt(max_displacement_squared) + (1.0 - stretch) * range_ < skin_;

@@ -58,6 +58,21 @@ class NeighborList {
   // Shift n L of every image code for the current lengths: l = x_i - x_j - shift[3 code + a].
   static std::array<double, 81> image_shifts(const Vec3& lengths);
 
+  // Everything a run needs to continue with this list bit for bit (a checkpoint,
+  // engine/simulation.hpp): the pairs in their order and the build's reference. The cell list
+  // is not part of it; the next build makes it afresh.
+  struct Saved {
+    double range = 0;
+    std::int64_t builds = 0;
+    Vec3 reference_lengths = Vec3::Ones();
+    std::vector<double> reference_position;
+    std::vector<std::int32_t> first, partner, partner_first, partner_pairs;
+    std::vector<std::uint8_t> image;
+  };
+  Saved saved() const;
+  // Throws Error if the arrays do not fit `particle_count` particles.
+  void restore(const Saved& saved, std::size_t particle_count);
+
  private:
   double skin_;
   double range_ = 0;

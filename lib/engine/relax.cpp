@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "measures/packing.hpp"
@@ -57,19 +58,36 @@ EquilibriumRatios equilibrium_ratios(const Simulation& simulation, double refere
                 std::max(simulation.mean_contact_force(), k * delta_ref))};
 }
 
-RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria) {
+RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria,
+                  Checkpoints* checkpoints) {
   if (criteria.check_interval < 1 || criteria.max_steps < 0)
     throw Error("relax: check_interval must be >= 1 and max_steps >= 0");
-  simulation.set_strain_path(StrainPath());
+  Cursor none;
+  Cursor& cursor = checkpoints ? checkpoints->cursor : none;
+  const bool resumed = cursor.count("relax.steps") > 0;
+  if (!resumed) simulation.set_strain_path(StrainPath());  // (done before the checkpoint)
+  const auto safe_point = [&] {
+    if (checkpoints) checkpoints->safe_point(simulation);
+  };
   RelaxResult result;
+  result.steps = resumed ? static_cast<std::int64_t>(cursor.at("relax.steps")) : 0;
   const auto stop = [&](const Simulation& s) {
     result.ratios = equilibrium_ratios(s, criteria.reference_overlap);
     return holds(result.ratios, criteria);
   };
   if (method == RelaxMethod::damped_dynamics) {
-    result.steps = simulation.advance_until(stop, criteria.check_interval, criteria.max_steps);
+    // The steps of Simulation::advance_until, with a safe point before each chunk.
+    while (result.steps < criteria.max_steps && !stop(simulation)) {
+      cursor["relax.steps"] = static_cast<double>(result.steps);
+      safe_point();
+      const std::int64_t chunk =
+          std::min(criteria.check_interval, criteria.max_steps - result.steps);
+      simulation.advance(chunk);
+      result.steps += chunk;
+    }
   } else {
-    const double md_step = simulation.time_step();
+    // FIRE's variables; a resumed run takes them (and the MD step it must restore) from the cursor.
+    const double md_step = resumed ? cursor.at("relax.md_step") : simulation.time_step();
     // (compared with a margin, so that at the default fraction the bound is exactly 10 dt)
     const double contact_bound =
         kFireMaximumContactFraction * simulation.smallest_contact_duration();
@@ -78,8 +96,23 @@ RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteri
                                 : kFireMaximumStepFactor * md_step;
     double dt = md_step, alpha = kFireAlphaStart;
     int since_negative = 0;
-    bool done = stop(simulation);
+    bool done = false;
+    if (resumed) {
+      dt = cursor.at("relax.fire_step");
+      alpha = cursor.at("relax.fire_alpha");
+      since_negative = static_cast<int>(cursor.at("relax.fire_since_negative"));
+    } else {
+      done = stop(simulation);
+    }
     while (!done && result.steps < criteria.max_steps) {
+      if (checkpoints && result.steps % kStepsBetweenSafePoints == 0) {
+        cursor["relax.steps"] = static_cast<double>(result.steps);
+        cursor["relax.md_step"] = md_step;
+        cursor["relax.fire_step"] = dt;
+        cursor["relax.fire_alpha"] = alpha;
+        cursor["relax.fire_since_negative"] = since_negative;
+        safe_point();
+      }
       simulation.advance(1);
       ++result.steps;
       if (simulation.power() > 0) {
@@ -100,6 +133,8 @@ RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteri
     simulation.set_time_step(md_step);
     if (!done) stop(simulation);
   }
+  for (auto it = cursor.begin(); it != cursor.end();)
+    it = it->first.rfind("relax.", 0) == 0 ? cursor.erase(it) : std::next(it);
   result.stopped_by =
       holds(result.ratios, criteria) ? RelaxStop::equilibrium : RelaxStop::step_limit;
   return result;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "engine/checkpoint.hpp"
 #include "engine/simulation.hpp"
 
 namespace anisogran {
@@ -50,8 +51,11 @@ struct RelaxResult {
 };
 
 // Holds the box (any strain path is ended) and runs until the criteria hold or max_steps.
+// With checkpoints, a safe point before every chunk of steps (cursor "relax.*"); when the
+// cursor already holds "relax.steps", the relaxation continues from a restored checkpoint.
 // FIRE uses the standard parameters (N_min = 5, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1,
 // f_alpha = 0.99, dt_max = 10 dt, at most max(dt, 0.2 t_c of the smallest pair)) starting from the simulation's time step, which it restores.
-RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria = {});
+RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria = {},
+                  Checkpoints* checkpoints = nullptr);
 
 }  // namespace anisogran

@@ -250,6 +250,71 @@ void Simulation::check_blow_up() {
   lowest_undriven_energy_ = std::min(energy, lowest_undriven_energy_.value_or(energy));
 }
 
+EngineState Simulation::engine_state() const {
+  EngineState out;
+  out.input_index = particles_.input_index;
+  out.position = particles_.position;
+  out.velocity = particles_.velocity;
+  out.force = particles_.force;
+  out.list = list_.saved();
+  out.box = box_;
+  out.rate = rate_;
+  out.time_step = dt_;
+  out.time = time_;
+  out.time_base = time_base_;
+  out.step = step_;
+  out.step_base = step_base_;
+  out.path = path_.segments();
+  out.path_start_step = path_start_step_;
+  out.path_steps = path_steps_;
+  out.path_start_lengths = path_start_lengths_;
+  out.path_start_strain = path_start_strain_;
+  out.lowest_undriven_energy = lowest_undriven_energy_;
+  return out;
+}
+
+void Simulation::restore(const EngineState& saved) {
+  const std::size_t n = particles_.size();
+  if (saved.input_index.size() != n || saved.position.size() != 3 * n ||
+      saved.velocity.size() != 3 * n || saved.force.size() != 3 * n)
+    throw Error("simulation: the saved run has " + std::to_string(saved.input_index.size()) +
+                " particles, this one " + std::to_string(n));
+  std::vector<std::int32_t> now_at(n, -1);  // input index -> current internal index
+  for (std::size_t k = 0; k < n; ++k)
+    now_at[static_cast<std::size_t>(particles_.input_index[k])] = static_cast<std::int32_t>(k);
+  std::vector<std::int32_t> order(n);
+  std::vector<bool> taken(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t input = saved.input_index[k];
+    if (input < 0 || static_cast<std::size_t>(input) >= n || taken[static_cast<std::size_t>(input)])
+      throw Error("simulation: the saved run's particle order is not a permutation");
+    taken[static_cast<std::size_t>(input)] = true;
+    order[k] = now_at[static_cast<std::size_t>(input)];
+  }
+  if (!saved.box.lengths.allFinite() || !(saved.box.lengths.minCoeff() > 0) ||
+      !(saved.time_step > 0))
+    throw Error("simulation: the saved run has no valid box or time step");
+  list_.restore(saved.list, n);
+  particles_.permute(order);
+  particles_.position = saved.position;
+  particles_.velocity = saved.velocity;
+  particles_.force = saved.force;
+  box_ = saved.box;
+  rate_ = saved.rate;
+  dt_ = saved.time_step;
+  time_ = saved.time;
+  time_base_ = saved.time_base;
+  step_ = saved.step;
+  step_base_ = saved.step_base;
+  path_ = StrainPath();
+  for (const StrainSegment& segment : saved.path) path_.then(segment.rate, segment.duration);
+  path_start_step_ = saved.path_start_step;
+  path_steps_ = saved.path_steps;
+  path_start_lengths_ = saved.path_start_lengths;
+  path_start_strain_ = saved.path_start_strain;
+  lowest_undriven_energy_ = saved.lowest_undriven_energy;
+}
+
 PackingState Simulation::state() const {
   PackingState out;
   out.box = box_;

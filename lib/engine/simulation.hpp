@@ -61,6 +61,25 @@ struct SimulationOptions {
   double max_energy_growth = 0.1;
 };
 
+// Everything that evolves during a run, exactly: a checkpoint (protocols/checkpoint_file.hpp)
+// holds it, and a Simulation made from the same input, scene and options and given it by
+// restore() continues bit for bit as the saved one would have. What comes from the input, the
+// scene and the options (radii, masses, ids, the contact law, the skin) is not part of it,
+// except for the internal order of the particles.
+struct EngineState {
+  std::vector<std::int32_t> input_index;          // N, the internal order
+  std::vector<double> position, velocity, force;  // 3N, internal order
+  NeighborList::Saved list;
+  PeriodicBox box;
+  Vec3 rate = Vec3::Zero();
+  double time_step = 0, time = 0, time_base = 0;
+  std::int64_t step = 0, step_base = 0;
+  std::vector<StrainSegment> path;
+  std::int64_t path_start_step = 0, path_steps = 0;
+  Vec3 path_start_lengths = Vec3::Ones(), path_start_strain = Vec3::Zero();
+  std::optional<double> lowest_undriven_energy;
+};
+
 class Simulation {
  public:
   // Copies the state's particles and box (positions need not be wrapped). Throws Error on an
@@ -101,6 +120,12 @@ class Simulation {
   const std::string& force_description() const { return force_loop_->description(); }
   std::int64_t neighbor_list_builds() const { return list_.builds(); }
   std::size_t neighbor_pairs() const { return list_.pair_count(); }
+
+  // --- Checkpoints ----------------------------------------------------------------------
+  EngineState engine_state() const;
+  // Continues from a saved engine state of a run that started from the same input (the
+  // particles are matched by their input index). Throws Error if it does not fit.
+  void restore(const EngineState& saved);
 
   // --- Observables -----------------------------------------------------------------------
   // The run as a packing state: input order, ids, wrapped positions, peculiar velocities, box

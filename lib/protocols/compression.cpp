@@ -13,7 +13,8 @@ namespace anisogran {
 
 CompressionResult compress_isotropically(const PackingState& initial, const Scene& scene,
                                          const CompressionOptions& options,
-                                         const SnapshotCallback& on_snapshot) {
+                                         const SnapshotCallback& on_snapshot,
+                                         Checkpoints* checkpoints) {
   const double start = volume_fraction(initial.particles, initial.box);
   const double target = options.target_volume_fraction;
   if (!(target > 0 && target < 1)) {
@@ -58,13 +59,40 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
   recorder.series().attributes["branch"] = loading ? "loading" : "unloading";
   recorder.series().attributes["volumetric_strain_rate"] =
       std::to_string(options.volumetric_strain_rate);
-  recorder.record(simulation, {0.0});
+  // A resumed run continues at stop `first_stop`, in its deformation (phase 0) or its
+  // relaxation (phase 1), with the relaxations done so far.
+  std::size_t first_stop = 0;
+  int phase = 0;
+  bool resumed = false;
+  if (checkpoints) {
+    checkpoints->series = &recorder.series();
+    resumed = checkpoints->resume_into(simulation, &recorder.series());
+    if (resumed) {
+      const Cursor& cursor = checkpoints->cursor;
+      first_stop = static_cast<std::size_t>(cursor.at("compress.stop"));
+      phase = static_cast<int>(cursor.at("compress.phase"));
+      const auto done = static_cast<std::size_t>(cursor.at("compress.relaxations"));
+      for (std::size_t r = 0; r < done; ++r) {
+        const std::string key = "compress.relaxation_" + std::to_string(r) + ".";
+        RelaxResult relaxed;
+        relaxed.stopped_by =
+            cursor.at(key + "equilibrium") != 0 ? RelaxStop::equilibrium : RelaxStop::step_limit;
+        relaxed.steps = static_cast<std::int64_t>(cursor.at(key + "steps"));
+        relaxed.ratios = {cursor.at(key + "kinetic_ratio"), cursor.at(key + "force_ratio")};
+        result.relaxations.push_back(relaxed);
+      }
+      if (first_stop >= stops.size() || phase < 0 || phase > 1)
+        throw Error("compress: the checkpoint's stop is past the path");
+    }
+  }
+  if (!resumed) recorder.record(simulation, {0.0});
   Progress progress(loading ? "compress" : "decompress", total_steps, options.quiet);
   const std::int64_t first_step = simulation.step();
   bool relaxing = false;  // the series follows the compression, not the relaxations
   // Progress counts the steps of the volume change only (the snapshots' relaxations are not in
   // total_steps); their time is in the rate, so the ETA includes the relaxations to come.
   std::int64_t relaxation_steps = 0;
+  for (const RelaxResult& done : result.relaxations) relaxation_steps += done.steps;
   simulation.set_observer(interval, [&](const Simulation& running) {
     if (relaxing) return;
     const Measurement m = recorder.record(running, {0.0});
@@ -72,20 +100,43 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
     detail << "nu = " << m.volume_fraction << ", P* = " << m.scaled_pressure;
     progress.update(running.step() - first_step - relaxation_steps, detail.str());
   });
+  const auto set_cursor = [&](std::size_t k, int now_phase) {
+    if (!checkpoints) return;
+    Cursor& cursor = checkpoints->cursor;
+    cursor["compress.stop"] = static_cast<double>(k);
+    cursor["compress.phase"] = now_phase;
+    cursor["compress.relaxations"] = static_cast<double>(result.relaxations.size());
+    for (std::size_t r = 0; r < result.relaxations.size(); ++r) {
+      const std::string key = "compress.relaxation_" + std::to_string(r) + ".";
+      const RelaxResult& relaxed = result.relaxations[r];
+      cursor[key + "equilibrium"] = relaxed.stopped_by == RelaxStop::equilibrium ? 1.0 : 0.0;
+      cursor[key + "steps"] = static_cast<double>(relaxed.steps);
+      cursor[key + "kinetic_ratio"] = relaxed.ratios.kinetic_ratio;
+      cursor[key + "force_ratio"] = relaxed.ratios.force_ratio;
+    }
+  };
 
-  for (std::size_t k = 0; k < stops.size(); ++k) {
-    const double now = volume_fraction(simulation.state().particles, simulation.box());
-    const double axis_strain = std::log(stops[k] / now) / 3.0;
-    // A start already at the target (to round-off) needs no deformation, only the relaxation.
-    if (std::abs(axis_strain) > 1e-14) {
-      simulation.set_strain_path(
-          StrainPath().then_until(Vec3::Constant(axis_rate), 0, axis_strain));
-      simulation.advance_path();
+  for (std::size_t k = first_stop; k < stops.size(); ++k) {
+    if (!resumed) {
+      const double now = volume_fraction(simulation.state().particles, simulation.box());
+      const double axis_strain = std::log(stops[k] / now) / 3.0;
+      // A start already at the target (to round-off) needs no deformation, only the relaxation.
+      if (std::abs(axis_strain) > 1e-14)
+        simulation.set_strain_path(
+            StrainPath().then_until(Vec3::Constant(axis_rate), 0, axis_strain));
+    }
+    const bool relaxation_pending = resumed && phase == 1;
+    resumed = false;
+    if (!relaxation_pending) {
+      set_cursor(k, 0);
+      advance_path(simulation, checkpoints);
     }
     const bool is_snapshot = k + 1 < stops.size();
     if (is_snapshot || options.relax_at_end) {
       relaxing = true;
-      result.relaxations.push_back(relax(simulation, options.relax_method, options.relax_criteria));
+      set_cursor(k, 1);
+      result.relaxations.push_back(
+          relax(simulation, options.relax_method, options.relax_criteria, checkpoints));
       relaxation_steps += result.relaxations.back().steps;
       relaxing = false;
       if (!options.quiet)
@@ -95,6 +146,7 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
     }
     if (is_snapshot && on_snapshot) on_snapshot(stops[k], simulation.state());
   }
+  if (checkpoints) checkpoints->series = nullptr;
   if (!options.relax_at_end) recorder.record(simulation, {0.0});
   simulation.set_observer(0, {});
   result.state = simulation.state();

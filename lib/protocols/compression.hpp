@@ -11,6 +11,7 @@
 
 #include "core/series.hpp"
 #include "core/state.hpp"
+#include "engine/checkpoint.hpp"
 #include "engine/relax.hpp"
 #include "engine/simulation.hpp"
 #include "scene/scene.hpp"
@@ -42,8 +43,11 @@ using SnapshotCallback = std::function<void(double volume_fraction, const Packin
 
 // Throws Error for a target outside (0, 1), a snapshot outside the travelled range, or a
 // non-positive rate; and whatever the engine throws on a blow-up.
+// With checkpoints: safe points along the path and in every relaxation (cursor "compress.*"
+// and "relax.*"); a pending saved run is continued from.
 CompressionResult compress_isotropically(const PackingState& initial, const Scene& scene,
                                          const CompressionOptions& options,
-                                         const SnapshotCallback& on_snapshot = {});
+                                         const SnapshotCallback& on_snapshot = {},
+                                         Checkpoints* checkpoints = nullptr);
 
 }  // namespace anisogran

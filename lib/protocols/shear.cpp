@@ -105,7 +105,8 @@ void check_box_reach(const PackingState& initial, double start, const ShearOptio
 }  // namespace
 
 ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
-                            const ShearOptions& options, const ShearSnapshotCallback& on_snapshot) {
+                            const ShearOptions& options, const ShearSnapshotCallback& on_snapshot,
+                            Checkpoints* checkpoints) {
   if (!(options.strain_rate > 0) || !std::isfinite(options.strain_rate)) {
     std::ostringstream message;
     message << "shear: --rate " << options.strain_rate << " must be a positive strain rate [1/s]";
@@ -135,7 +136,15 @@ ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
   recorder.series().attributes["strain_rate"] = exact_number(options.strain_rate);
   recorder.series().attributes["path"] = "undrained pure shear, E_dot = rate diag(-1,+1,0)";
   int leg = 0;
-  recorder.record(simulation, {0.0});
+  std::size_t first_stop = 0;
+  bool resumed = false;  // the path of the first stop is already set (and maybe followed)
+  if (checkpoints) {
+    checkpoints->series = &recorder.series();
+    resumed = checkpoints->resume_into(simulation, &recorder.series());
+    if (resumed) first_stop = static_cast<std::size_t>(checkpoints->cursor.at("shear.stop"));
+    if (first_stop >= stops.size()) throw Error("shear: the checkpoint's stop is past the path");
+  }
+  if (!resumed) recorder.record(simulation, {0.0});
   Progress progress("shear", total_steps, options.quiet);
   const std::int64_t first_step = simulation.step();
   simulation.set_observer(interval, [&](const Simulation& running) {
@@ -146,19 +155,25 @@ ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
   });
 
   const Vec3 loading_rate(-options.strain_rate, options.strain_rate, 0.0);
-  for (const Stop& stop : stops) {
+  for (std::size_t k = first_stop; k < stops.size(); ++k) {
+    const Stop& stop = stops[k];
     leg = stop.leg;
-    const double now = path_deviatoric_strain(simulation.box().strain);
-    const double increment = stop.deviatoric_strain - now;
-    if (std::abs(increment) > 1e-15) {
-      const Vec3 rate = increment > 0 ? loading_rate : Vec3(-loading_rate);
-      // eps_yy grows by increment / sqrt(2); the engine ends the segment on it exactly.
-      simulation.set_strain_path(StrainPath().then_until(rate, 1, increment / std::sqrt(2.0)));
-      simulation.advance_path();
+    if (!resumed) {
+      const double now = path_deviatoric_strain(simulation.box().strain);
+      const double increment = stop.deviatoric_strain - now;
+      if (std::abs(increment) > 1e-15) {
+        const Vec3 rate = increment > 0 ? loading_rate : Vec3(-loading_rate);
+        // eps_yy grows by increment / sqrt(2); the engine ends the segment on it exactly.
+        simulation.set_strain_path(StrainPath().then_until(rate, 1, increment / std::sqrt(2.0)));
+      }
     }
+    resumed = false;
+    if (checkpoints) checkpoints->cursor["shear.stop"] = static_cast<double>(k);
+    advance_path(simulation, checkpoints);
     if (stop.turning_point) recorder.record(simulation, {static_cast<double>(leg)});
     if (stop.snapshot && on_snapshot) on_snapshot(stop.deviatoric_strain, simulation.state());
   }
+  if (checkpoints) checkpoints->series = nullptr;
   simulation.set_observer(0, {});
   return {simulation.state(), recorder.series()};
 }

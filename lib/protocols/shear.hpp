@@ -10,6 +10,7 @@
 
 #include "core/series.hpp"
 #include "core/state.hpp"
+#include "engine/checkpoint.hpp"
 #include "engine/simulation.hpp"
 #include "scene/scene.hpp"
 
@@ -38,8 +39,11 @@ using ShearSnapshotCallback = std::function<void(double deviatoric_strain, const
 // Throws Error for a non-positive rate, an empty path, a leg of zero length, a snapshot the
 // path never reaches, or a turning point beyond the box's limit (a box length would fall to
 // twice the neighbour range 2 r_max + skin): checked before the first step.
+// With checkpoints: safe points along every leg (cursor "shear.*"), and a pending saved run is
+// continued from (its snapshots already written are not written again).
 ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
                             const ShearOptions& options,
-                            const ShearSnapshotCallback& on_snapshot = {});
+                            const ShearSnapshotCallback& on_snapshot = {},
+                            Checkpoints* checkpoints = nullptr);
 
 }  // namespace anisogran

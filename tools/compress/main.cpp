@@ -9,6 +9,7 @@
 #include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
+#include "protocols/checkpoint_file.hpp"
 #include "protocols/command_line.hpp"
 #include "protocols/compression.hpp"
 #include "scene/scene_of_state.hpp"
@@ -51,6 +52,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   add_relax_options(app, relax_line);
   add_simulation_options(app, compression.simulation);
+  CheckpointCommandLine checkpoint_line;
+  checkpoint_line.add_options(app);
   return run_tool_main(app, argc, argv, [&] {
     outputs.state = common.out;
     OutputPlan plan;
@@ -68,11 +71,16 @@ int main(int argc, char** argv) {
     compression.relax_method = relax_line.method();
     compression.relax_criteria = relax_line.criteria;
     compression.quiet = common.quiet;
+    Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
     const CompressionResult result = compress_isotropically(
-        initial, scene, compression, [&](double nu, const PackingState& snapshot) {
+        initial, scene, compression,
+        [&](double nu, const PackingState& snapshot) {
           outputs.write_snapshot(nu, snapshot, provenance);
-        });
+          checkpoints.wrote(outputs.snapshots().at(nu));
+        },
+        &checkpoints);
     outputs.write(result.state, result.series, provenance);
+    checkpoint_line.finish(common.out);
     std::ostringstream summary;
     summary << "compress: wrote " << common.out << " at nu = " << compression.target_volume_fraction
             << " (" << result.series.rows() << " series rows)";

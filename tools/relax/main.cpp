@@ -7,6 +7,7 @@
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "engine/relax.hpp"
+#include "protocols/checkpoint_file.hpp"
 #include "protocols/command_line.hpp"
 #include "scene/scene_of_state.hpp"
 
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
   add_relax_options(app, relax_line);
   SimulationOptions simulation_options;
   add_simulation_options(app, simulation_options);
+  CheckpointCommandLine checkpoint_line;
+  checkpoint_line.add_options(app);
   app.add_flag("--require-equilibrium", require_equilibrium,
                "fail (exit 1, no output) when the step limit stops the run");
   return run_tool_main(app, argc, argv, [&] {
@@ -31,16 +34,20 @@ int main(int argc, char** argv) {
     plan.check();  // before anything is read or computed
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
-    Simulation simulation(initial, scene, simulation_options);
-    const RelaxResult result = relax(simulation, relax_line.method(), relax_line.criteria);
-    if (result.stopped_by == RelaxStop::step_limit && require_equilibrium)
-      throw Error(common.in + ": no equilibrium: " + describe(result));
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
+    Simulation simulation(initial, scene, simulation_options);
+    Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
+    checkpoints.resume_into(simulation);
+    const RelaxResult result =
+        relax(simulation, relax_line.method(), relax_line.criteria, &checkpoints);
+    if (result.stopped_by == RelaxStop::step_limit && require_equilibrium)
+      throw Error(common.in + ": no equilibrium: " + describe(result));
     PackingState relaxed = simulation.state();
     relaxed.provenance = make_provenance("relax", argc, argv, inputs);
     relaxed.provenance.run_record = relax_run_record(result);
     write_state(common.out, relaxed);
+    checkpoint_line.finish(common.out);
     // The outcome on stdout (one machine-readable line), unless --quiet.
     if (!common.quiet)
       std::cout << "relax: " << to_string(relax_line.method()) << ": " << describe(result) << "\n";

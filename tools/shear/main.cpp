@@ -8,6 +8,7 @@
 #include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
+#include "protocols/checkpoint_file.hpp"
 #include "protocols/command_line.hpp"
 #include "protocols/shear.hpp"
 #include "scene/scene_of_state.hpp"
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
       ->check(non_negative_number())
       ->capture_default_str();
   add_simulation_options(app, shear.simulation);
+  CheckpointCommandLine checkpoint_line;
+  checkpoint_line.add_options(app);
   return run_tool_main(app, argc, argv, [&] {
     if (turning_points.empty() && !*to_option) throw UsageError("give --to or --turning-points");
     shear.turning_points = turning_points.empty() ? std::vector<double>{to} : turning_points;
@@ -53,17 +56,24 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
     const Provenance provenance = make_provenance("shear", argc, argv, inputs);
+    Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
     const ShearResult result = [&] {
       try {
-        return shear_undrained(initial, scene, shear,
-                               [&](double strain, const PackingState& snapshot) {
-                                 outputs.write_snapshot(strain, snapshot, provenance);
-                               });
+        return shear_undrained(
+            initial, scene, shear,
+            [&](double strain, const PackingState& snapshot) {
+              outputs.write_snapshot(strain, snapshot, provenance);
+              checkpoints.wrote(outputs.snapshots().at(strain));
+            },
+            &checkpoints);
+      } catch (const Interrupted&) {
+        throw;
       } catch (const Error& e) {
         throw Error(common.in + ": " + e.what());  // every run-time failure names the input
       }
     }();
     outputs.write(result.state, result.series, provenance);
+    checkpoint_line.finish(common.out);
     std::ostringstream summary;
     summary << "shear: wrote " << common.out << " (" << result.series.rows() << " series rows)";
     info(common, summary.str());

@@ -53,7 +53,7 @@ rule compress_initial:
     shell:
         "{params.bin}/compress --in {input} --nu {params.nu} --rate {params.rate} --relax"
         " --series {output.series} --series-interval {params.interval} {params.extra}"
-        " --threads {threads} --out {output.state} > {log} 2>&1"
+        " --threads {threads} --resume --out {output.state} > {log} 2>&1"
 
 
 rule compress_load:
@@ -79,7 +79,7 @@ rule compress_load:
     shell:
         "{params.bin}/compress --in {input} --nu {params.nu} --rate {params.rate}"
         " --series {output.series} --series-interval {params.interval} {params.extra}"
-        " --threads {threads} --out {output.state} > {log} 2>&1"
+        " --threads {threads} --resume --out {output.state} > {log} 2>&1"
 
 
 rule compress_unload:
@@ -111,7 +111,7 @@ rule compress_unload:
         "mkdir -p {output.states} && "
         "{params.bin}/compress --in {input} --nu {params.nu} --rate {params.rate}"
         " --series {output.series} --series-interval {params.interval} {params.snapshots}"
-        " {params.extra} --threads {threads} --out {output.state} > {log} 2>&1"
+        " {params.extra} --threads {threads} --resume --out {output.state} > {log} 2>&1"
 
 
 rule measure_unloading_state:

@@ -33,7 +33,7 @@ rule shear:
         "mkdir -p {output.snapshots} && "
         "{params.bin}/shear --in {params.state} --rate {params.rate} --to {params.to}"
         " --series {output.series} --series-interval {params.interval} {params.snapshots}"
-        " {params.extra} --threads {threads} --out {output.state} > {log} 2>&1"
+        " {params.extra} --threads {threads} --resume --out {output.state} > {log} 2>&1"
 
 
 rule shear_cyclic:
@@ -60,7 +60,7 @@ rule shear_cyclic:
     shell:
         "{params.bin}/shear --in {params.state} --rate {params.rate}"
         " --turning-points {params.turning} --series {output.series}"
-        " --series-interval {params.interval} {params.extra} --threads {threads}"
+        " --series-interval {params.interval} {params.extra} --threads {threads} --resume"
         " --out {output.state} > {log} 2>&1"
 
 
@@ -82,7 +82,7 @@ rule relax:
         bench("relax", "w{w}_nu{nu}_eps{eps}")
     threads: THREADS_PROBE
     shell:
-        "{params.bin}/relax --in {params.state} {params.extra} --threads {threads}"
+        "{params.bin}/relax --in {params.state} {params.extra} --threads {threads} --resume"
         " --out {output} > {log} 2>&1"
 
 
