@@ -3,8 +3,10 @@
 # particles, the strain rates, the number of volume fractions, of states and of probe
 # amplitudes. docs/workflow.md has the cost of each step (from results/<name>/benchmarks.csv).
 # Differences from the paper (config/paper.yaml): N = 1000 instead of 9261, rates of 100 1/s
-# instead of 28.39 (shear and compression), 5 + 6 volume fractions, 8 states per nu, 4 probe
+# instead of 28.39 (shear and compression), 5 + 8 volume fractions, 8 states per nu, 4 probe
 # amplitudes. Measured costs: docs/workflow.md (about 13-15 minutes on 2 cores).
+# Every key, its type, unit and range: workflow/schemas/config.schema.yaml (checked when the
+# workflow loads; a misspelt key stops it).
 
 name: default              # results/<name>/
 results_root: results
@@ -52,12 +54,12 @@ states:
   strains: [0.0065, 0.02, 0.04, 0.07, 0.11, 0.17, 0.24, 0.31]   # at every nu_main
   initial_up_to: 0.0065    # "initial" (nearly isotropic) states: eps_dev <= this
   steady_from: 0.2         # steady-state averages: eps_dev >= this
-relax: {}                  # relax options, e.g. {method: fire, kinetic-tolerance: 1e-8}
+relax: {}                  # relax options, e.g. {relax-method: fire, kinetic-tolerance: 1.0e-8}
 moduli:
   amplitude: 1.0e-6        # probe --moduli amplitude (3 d eps_v and d eps_dev)
   options: {}
 probe:
-  options: {}              # e.g. {rate: 1e-2} (probe strain rate [1/s])
+  options: {}              # e.g. {rate: 1.0e-2} (probe strain rate [1/s])
 
 # Amplitude sweeps (F6-F8) of the nearly isotropic and the steady state at sweep.nu, and the
 # probes of every state along the path at sweep.nu (panels (a) of F10-F13).

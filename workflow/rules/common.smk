@@ -26,14 +26,14 @@ EXCLUSIVE_OPTIONS = [{"rate", "probe-steps"}]
 
 
 def options(*sections):
-    """Extra command-line options from config mappings {option: value}, e.g.
-    {method: fire, kinetic-tolerance: 1e-8} -> '--method fire --kinetic-tolerance 1e-08'.
-    A value true gives a bare flag, false/None leaves the option out. With several sections a
-    later one overrides the earlier ones key by key (and drops the options its keys exclude)."""
+    """Extra command-line options from config mappings {option: value} (their option names are
+    in workflow/schemas/config.schema.yaml), e.g. {relax-method: fire, kinetic-tolerance: 1.0e-8}
+    -> '--relax-method fire --kinetic-tolerance 1e-08'. A value true gives a bare flag, false
+    leaves the option out. With several sections a later one overrides the earlier ones key by
+    key (and drops the options its keys exclude)."""
     merged = {}
     for section in sections:
-        for key, value in (cfg(*section, default={}) or {}).items():
-            key = key.replace("_", "-")
+        for key, value in cfg(*section, default={}).items():
             for group in EXCLUSIVE_OPTIONS:
                 if key in group:
                     for other in group - {key}:
@@ -44,7 +44,7 @@ def options(*sections):
         flag = f"--{key}"
         if value is True:
             parts.append(flag)
-        elif value is False or value is None:
+        elif value is False:
             continue
         else:
             parts.append(f"{flag} {value}")

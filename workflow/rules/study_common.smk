@@ -20,17 +20,11 @@ STUDY_KNOB_STAGE = {
 
 
 def _study_check():
+    """Relations between the study's keys (each key alone: workflow/schemas/config.schema.yaml)."""
     problems = []
-    for knob in ("particles", "compression_rate", "time_step", "shear_rate", "relaxation",
-                 "amplitude", "probe_steps"):
-        if knob not in STUDY_REF:
-            problems.append(f"study.reference.{knob} is missing")
     for knob, sweep in STUDY_SWEEPS.items():
-        if knob not in STUDY_KNOB_STAGE:
-            problems.append(f"study.sweeps.{knob}: unknown knob (known: {', '.join(STUDY_KNOB_STAGE)})")
-            continue
-        values = [str(v) for v in sweep.get("values", [])]
-        if str(sweep.get("most_accurate")) not in values:
+        values = [str(v) for v in sweep["values"]]
+        if str(sweep["most_accurate"]) not in values:
             problems.append(f"study.sweeps.{knob}.most_accurate must be one of its values {values}")
         if knob == "relaxation":
             for v in values:
