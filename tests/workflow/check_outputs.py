@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Checks the outputs of one workflow run: check_outputs.py RESULTS_DIR [REPORT_HTML ...].
-Every figure F01-F14 as PNG (magic bytes, non-empty, plausible size) and PDF (%PDF), the
-Table 1 files, params.yaml (a YAML mapping), benchmarks.csv, and every .h5 under the folder
-opens with h5py and is a packing state or a series with at least one row."""
+Every figure of workflow/figures.yaml as PNG (magic bytes, non-empty, plausible size) and PDF
+(%PDF) and its further outputs, the Table 1 files, params.yaml (a YAML mapping), benchmarks.csv,
+and every .h5 under the folder opens with h5py and is a packing state or a series with at least
+one row."""
 
 import csv
 import glob
@@ -12,9 +13,10 @@ import sys
 import h5py
 import yaml
 
-FIGURES = ["F01_stress", "F02_changewithnu", "F03_fabric", "F04_fabriccomparison",
-           "F05_schematic", "F06_long", "F07_coordination_probes", "F08_BGampli", "F09_elas",
-           "F10_bulk", "F11_A1", "F12_A2", "F13_shear_all", "F14_cyclic"]
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow",
+                       "figures.yaml")) as figures_file:
+    FIGURE_TABLE = yaml.safe_load(figures_file)
+FIGURES = [f"{fid}_{entry['name']}" for fid, entry in FIGURE_TABLE.items()]
 
 
 def main():
@@ -63,6 +65,9 @@ def main():
     for name in FIGURES:
         need(f"{res}/figures/{name}.png", png, "figure")
         need(f"{res}/figures/{name}.pdf", pdf, "figure")
+    for fid, entry in FIGURE_TABLE.items():
+        for path in entry.get("output", {}).values():
+            need(f"{res}/{path}", text, f"written with {fid}")
     need(f"{res}/figures/timings.png", png, "timings")
     need(f"{res}/fit/table.md", text, "Table 1, Markdown")
     need(f"{res}/fit/table.csv", table_csv, "Table 1, CSV")

@@ -2,8 +2,9 @@
 # paths of every file. Each file name carries its wildcard values formatted by fmt() (shortest
 # "%.6g" form: 0.706, 0.0065, 1e-06), so a path can be built from a number and parsed back.
 
-import math
 import os
+
+import yaml
 
 
 def fmt(value):
@@ -72,6 +73,11 @@ BENCH = f"{RES}/benchmarks"
 SCENE = cfg("scene")
 THREADS_SIM = int(cfg("threads", "simulation", default=1))
 THREADS_PROBE = int(cfg("threads", "probe", default=1))
+
+# The figures, by id: file name, script, report title, inputs (workflow/figures.yaml).
+with open(os.path.join(workflow.basedir, "figures.yaml")) as figures_file:
+    FIGURES = yaml.safe_load(figures_file)
+ENABLED = cfg("figures", default=list(FIGURES))
 
 # --- the grid ----------------------------------------------------------------------------------
 W_MAIN = fmt(cfg("polydispersity", default=3))
@@ -173,6 +179,9 @@ def _check_grid():
         problems.append("sweep.amplitudes is empty")
     if set(LU_AMPLITUDES) != {"small", "medium", "large"}:
         problems.append("load_unload.amplitudes needs the keys small, medium, large")
+    for fid in ENABLED:
+        if fid not in FIGURES:
+            problems.append(f"figures: {fid} is not a figure of workflow/figures.yaml")
     if problems:
         raise ValueError("config: " + "; ".join(problems))
 
@@ -252,27 +261,8 @@ CYC_DEM = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/series.h5"
 CYC_MODEL = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/model.h5"
 CYC_INITIAL = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/initial_measure.h5"
 
-FIGURES = {
-    "F01": "stress",
-    "F02": "changewithnu",
-    "F03": "fabric",
-    "F04": "fabriccomparison",
-    "F05": "schematic",
-    "F06": "long",
-    "F07": "coordination_probes",
-    "F08": "BGampli",
-    "F09": "elas",
-    "F10": "bulk",
-    "F11": "A1",
-    "F12": "A2",
-    "F13": "shear_all",
-    "F14": "cyclic",
-}
-ENABLED = [f for f in cfg("figures", default=list(FIGURES)) if f in FIGURES]
-
-
 def figure(fid, ext):
-    return f"{RES}/figures/{fid}_{FIGURES[fid]}.{ext}"
+    return f"{RES}/figures/{fid}_{FIGURES[fid]['name']}.{ext}"
 
 
 def log(rule_name, pattern=""):

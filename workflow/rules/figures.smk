@@ -1,6 +1,7 @@
-# Figures F1-F14 (DESIGN.md "Figures and table to reproduce"): one rule and one script each,
-# PNG (in the report) and PDF. Scripts read series HDF5 files (h5py) via scripts/common.py; the
-# figures that mark the paper's values depend on config/paper_values.yaml (PAPER_VALUES).
+# Figures F1-F14: one rule figure_<id> and one script each, from the table workflow/figures.yaml
+# (FIGURES), PNG (in the report) and PDF. Scripts read series HDF5 files (h5py) via
+# scripts/common.py; the figures that mark the paper's values depend on
+# config/paper_values.yaml (PAPER_VALUES).
 
 
 PLOT_PARAMS = {
@@ -21,286 +22,59 @@ PLOT_PARAMS = {
 }
 
 
-rule figure_F01:
-    input:
-        shear=[shear_series(W_MAIN, nu) for nu in NU_MAIN],
-    output:
-        png=report(figure("F01", "png"), caption="../report/F01.rst", category="F1 stress along the shear path"),
-        pdf=figure("F01", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F01"),
-    benchmark:
-        bench("figure_F01")
-    threads: 1
-    script:
-        "../scripts/fig_f01_stress.py"
+# The file sets the figures read, by the names workflow/figures.yaml gives them.
+FIGURE_FILES = {
+    "paper_values": PAPER_VALUES,
+    "shear_main": [shear_series(W_MAIN, nu) for nu in NU_MAIN],
+    "shear_change": [shear_series(W_MAIN, nu) for nu in NU_CHANGE],
+    "shear_fabric_comparison": [shear_series(w, FAB_NU) for w in FAB_WS],
+    "shear_sweep": shear_series(W_MAIN, NU_SWEEP),
+    "path_tables_main": [path_table(W_MAIN, nu) for nu in NU_MAIN],
+    "path_table_sweep": path_table(W_MAIN, NU_SWEEP),
+    "sweep_probes": [probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
+    "load_unload_probes": [
+        load_unload_file(W_MAIN, nu, LU_STRAIN, m, LU_AMPLITUDES[s])
+        for s in ("small", "medium", "large")
+        for nu in LU_NUS
+        for m in MODES
+    ],
+    "path_probes_isotropic": path_probes("isotropic"),
+    "path_probes_deviatoric": path_probes("deviatoric"),
+    "fit_params": FIT_PARAMS,
+    "unloading_branch_fit": f"{RES}/model/w{W_MAIN}/unloading_fit.h5",
+    "unloading_branch_paper": f"{RES}/model/w{W_MAIN}/unloading_paper.h5",
+    "model_states_fit": [f"{RES}/model/w{W_MAIN}/nu{nu}_fit.h5" for nu in NU_MAIN],
+    "cyclic_dem": CYC_DEM,
+    "cyclic_model": CYC_MODEL,
+}
 
-rule figure_F02:
-    input:
-        paper=PAPER_VALUES,
-        shear=[shear_series(W_MAIN, nu) for nu in NU_CHANGE],
-        paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
-    output:
-        png=report(figure("F02", "png"), caption="../report/F02.rst", category="F2 change with volume fraction"),
-        pdf=figure("F02", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F02"),
-    benchmark:
-        bench("figure_F02")
-    threads: 1
-    script:
-        "../scripts/fig_f02_changewithnu.py"
 
-rule figure_F03:
-    input:
-        shear=[shear_series(W_MAIN, nu) for nu in NU_MAIN],
-    output:
-        png=report(figure("F03", "png"), caption="../report/F03.rst", category="F3 fabric along the shear path"),
-        pdf=figure("F03", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F03"),
-    benchmark:
-        bench("figure_F03")
-    threads: 1
-    script:
-        "../scripts/fig_f03_fabric.py"
+for figure_id, entry in FIGURES.items():
 
-rule figure_F04:
-    input:
-        shear=[shear_series(w, FAB_NU) for w in FAB_WS],
-    output:
-        png=report(figure("F04", "png"), caption="../report/F04.rst", category="F4 fabric definitions"),
-        pdf=figure("F04", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F04"),
-    benchmark:
-        bench("figure_F04")
-    threads: 1
-    script:
-        "../scripts/fig_f04_fabriccomparison.py"
-
-rule figure_F05:
-    input:
-        shear=shear_series(W_MAIN, NU_SWEEP),
-        path=path_table(W_MAIN, NU_SWEEP),
-    output:
-        png=report(figure("F05", "png"), caption="../report/F05.rst", category="F5 chosen states"),
-        pdf=figure("F05", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F05"),
-    benchmark:
-        bench("figure_F05")
-    threads: 1
-    script:
-        "../scripts/fig_f05_schematic.py"
-
-rule figure_F06:
-    input:
-        paper=PAPER_VALUES,
-        probes=[probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
-        path=path_table(W_MAIN, NU_SWEEP),
-        fit=FIT_PARAMS,
-    output:
-        png=report(figure("F06", "png"), caption="../report/F06.rst", category="F6 probe amplitude sweeps"),
-        pdf=figure("F06", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F06"),
-    benchmark:
-        bench("figure_F06")
-    threads: 1
-    script:
-        "../scripts/fig_f06_long.py"
-
-rule figure_F07:
-    input:
-        paper=PAPER_VALUES,
-        probes=[probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
-    output:
-        png=report(figure("F07", "png"), caption="../report/F07.rst", category="F7 coordination change in probes"),
-        pdf=figure("F07", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F07"),
-    benchmark:
-        bench("figure_F07")
-    threads: 1
-    script:
-        "../scripts/fig_f07_coordination.py"
-
-rule figure_F08:
-    input:
-        paper=PAPER_VALUES,
-        probes=[probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
-        path=path_table(W_MAIN, NU_SWEEP),
-    output:
-        png=report(figure("F08", "png"), caption="../report/F08.rst", category="F8 moduli versus amplitude"),
-        pdf=figure("F08", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F08"),
-    benchmark:
-        bench("figure_F08")
-    threads: 1
-    script:
-        "../scripts/fig_f08_bgampli.py"
-
-rule figure_F09:
-    input:
-        probes=[load_unload_file(W_MAIN, nu, LU_STRAIN, m, LU_AMPLITUDES[s]) for s in ('small', 'medium', 'large') for nu in LU_NUS for m in MODES],
-    output:
-        png=report(figure("F09", "png"), caption="../report/F09.rst", category="F9 loading-unloading probes"),
-        pdf=figure("F09", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F09"),
-    benchmark:
-        bench("figure_F09")
-    threads: 1
-    script:
-        "../scripts/fig_f09_elas.py"
-
-rule figure_F10:
-    input:
-        paper=PAPER_VALUES,
-        probes=path_probes('isotropic'),
-        paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
-        fit=FIT_PARAMS,
-        branch_fit=f"{RES}/model/w{W_MAIN}/unloading_fit.h5",
-        branch_paper=f"{RES}/model/w{W_MAIN}/unloading_paper.h5",
-    output:
-        png=report(figure("F10", "png"), caption="../report/F10.rst", category="F10 bulk modulus"),
-        pdf=figure("F10", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F10"),
-    benchmark:
-        bench("figure_F10")
-    threads: 1
-    script:
-        "../scripts/fig_f10_bulk.py"
-
-rule figure_F11:
-    input:
-        paper=PAPER_VALUES,
-        probes=path_probes('deviatoric'),
-        paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
-        fit=FIT_PARAMS,
-    output:
-        png=report(figure("F11", "png"), caption="../report/F11.rst", category="F11 first anisotropy modulus"),
-        pdf=figure("F11", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F11"),
-    benchmark:
-        bench("figure_F11")
-    threads: 1
-    script:
-        "../scripts/fig_f11_a1.py"
-
-rule figure_F12:
-    input:
-        paper=PAPER_VALUES,
-        probes=path_probes('isotropic'),
-        paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
-        fit=FIT_PARAMS,
-    output:
-        png=report(figure("F12", "png"), caption="../report/F12.rst", category="F12 second anisotropy modulus"),
-        pdf=figure("F12", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F12"),
-    benchmark:
-        bench("figure_F12")
-    threads: 1
-    script:
-        "../scripts/fig_f12_a2.py"
-
-rule figure_F13:
-    input:
-        paper=PAPER_VALUES,
-        probes=path_probes('deviatoric'),
-        paths=[path_table(W_MAIN, nu) for nu in NU_MAIN],
-        fit=FIT_PARAMS,
-        model_states=[f"{RES}/model/w{W_MAIN}/nu{nu}_fit.h5" for nu in NU_MAIN],
-        branch_fit=f"{RES}/model/w{W_MAIN}/unloading_fit.h5",
-        branch_paper=f"{RES}/model/w{W_MAIN}/unloading_paper.h5",
-    output:
-        png=report(figure("F13", "png"), caption="../report/F13.rst", category="F13 octahedral shear modulus"),
-        pdf=figure("F13", "pdf"),
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F13"),
-    benchmark:
-        bench("figure_F13")
-    threads: 1
-    script:
-        "../scripts/fig_f13_shear_all.py"
-
-rule figure_F14:
-    input:
-        paper=PAPER_VALUES,
-        dem=CYC_DEM,
-        model=CYC_MODEL,
-    output:
-        png=report(figure("F14", "png"), caption="../report/F14.rst", category="F14 cyclic shear test"),
-        pdf=figure("F14", "pdf"),
-        comparison=f"{RES}/cyclic_comparison.csv",
-    params:
-        **PLOT_PARAMS,
-    conda:
-        "../envs/python.yaml"
-    log:
-        log("figure_F14"),
-    benchmark:
-        bench("figure_F14")
-    threads: 1
-    script:
-        "../scripts/fig_f14_cyclic.py"
+    rule:
+        name:
+            f"figure_{figure_id}"
+        input:
+            **{key: FIGURE_FILES[files] for key, files in entry["input"].items()},
+        output:
+            png=report(
+                figure(figure_id, "png"),
+                caption=f"../report/{figure_id}.rst",
+                category=entry["title"],
+            ),
+            pdf=figure(figure_id, "pdf"),
+            **{key: f"{RES}/{path}" for key, path in entry.get("output", {}).items()},
+        params:
+            **PLOT_PARAMS,
+        conda:
+            "../envs/python.yaml"
+        log:
+            log(f"figure_{figure_id}"),
+        benchmark:
+            bench(f"figure_{figure_id}")
+        threads: 1
+        script:
+            f"../scripts/{entry['script']}"
 
 
 rule timings:
