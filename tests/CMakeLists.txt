@@ -63,4 +63,8 @@ add_test(NAME workflow_smoke
          COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(workflow_smoke PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
                      RUN_SERIAL TRUE LABELS workflow)
+# Dry runs only (no tool is run; seconds): every shipped config plans its jobs, a misspelt key or a
+# value out of range stops the workflow naming it (workflow/schemas/config.schema.yaml).
+add_test(NAME workflow_config COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/dry_run.py)
+set_tests_properties(workflow_config PROPERTIES TIMEOUT 300 LABELS workflow)
 # --- end of workflow smoke test ------------------------------------------------------------------
