@@ -67,4 +67,7 @@ set_tests_properties(workflow_smoke PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
 # value out of range stops the workflow naming it (workflow/schemas/config.schema.yaml).
 add_test(NAME workflow_config COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/dry_run.py)
 set_tests_properties(workflow_config PROPERTIES TIMEOUT 300 LABELS workflow)
+# The docs' config-key and figure tables follow the schema and workflow/figures.yaml.
+add_test(NAME workflow_tables COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/check_tables.py)
+set_tests_properties(workflow_tables PROPERTIES TIMEOUT 60 LABELS workflow)
 # --- end of workflow smoke test ------------------------------------------------------------------

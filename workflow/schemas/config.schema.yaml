@@ -4,11 +4,11 @@
 # value out of range stops the dry run with its name instead of falling back to a default.
 # Relations between keys (sweep.nu among nu_main, states inside shear.to, ...) are checked in
 # rules/common.smk and rules/study_common.smk. docs/workflow.md shows this file as a table
-# (workflow/scripts/config_keys.py writes it; tests/workflow/check_tables.py compares).
+# (scripts/config_keys.py prints it; tests/workflow/check_tables.py compares).
 #
-# The `options` mappings are extra command-line options of one tool, {option: value} without the
-# leading "--" (true: a bare flag, false: left out); they list the options the rule does not set
-# itself, with the range the tool checks (`<tool> --help`).
+# The `options` mappings (title `tool options`) are extra command-line options of one tool,
+# {option: value} without the leading "--" (true: a bare flag, false: left out); they list the
+# options the rule does not set itself, with the range the tool checks (`<tool> --help`).
 
 $schema: "http://json-schema.org/draft-07/schema#"
 description: anisogran workflow configuration
@@ -138,6 +138,7 @@ properties:
         $ref: "#/definitions/series_interval"
       options:
         description: options of every compress
+        title: tool options
         type: object
         additionalProperties: false
         properties: &relax_options
@@ -164,6 +165,7 @@ properties:
             $ref: "#/definitions/positive_number"
       initial_options:
         description: options of the gas -> nu0 compression (after `options`)
+        title: tool options
         type: object
         additionalProperties: false
         properties: *relax_options
@@ -182,6 +184,7 @@ properties:
         $ref: "#/definitions/series_interval"
       options:
         description: options of every shear (also the cyclic one)
+        title: tool options
         type: object
         additionalProperties: false
         properties:
@@ -211,6 +214,7 @@ properties:
         $ref: "#/definitions/deviatoric_strain"
   relax:
     description: options of relax
+    title: tool options
     type: object
     additionalProperties: false
     properties: &relax_tool_options
@@ -227,6 +231,7 @@ properties:
         $ref: "#/definitions/probe_amplitude"
       options:
         description: options of probe --moduli
+        title: tool options
         type: object
         additionalProperties: false
         properties:
@@ -246,6 +251,7 @@ properties:
     properties:
       options:
         description: options of every probe --mode (sweeps, path probes, load-unload probes)
+        title: tool options
         type: object
         additionalProperties: false
         properties: &probe_options
@@ -304,6 +310,7 @@ properties:
             $ref: "#/definitions/probe_amplitude"
       options:
         description: options of these probes, over probe.options (rate or probe-steps replaces the other)
+        title: tool options
         type: object
         additionalProperties: false
         properties: *probe_options
@@ -343,6 +350,7 @@ properties:
         pattern: "^(dev|vol):[+-]?[0-9.eE+-]+(,(dev|vol):[+-]?[0-9.eE+-]+)*$"
       predict_options:
         description: options of predict along the cyclic path
+        title: tool options
         type: object
         additionalProperties: false
         properties:
@@ -371,6 +379,7 @@ properties:
     properties:
       options:
         description: options of fit
+        title: tool options
         type: object
         additionalProperties: false
         properties:
@@ -446,6 +455,7 @@ properties:
           properties:
             options:
               description: options of relax
+              title: tool options
               type: object
               additionalProperties: false
               properties: *relax_tool_options
