@@ -393,7 +393,7 @@ properties:
         description: shear series given to fit (default nu_main; each one of nu_main or nu_change)
         $ref: "#/definitions/volume_fractions"
   figures:
-    description: the figures drawn, ids of workflow/figures.yaml (default all; [] none and no Table 1)
+    description: the figures drawn, ids of workflow/figures.yaml (default all)
     type: array
     uniqueItems: true
     items: {type: string, pattern: "^F[0-9]{2}$"}
