@@ -5,6 +5,7 @@
 #   scene/     contact laws and effects a scene lists                (section 2, Eq. contactmodel)
 #   measures/  coordination, stress, fabric, invariants              (sections 2.1-2.3)
 #   engine/    neighbour search, force loop, integrator, deforming box, relaxation (sections 2-3)
+#   interchange/ states for other programs: XDMF sidecars (ParaView), LAMMPS data and dump files
 #   protocols/ the test procedures of section 3: compression, relaxation, undrained shear,
 #              with series recording and progress reports
 #   probes/    strain probes and linear-response moduli              (section 4)
@@ -34,7 +35,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 target_sources(anisogran_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_scene.cpp)
 anisogran_module(measures anisogran_scene)
 anisogran_module(engine anisogran_measures)
-anisogran_module(protocols anisogran_engine)
+anisogran_module(interchange anisogran_engine)
+anisogran_module(protocols anisogran_interchange)
 anisogran_module(probes anisogran_protocols)
 anisogran_module(packing anisogran_measures)
 anisogran_module(model anisogran_core)

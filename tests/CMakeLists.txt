@@ -21,7 +21,7 @@ function(anisogran_test source library)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(module core scene packing measures engine protocols probes model)
+foreach(module core scene packing measures engine interchange protocols probes model)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${module}/test_*.cpp)
   foreach(source ${sources})
     anisogran_test(${source} anisogran_${module})
@@ -35,26 +35,40 @@ foreach(source ${tool_tests})
   add_dependencies(${name} ${ANISOGRAN_TOOL_NAMES})  # tool tests run bin/<tool> (often several)
 endforeach()
 
-# --- hard cases (label "hard"; docs/hard_cases.md) ---------------------------------------------
-# Numerically hard inputs (near jamming, high compression, tiny probes, long shear, degenerate
-# inputs, the model's edges, degenerate fits): each case asserts stability and a correct outcome,
-# and has its own time limit so that nothing can hang. `ctest -L hard` runs them alone.
-file(GLOB hard_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hard/test_*.cpp)
-foreach(source ${hard_tests})
+# A GoogleTest executable that runs the built tools, registered with the given CTest properties
+# (a label, a time limit, fixtures).
+function(anisogran_labelled_test source)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE anisogran anisogran_test_support GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${ANISOGRAN_WARNINGS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   add_dependencies(${name} ${ANISOGRAN_TOOL_NAMES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARGN})
+endfunction()
+
+# --- hard cases (label "hard"; docs/hard_cases.md) ---------------------------------------------
+# Numerically hard inputs (near jamming, high compression, tiny probes, long shear, degenerate
+# inputs, the model's edges, degenerate fits): each case asserts stability and a correct outcome,
+# and has its own time limit so that nothing can hang. `ctest -L hard` runs them alone.
+file(GLOB hard_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hard/test_*.cpp)
+foreach(source ${hard_tests})
+  anisogran_labelled_test(${source} TIMEOUT 120 LABELS hard FIXTURES_REQUIRED hard_inputs)
+  get_filename_component(name ${source} NAME_WE)
   target_compile_definitions(${name} PRIVATE
     ANISOGRAN_HARD_INPUTS="${CMAKE_BINARY_DIR}/hard-inputs")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 120 LABELS hard FIXTURES_REQUIRED hard_inputs)
 endforeach()
 add_test(NAME hard_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hard/make_inputs.sh
                                   ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/hard-inputs)
 set_tests_properties(hard_inputs PROPERTIES TIMEOUT 120 LABELS hard FIXTURES_SETUP hard_inputs)
+
+# --- ParaView (label "viewer") -------------------------------------------------------------------
+# A state's XDMF sidecar opened headless by pvpython (Debian package python3-paraview, not
+# installed by scripts/setup.sh: about 0.5 GB); exit 77 (skipped) where pvpython is absent. The
+# sidecar's XML and datasets are checked everywhere by ConvertTool.* (check_xdmf.py).
+add_test(NAME xdmf_paraview
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/paraview_open.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(xdmf_paraview PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS viewer)
 
 # --- workflow smoke test (owner: workflow; tests/workflow/smoke.sh) ------------------------------
 # Runs the whole Snakemake DAG on config/tiny.yaml into a temporary folder and checks every

@@ -50,4 +50,12 @@ struct PackingState {
   Provenance provenance;  // filled on read; set by write_state's caller through make_provenance
 };
 
+// Per-particle quantities derived from the contacts, stored beside a state for viewers
+// (/particles/contacts and /particles/stress, docs/format.md). Readers never take them from a
+// file: they follow from the state and are recomputed by whoever writes one.
+struct ParticleFields {
+  std::vector<std::int64_t> contacts;  // contacts of each particle
+  std::vector<Mat3> stress;            // Pa, per-particle stress (measures/stress.hpp)
+};
+
 }  // namespace anisogran

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <numeric>
 #include <unordered_map>
 
 #include "core/hdf5_file.hpp"
@@ -94,6 +95,23 @@ void check_values(const PackingState& state, const Fail& fail) {
   }
 }
 
+// The optional per-particle fields: absent, or one finite entry per particle.
+void check_fields(const ParticleFields& fields, std::size_t n, const Fail& fail) {
+  if (!fields.contacts.empty() && fields.contacts.size() != n)
+    fail("dataset /particles/contacts", std::to_string(fields.contacts.size()) +
+                                            " entries, expected one per particle (" +
+                                            std::to_string(n) + ")");
+  if (fields.stress.empty()) return;
+  if (fields.stress.size() != n)
+    fail("dataset /particles/stress", std::to_string(fields.stress.size()) +
+                                          " entries, expected one per particle (" +
+                                          std::to_string(n) + ")");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!fields.stress[i].allFinite())
+      fail("dataset /particles/stress",
+           "particle " + std::to_string(i) + ": non-finite stress, expected finite values (Pa)");
+}
+
 std::vector<double> flatten(const std::vector<Vec3>& vectors) {
   std::vector<double> flat;
   flat.reserve(3 * vectors.size());
@@ -124,6 +142,12 @@ Vec3 read_vec3(const hdf5::FileReader& reader, const std::string& dataset) {
 }
 
 }  // namespace
+
+void check_state_values(const PackingState& state, const std::string& context) {
+  check_values(state, [&](const std::string& object, const std::string& problem) {
+    throw Error(context + ": " + object + ": " + problem);
+  });
+}
 
 PackingState read_state(const std::string& path) {
   const hdf5::FileReader reader(path, kFormat, kStateFormatVersion);
@@ -163,6 +187,10 @@ PackingState read_state(const std::string& path) {
 }
 
 void write_state(const std::string& path, const PackingState& state) {
+  write_state(path, state, ParticleFields{});
+}
+
+void write_state(const std::string& path, const PackingState& state, const ParticleFields& fields) {
   const Particles& particles = state.particles;
   const std::size_t n = particles.radius.size();
   if (particles.id.size() != n || particles.mass.size() != n || particles.position.size() != n ||
@@ -187,6 +215,9 @@ void write_state(const std::string& path, const PackingState& state) {
   check_values(wrapped, [&](const std::string& object, const std::string& problem) {
     throw Error(path + ": refusing to write: " + object + ": " + problem);
   });
+  check_fields(fields, n, [&](const std::string& object, const std::string& problem) {
+    throw Error(path + ": refusing to write: " + object + ": " + problem);
+  });
 
   hdf5::write_file(
       path, kFormat, kStateFormatVersion, state.provenance, [&](hdf5::FileWriter& writer) {
@@ -202,6 +233,21 @@ void write_state(const std::string& path, const PackingState& state) {
         writer.float64_dataset("/particles/mass", particles.mass, {n});
         writer.float64_dataset("/particles/position", flatten(wrapped.particles.position), {n, 3});
         writer.float64_dataset("/particles/velocity", flatten(particles.velocity), {n, 3});
+        if (!fields.contacts.empty() || !fields.stress.empty()) {
+          // The vertices of the particles for viewers (the XDMF sidecar's Polyvertex topology).
+          std::vector<std::int64_t> vertex(n);
+          std::iota(vertex.begin(), vertex.end(), std::int64_t{0});
+          writer.int64_dataset("/particles/vertex", vertex);
+        }
+        if (!fields.contacts.empty()) writer.int64_dataset("/particles/contacts", fields.contacts);
+        if (!fields.stress.empty()) {
+          std::vector<double> flat;
+          flat.reserve(9 * n);
+          for (const Mat3& s : fields.stress)
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b) flat.push_back(s(a, b));
+          writer.float64_dataset("/particles/stress", flat, {n, 9});
+        }
       });
 }
 

@@ -3,31 +3,45 @@
 #include <cmath>
 #include <string>
 
+#include "measures/packing.hpp"
+
 namespace anisogran {
+
+namespace {
+
+// l^c (x) f^c = (f^n / |l|) l (x) l, N m, exactly symmetric (the upper triangle, mirrored).
+Mat3 contact_dyad(const Contact& contact, std::size_t index) {
+  if (!std::isfinite(contact.normal_force))
+    throw Error("stress: contact " + std::to_string(index) + " has normal force " +
+                std::to_string(contact.normal_force) + " N; expected a finite value");
+  const Vec3 scaled = (contact.normal_force / branch_length(contact, index)) * contact.branch;
+  const Vec3& l = contact.branch;
+  const double xy = scaled.x() * l.y(), yz = scaled.y() * l.z(), zx = scaled.z() * l.x();
+  Mat3 dyad;
+  dyad << scaled.x() * l.x(), xy, zx, xy, scaled.y() * l.y(), yz, zx, yz, scaled.z() * l.z();
+  return dyad;
+}
+
+}  // namespace
 
 Mat3 contact_stress(const ContactList& contacts, double volume) {
   if (!(volume > 0.0) || !std::isfinite(volume))
     throw Error("stress: volume " + std::to_string(volume) + " m^3; expected finite and > 0");
-  // l (x) f = (f^n / |l|) l (x) l: accumulate the upper triangle only, so sigma is symmetric to
-  // the last bit rather than to round-off.
-  double xx = 0, yy = 0, zz = 0, xy = 0, yz = 0, zx = 0;
-  for (std::size_t c = 0; c < contacts.size(); ++c) {
-    const Contact& contact = contacts[c];
-    if (!std::isfinite(contact.normal_force))
-      throw Error("stress: contact " + std::to_string(c) + " has normal force " +
-                  std::to_string(contact.normal_force) + " N; expected a finite value");
-    const Vec3 scaled = (contact.normal_force / branch_length(contact, c)) * contact.branch;
-    const Vec3& l = contact.branch;
-    xx += scaled.x() * l.x();
-    yy += scaled.y() * l.y();
-    zz += scaled.z() * l.z();
-    xy += scaled.x() * l.y();
-    yz += scaled.y() * l.z();
-    zx += scaled.z() * l.x();
-  }
-  Mat3 sigma;
-  sigma << xx, xy, zx, xy, yy, yz, zx, yz, zz;
+  Mat3 sigma = Mat3::Zero();
+  for (std::size_t c = 0; c < contacts.size(); ++c) sigma += contact_dyad(contacts[c], c);
   return sigma / volume;
+}
+
+std::vector<Mat3> particle_stress(const ContactList& contacts, const std::vector<double>& radius) {
+  std::vector<Mat3> stress(radius.size(), Mat3::Zero());
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    check_contact_particles(contacts[c], c, radius.size());
+    const Mat3 half = 0.5 * contact_dyad(contacts[c], c);
+    stress[static_cast<std::size_t>(contacts[c].i)] += half;
+    stress[static_cast<std::size_t>(contacts[c].j)] += half;
+  }
+  for (std::size_t i = 0; i < radius.size(); ++i) stress[i] /= sphere_volume(radius[i]);
+  return stress;
 }
 
 double stiffness_scale(const LinearSpringDashpot& law, double mean_radius) {

@@ -2,6 +2,8 @@
 // quantities") and its non-dimensional scale k*.
 #pragma once
 
+#include <vector>
+
 #include "measures/contact.hpp"
 #include "scene/scene.hpp"
 
@@ -11,6 +13,13 @@ namespace anisogran {
 // kinetic part excluded. Exactly symmetric for these central forces. Throws Error if volume is
 // not positive or a contact has a degenerate branch vector or a non-finite force.
 Mat3 contact_stress(const ContactList& contacts, double volume);
+
+// Per-particle stress, Pa: sigma_i = (1 / (2 V_i)) sum_{c at i} l^c (x) f^c with V_i = 4/3 pi
+// r_i^3, each contact shared half and half by its two particles, so that sum_i V_i sigma_i = V
+// sigma (contact_stress). For viewers (docs/format.md, /particles/stress); zero for a particle
+// without contacts. Throws Error like contact_stress, or if a contact names a particle outside
+// radius.
+std::vector<Mat3> particle_stress(const ContactList& contacts, const std::vector<double>& radius);
 
 // k* = k / (2 <r>), Pa: P* = P / k*, sigma*_dev = sigma_dev / k*. Throws Error unless <r> > 0.
 double stiffness_scale(const LinearSpringDashpot& law, double mean_radius);

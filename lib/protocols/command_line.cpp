@@ -7,6 +7,7 @@
 #include "core/cli.hpp"
 #include "core/output_plan.hpp"
 #include "core/state_io.hpp"
+#include "interchange/state_output.hpp"
 #include "protocols/recorder.hpp"
 
 namespace anisogran {
@@ -81,15 +82,17 @@ std::map<double, std::string> RunOutputs::snapshots() const {
 }
 
 void RunOutputs::plan(OutputPlan& plan) const {
-  plan.output("--out", state).output("--series", series).output("--csv", csv);
+  plan_state_output(plan, "--out", state);
+  plan.output("--series", series).output("--csv", csv);
   for (const auto& word : snapshot_words)
-    plan.output("--snapshot " + word, parse_value_equals_file(word, "--snapshot").second);
+    plan_state_output(plan, "--snapshot " + word,
+                      parse_value_equals_file(word, "--snapshot").second);
 }
 
 void RunOutputs::write_snapshot(double value, PackingState snapshot,
                                 const Provenance& provenance) const {
   snapshot.provenance = provenance;
-  write_state(snapshots().at(value), snapshot);
+  write_state_and_sidecar(snapshots().at(value), snapshot);
 }
 
 void RunOutputs::write(PackingState final_state, const Series& run_series,
@@ -97,7 +100,7 @@ void RunOutputs::write(PackingState final_state, const Series& run_series,
   Provenance recorded = provenance;
   recorded.run_record.merge(path_run_record(run_series));
   final_state.provenance = recorded;
-  write_state(state, final_state);
+  write_state_and_sidecar(state, final_state);
   if (!series.empty()) write_series_hdf5(series, run_series, recorded);
   if (!csv.empty()) write_series_csv(csv, run_series);
 }

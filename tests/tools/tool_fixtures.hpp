@@ -4,11 +4,14 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -71,6 +74,20 @@ inline void make_compressed(const std::string& dir_prefix, const std::string& pa
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
 }
 
+// A fixture with one dense, unrelaxed packing (150 spheres compressed to nu = 0.70: contacts, and
+// velocities that the dashpot sees), made once per test suite, and a scratch folder per test.
+class DensePackingTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    shared_ = std::make_unique<ScratchDir>();
+    make_compressed(shared_->file("p"), shared_->file("dense.h5"), 150, 0.70, false);
+  }
+  static void TearDownTestSuite() { shared_.reset(); }
+  static std::string dense() { return shared_->file("dense.h5"); }
+  inline static std::unique_ptr<ScratchDir> shared_;
+  ScratchDir dir;
+};
+
 // measure --in PATH --out <tmp>: the one-row series as column -> value.
 inline std::map<std::string, double> measure_file(const std::string& path) {
   ScratchDir scratch;
@@ -84,6 +101,14 @@ inline std::map<std::string, double> measure_file(const std::string& path) {
   for (std::size_t c = 0; c < series.names.size(); ++c)
     values[series.names[c]] = series.columns[c].at(0);
   return values;
+}
+
+// tests/tools/check_xdmf.py on a state's sidecar (Debian's python3, with h5py): 0 when its XML
+// and every dataset it names are right; with fields, the contact count and stress must be there.
+inline int check_xdmf(const std::string& sidecar, bool fields = true) {
+  const std::string command = "/usr/bin/python3 " + source_path("tests/tools/check_xdmf.py") +
+                              " '" + sidecar + "'" + (fields ? " --fields" : "");
+  return WEXITSTATUS(std::system(command.c_str()));
 }
 
 inline double max_relative_spread(const std::vector<double>& values) {

@@ -2,7 +2,8 @@
 """Checks the outputs of one workflow run: check_outputs.py RESULTS_DIR [REPORT_HTML ...].
 Every figure F01-F14 as PNG (magic bytes, non-empty, plausible size) and PDF (%PDF), the
 Table 1 files, params.yaml (a YAML mapping), benchmarks.csv, and every .h5 under the folder
-opens with h5py and is a packing state or a series with at least one row."""
+opens with h5py and is a packing state (with its XDMF sidecar, checked by
+tests/tools/check_xdmf.py) or a series with at least one row."""
 
 import csv
 import glob
@@ -11,6 +12,9 @@ import sys
 
 import h5py
 import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from check_xdmf import problems_of as sidecar_problems  # noqa: E402
 
 FIGURES = ["F01_stress", "F02_changewithnu", "F03_fabric", "F04_fabriccomparison",
            "F05_schematic", "F06_long", "F07_coordination_probes", "F08_BGampli", "F09_elas",
@@ -80,6 +84,10 @@ def main():
             elif "particles" in f:
                 if f["particles/radius"].shape[0] < 1:
                     return "state without particles"
+                sidecar = os.path.splitext(path)[0] + ".xdmf"
+                if not os.path.isfile(sidecar):
+                    return f"packing state without its XDMF sidecar {sidecar}"
+                return "; ".join(sidecar_problems(sidecar, need_fields=True)) or None
             else:
                 return f"neither a series nor a packing state (format {kind!r})"
         return None

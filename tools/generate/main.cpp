@@ -7,6 +7,7 @@
 #include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
+#include "interchange/state_output.hpp"
 #include "packing/gas.hpp"
 #include "scene/paper_scene.hpp"
 #include "scene/scene.hpp"
@@ -39,7 +40,8 @@ int main(int argc, char** argv) {
       throw UsageError(e.what());  // an option out of range: a command-line error
     }
     OutputPlan plan;
-    plan.input("--scene", common.scene).output("--out", common.out);
+    plan.input("--scene", common.scene);
+    plan_state_output(plan, "--out", common.out);
     plan.check();  // before anything is computed
     PackingState state = generate_gas(gas);
     std::vector<std::string> inputs;
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
       inputs.push_back(common.scene);
     }
     state.provenance = make_provenance("generate", argc, argv, inputs);
-    write_state(common.out, state);
+    write_state_and_sidecar(common.out, state);
     std::ostringstream summary;
     summary << "generate: wrote " << common.out << ": N = " << state.particles.size()
             << ", box edge " << state.box.lengths.x() << " m, nu = " << gas.volume_fraction;

@@ -7,6 +7,7 @@
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "engine/relax.hpp"
+#include "interchange/state_output.hpp"
 #include "protocols/command_line.hpp"
 #include "scene/scene_of_state.hpp"
 
@@ -27,7 +28,8 @@ int main(int argc, char** argv) {
                "fail (exit 1, no output) when the step limit stops the run");
   return run_tool_main(app, argc, argv, [&] {
     OutputPlan plan;
-    plan.input("--in", common.in).input("--scene", common.scene).output("--out", common.out);
+    plan.input("--in", common.in).input("--scene", common.scene);
+    plan_state_output(plan, "--out", common.out);
     plan.check();  // before anything is read or computed
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
@@ -40,7 +42,7 @@ int main(int argc, char** argv) {
     PackingState relaxed = simulation.state();
     relaxed.provenance = make_provenance("relax", argc, argv, inputs);
     relaxed.provenance.run_record = relax_run_record(result);
-    write_state(common.out, relaxed);
+    write_state_and_sidecar(common.out, relaxed);
     // The outcome on stdout (one machine-readable line), unless --quiet.
     if (!common.quiet)
       std::cout << "relax: " << to_string(relax_line.method()) << ": " << describe(result) << "\n";

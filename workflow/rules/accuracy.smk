@@ -68,7 +68,8 @@ rule study_prepare:
         "  --series {output.loading} --threads {threads} --out $d/loaded.h5 &&"
         " {params.bin}/compress --in $d/loaded.h5 --nu {params.nu} --rate {wildcards.crate} --relax"
         "  --threads {threads} --out {output.state} &&"
-        " rm -f $d/gas.h5 $d/initial.h5 $d/loaded.h5 ) > {log} 2>&1"
+        " rm -f $d/gas.h5 $d/initial.h5 $d/loaded.h5 $d/gas.xdmf $d/initial.xdmf $d/loaded.xdmf"
+        " ) > {log} 2>&1"
 
 
 rule study_shear:

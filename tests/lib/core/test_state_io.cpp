@@ -10,6 +10,7 @@
 #include <random>
 
 #include "core/atomic_file.hpp"
+#include "core/hdf5_file.hpp"
 #include "core/hdf5_handles.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
@@ -57,9 +58,10 @@ std::string read_error(const std::string& path) {
   return "no error";
 }
 
-std::string write_error(const std::string& path, const PackingState& state) {
+std::string write_error(const std::string& path, const PackingState& state,
+                        const ParticleFields& fields = {}) {
   try {
-    write_state(path, state);
+    write_state(path, state, fields);
   } catch (const Error& e) {
     return e.what();
   }
@@ -486,6 +488,43 @@ TEST_F(StateWrite, InconsistentStatesAreRefusedAndLeaveNothing) {
   bad = state;
   bad.provenance = Provenance{};
   expect_refused(bad, "provenance has no tool or creation time");
+}
+
+// The per-particle fields for viewers: written beside the state (with the vertex list of the
+// XDMF sidecar), ignored by the reader, refused when not one finite entry per particle.
+TEST_F(StateWrite, ParticleFieldsAreWrittenBesideTheState) {
+  ParticleFields fields;
+  for (std::size_t i = 0; i < kParticles; ++i) {
+    fields.contacts.push_back(static_cast<std::int64_t>(i % 5));
+    Mat3 s;
+    s << 1, 2, 3, 2, 5, 6, 3, 6, 9 + static_cast<double>(i);
+    fields.stress.push_back(s);
+  }
+  const std::string out = dir.file("out.h5");
+  write_state(out, state, fields);
+  const hdf5::FileReader reader(out, "packing-state", kStateFormatVersion);
+  const auto contacts = reader.int64_dataset("/particles/contacts");
+  EXPECT_EQ(contacts.values, fields.contacts);
+  const auto stress = reader.float64_dataset("/particles/stress");
+  ASSERT_EQ(stress.shape, (std::vector<hsize_t>{kParticles, 9}));
+  EXPECT_EQ(stress.values[9 * 3 + 8], 12.0);  // row-major: zz of particle 3
+  EXPECT_EQ(stress.values[9 * 3 + 1], 2.0);   // xy
+  const auto vertex = reader.int64_dataset("/particles/vertex");
+  ASSERT_EQ(vertex.values.size(), kParticles);
+  EXPECT_EQ(vertex.values.back(), static_cast<std::int64_t>(kParticles - 1));
+  EXPECT_EQ(read_state(out).particles.position, state.particles.position);
+  fs::remove(out);
+
+  ParticleFields bad = fields;
+  bad.stress[4](1, 2) = NAN;
+  expect_message(write_error(out, state, bad), out,
+                 "refusing to write: dataset /particles/stress: particle 4: non-finite");
+  bad = fields;
+  bad.contacts.pop_back();
+  expect_message(write_error(out, state, bad), out,
+                 "refusing to write: dataset /particles/contacts: 19 entries, expected one per "
+                 "particle (20)");
+  EXPECT_TRUE(folder_contents(dir.path()).empty());
 }
 
 TEST_F(StateWrite, PositionsOutsideTheBoxAreWrapped) {

@@ -165,6 +165,42 @@ TEST(StressFabric, ExactIdentitiesOnRandomPolydisperseConfiguration) {
   EXPECT_NEAR(sigma.trace() / 3, sum / (3 * state.box.volume()), 1e-9 * sigma.trace());
 }
 
+// Per-particle stress: each contact half and half, sigma_i = (1/(2 V_i)) sum l (x) f, so that
+// sum_i V_i sigma_i = V sigma; zero for particles without contacts.
+TEST(StressFabric, ParticleStressAddsUpToTheStress) {
+  const PackingState state = random_configuration(0.5e-3, 1.5e-3, 11);
+  const ContactList contacts = brute_force_contacts(state, kLaw);
+  const std::vector<Mat3> stress = particle_stress(contacts, state.particles.radius);
+  ASSERT_EQ(stress.size(), state.particles.size());
+  Mat3 total = Mat3::Zero();
+  for (std::size_t i = 0; i < stress.size(); ++i) {
+    EXPECT_EQ(stress[i], stress[i].transpose());
+    total += sphere_volume(state.particles.radius[i]) * stress[i];
+  }
+  const Mat3 sigma = contact_stress(contacts, state.box.volume());
+  expect_matrix_near(total / state.box.volume(), sigma, 1e-12 * sigma.trace());
+  const auto counts = contacts_per_particle(state.particles.size(), contacts);
+  for (std::size_t i = 0; i < stress.size(); ++i)
+    if (counts[i] == 0) {
+      EXPECT_EQ(stress[i], Mat3::Zero());
+    }
+
+  // Two spheres: each carries half of l (x) f over its own volume.
+  using S = TwoSpheres;
+  const Vec3 centre = Vec3::Constant(S::side / 2);
+  const PackingState pair =
+      make_state(Vec3::Constant(S::side), {centre, centre - Vec3(S::distance, 0, 0)},
+                 {S::radius_i, S::radius_j});
+  const std::vector<Mat3> two =
+      particle_stress(brute_force_contacts(pair, kLaw), pair.particles.radius);
+  const double half = 0.5 * S::distance * kLaw.stiffness * S::overlap;
+  expect_matrix_near(two[0], half / sphere_volume(S::radius_i) * e_x_e_x(), 1e-6 * two[0](0, 0));
+  expect_matrix_near(two[1], half / sphere_volume(S::radius_j) * e_x_e_x(), 1e-6 * two[1](0, 0));
+  ContactList bad = brute_force_contacts(pair, kLaw);
+  bad[0].j = 5;
+  EXPECT_THROW(particle_stress(bad, pair.particles.radius), Error);
+}
+
 TEST(StressFabric, FabricRelationIsExactForEqualSpheres) {
   const PackingState state = random_configuration(1e-3, 1e-3, 5);
   const ContactList contacts = brute_force_contacts(state, kLaw);
