@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libhdf5-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   snakemake python3-h5py python3-numpy python3-matplotlib python3-yaml hdf5-tools
+  lammps  # tests/tools/test_convert.cpp (label lammps): LAMMPS reads exported states, run 0
 )
 missing=()
 for p in "${packages[@]}"; do

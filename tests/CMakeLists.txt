@@ -62,6 +62,15 @@ add_test(NAME hard_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hard/make_inputs.s
                                   ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/hard-inputs)
 set_tests_properties(hard_inputs PROPERTIES TIMEOUT 120 LABELS hard FIXTURES_SETUP hard_inputs)
 
+# --- LAMMPS (label "lammps"; tests/lammps/) ---------------------------------------------------
+# LAMMPS (Debian package lammps, installed by scripts/setup.sh) runs on states that convert
+# exports and must find measure's stress; each test is skipped where `lmp` is not on PATH.
+# `ctest -L lammps` runs them alone.
+file(GLOB lammps_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_*.cpp)
+foreach(source ${lammps_tests})
+  anisogran_labelled_test(${source} TIMEOUT 300 LABELS lammps)
+endforeach()
+
 # --- ParaView (label "viewer") -------------------------------------------------------------------
 # A state's XDMF sidecar opened headless by pvpython (Debian package python3-paraview, not
 # installed by scripts/setup.sh: about 0.5 GB); exit 77 (skipped) where pvpython is absent. The
