@@ -2,8 +2,8 @@
 """Checks the outputs of one workflow run: check_outputs.py RESULTS_DIR [REPORT_HTML ...].
 Every figure of workflow/figures.yaml as PNG (magic bytes, non-empty, plausible size) and PDF
 (%PDF) and its further outputs, the Table 1 files, params.yaml (a YAML mapping), benchmarks.csv,
-and every .h5 under the folder opens with h5py and is a packing state or a series with at least
-one row."""
+and every .h5 under the folder opens with h5py and is a packing state (with its XDMF sidecar,
+checked by tests/tools/check_xdmf.py) or a series with at least one row."""
 
 import csv
 import glob
@@ -17,6 +17,8 @@ with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "
                        "figures.yaml")) as figures_file:
     FIGURE_TABLE = yaml.safe_load(figures_file)
 FIGURES = [f"{fid}_{entry['name']}" for fid, entry in FIGURE_TABLE.items()]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from check_xdmf import problems_of as sidecar_problems  # noqa: E402
 
 
 def main():
@@ -85,6 +87,10 @@ def main():
             elif "particles" in f:
                 if f["particles/radius"].shape[0] < 1:
                     return "state without particles"
+                sidecar = os.path.splitext(path)[0] + ".xdmf"
+                if not os.path.isfile(sidecar):
+                    return f"packing state without its XDMF sidecar {sidecar}"
+                return "; ".join(sidecar_problems(sidecar, need_fields=True)) or None
             else:
                 return f"neither a series nor a packing state (format {kind!r})"
         return None
