@@ -149,7 +149,11 @@ rule study_gather:
         csv=f"{SDIR}/accuracy.csv",
         runs=f"{SDIR}/runs.csv",
         md=f"{SDIR}/accuracy.md",
-        figures=[f"{SDIR}/figures/{knob}.{ext}" for knob in STUDY_SWEEPS for ext in ("png", "pdf")],
+        figures=[
+            report(path, caption="../report/accuracy_study.rst", category="Accuracy study")
+            if path.endswith(".png") else path
+            for path in (f"{SDIR}/figures/{knob}.{ext}" for knob in STUDY_SWEEPS for ext in ("png", "pdf"))
+        ],
     params:
         runs=lambda wc: [
             {"knob": k, "value": v, "seed": seed, "files": study_files(s, seed),

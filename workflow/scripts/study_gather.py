@@ -18,6 +18,7 @@ sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
 import common  # noqa: E402
 import h5py  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 import numpy as np  # noqa: E402
 
 smk = common.smk_setup()
@@ -290,6 +291,7 @@ for knob in STUDY_KNOBS:
                         textcoords="offset points")
         ax.axhline(0, color="grey", lw=0.8)
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels overlap on short ranges
         ax.set_title(QUANTITIES[key][0], fontsize=8)
         ax.set_xlabel("cost per realization [particle-steps]", fontsize=7)
         ax.set_ylabel("deviation [%]", fontsize=7)
