@@ -20,8 +20,9 @@ import config_keys  # noqa: E402
 
 DOC = os.path.join(TOP, "docs", "workflow.md")
 BEGIN, END = "<!-- config keys: scripts/config_keys.py -->\n", "<!-- end of config keys -->"
-# Captions of the report that belong to no figure: Table 1, the timings, the workflow.
-OTHER_CAPTIONS = {"T1", "timings", "workflow"}
+# Captions of the report that belong to no figure: Table 1, the timings, the workflow, the
+# accuracy study.
+OTHER_CAPTIONS = {"T1", "timings", "workflow", "accuracy_study"}
 
 
 def main():

@@ -56,6 +56,8 @@ for figure_id, entry in FIGURES.items():
             f"figure_{figure_id}"
         input:
             **{key: FIGURE_FILES[files] for key, files in entry["input"].items()},
+            # (an input, so that editing the script reruns the figure)
+            figure_script=os.path.join(workflow.basedir, "scripts", entry["script"]),
         output:
             png=report(
                 figure(figure_id, "png"),
@@ -73,8 +75,10 @@ for figure_id, entry in FIGURES.items():
         benchmark:
             bench(f"figure_{figure_id}")
         threads: 1
+        # Snakemake evaluates a script path when the job runs, after this loop has moved on: the
+        # same driver for every figure runs the script of its own rule's entry.
         script:
-            f"../scripts/{entry['script']}"
+            "../scripts/draw_figure.py"
 
 
 rule timings:
