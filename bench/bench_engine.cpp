@@ -4,7 +4,7 @@
 // E_dot = 28.39 s^-1 diag(-1, +1, 0), on 1 and 2 threads. Variants: normal force only (no
 // background damping) and with gravity, to show that effects cost only their own work.
 //
-// The dense state is prepared once per process, the way /work/shared/peers/lammps does it: a
+// The dense state is prepared once per process, the way a LAMMPS run of the same scene is set up for the speed comparison: a
 // gas on a cubic lattice (spacing 3.2 mm, random velocities) compressed isotropically to
 // nu = 0.70 in 8000 steps and settled by FIRE to a loose equilibrium (at most 5000 steps), so
 // that the contact network and the neighbour-list rebuild rate are those of a dense packing.
@@ -25,7 +25,7 @@ namespace anisogran {
 namespace {
 
 constexpr double kDensity = 2000.0;   // kg/m^3
-constexpr double kShearRate = 28.39;  // 1/s (DESIGN note 1)
+constexpr double kShearRate = 28.39;  // 1/s (docs/paper_notes.md)
 
 Scene paper_scene(bool background, bool gravity) {
   Scene scene;

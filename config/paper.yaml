@@ -1,4 +1,4 @@
-# The paper's size (Kumar, Luding & Magnanimo 2014): N = 9261, rate 28.39 1/s (DESIGN.md point 1:
+# The paper's size (Kumar, Luding & Magnanimo 2014): N = 9261, rate 28.39 1/s (docs/paper_notes.md, strain rate:
 # read as 1/s, not 1/us), forty states at nu = 0.706, amplitudes 1e-7 .. 1e-2. Meant for a
 # cluster: snakemake --profile workflow/profiles/slurm --configfile config/paper.yaml
 # (docs/workflow.md has the cost estimate). Same keys as config/config.yaml.

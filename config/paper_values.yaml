@@ -8,7 +8,7 @@
 #   approximate  true where the paper writes "~"
 #   where        where the paper states it
 # Where Table moduli_param and the text disagree both are kept: `<name>` is the table's value
-# and `<name>_text` the text's (DESIGN.md, typo 4).
+# and `<name>_text` the text's (docs/paper_notes.md, a_I and g_I).
 
 # Eq. (B), Table moduli_param
 p0: {value: 0.0425, where: "Table moduli_param"}

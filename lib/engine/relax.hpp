@@ -1,5 +1,5 @@
 // Relaxation in a held box until mechanical equilibrium: the states on which the paper measures
-// and probes (sections 3-4) are "relaxed", with no criterion stated (DESIGN note 6). Ours:
+// and probes (sections 3-4) are "relaxed", with no criterion stated (docs/paper_notes.md). Ours:
 //   kinetic ratio  E_kin / E_el                 < kinetic_ratio, and
 //   force ratio    max_i |f_i| / <|f^n|>_c      < force_ratio,
 // both checked every check_interval steps, or a step limit.

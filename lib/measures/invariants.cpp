@@ -23,7 +23,7 @@ double deviatoric_sign(const Mat3& q, const Mat3& reference) {
 }
 
 double deviatoric_magnitude(const Mat3& q, const Mat3& reference) {
-  // Eq. (devQ), with the printed (Q_zz - Q_zz)^2 read as (Q_zz - Q_xx)^2 (DESIGN.md, item 2).
+  // Eq. (devQ), with the printed (Q_zz - Q_zz)^2 read as (Q_zz - Q_xx)^2 (docs/paper_notes.md).
   const double xx_yy = q(0, 0) - q(1, 1);
   const double yy_zz = q(1, 1) - q(2, 2);
   const double zz_xx = q(2, 2) - q(0, 0);

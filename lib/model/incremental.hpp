@@ -58,7 +58,7 @@ struct IntegrationOptions {
   // output step is split adaptively until the Heun-Euler estimate meets it.
   // 0: fixed steps, no control (for convergence studies).
   double tolerance = 1e-7;
-  // Floor on the reference isotropies S_sigma^I, S_F^I (DESIGN.md point 5): a
+  // Floor on the reference isotropies S_sigma^I, S_F^I (docs/paper_notes.md, reversal): a
   // segment that starts at steady state (S = 0) then gets S_sigma = S/floor = 0,
   // a finite, fully plastic response, instead of 0/0.
   double isotropy_floor = 1e-3;

@@ -66,7 +66,7 @@ double anisotropy_modulus(double coefficient, double bulk_modulus, double deviat
 }
 
 double initial_shear_to_bulk_ratio(const ShearModulusParameters& g, double isotropic_fabric) {
-  // Eq. (iso_GB), exponent sign fixed (DESIGN.md point 3)
+  // Eq. (iso_GB), exponent sign fixed (docs/paper_notes.md)
   return g.ratio_max * (1.0 - std::exp(-(isotropic_fabric - g.fabric_min) / g.fabric_scale));
 }
 

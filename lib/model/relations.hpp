@@ -55,7 +55,7 @@ struct ShearModulusParameters {
   double fabric_scale = 0;  // F_v^alpha
   double g_I = 0;
 };
-// Eq. (iso_GB), with the paper's sign typo fixed (DESIGN.md point 3), so that the
+// Eq. (iso_GB), with the paper's sign typo fixed (docs/paper_notes.md), so that the
 // ratio saturates at (G/B)_max for large F_v:
 //   (G/B)_ini = (G/B)_max [1 - exp(-(F_v - F_v^min)/F_v^alpha)].
 double initial_shear_to_bulk_ratio(const ShearModulusParameters& g, double isotropic_fabric);

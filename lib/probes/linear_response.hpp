@@ -5,7 +5,7 @@
 // measured stress per unit strain gives the tangent stiffness, and from it the moduli of
 // Eq. (eqnarray:moduli). docs/linear_response.md derives every formula used here.
 //
-// Conventions (DESIGN.md): strain and stress are compression positive. A compression strain E is
+// Conventions (docs/architecture.md): strain and stress are compression positive. A compression strain E is
 // the negative of the usual (extension positive) infinitesimal strain e: positions map as
 // x -> (I - E) x. Voigt order is (xx, yy, zz, yz, xz, xy); stresses enter with their tensor
 // components, strains with engineering shears (2 E_yz, 2 E_xz, 2 E_xy), so that

@@ -4,7 +4,7 @@
 // relative to the relaxed reference is the response. The moduli of Eq. (eqnarray:moduli) are
 // ratios of these responses to the applied strain.
 //
-// Probes (compression positive, DESIGN.md), for an applied strain a of either sign:
+// Probes (compression positive, docs/architecture.md), for an applied strain a of either sign:
 //   isotropic    3 delta eps_v = a: every axis is compressed by a/3;
 //   deviatoric   delta eps_dev = a along H0 = diag(-1, +1, 0): eps_yy = a/sqrt(2) = -eps_xx,
 //                eps_zz = 0 (volume conserving), the direction of the shear path.

@@ -1,6 +1,7 @@
 // relax: hold the box and run until mechanical equilibrium (engine/relax.hpp) or a step limit.
 //   relax --in sheared.h5 --out relaxed.h5 [--relax-method fire] [--require-equilibrium]
 #include <iostream>
+#include <sstream>
 
 #include "core/cli.hpp"
 #include "core/output_plan.hpp"
@@ -10,6 +11,7 @@
 #include "interchange/state_output.hpp"
 #include "protocols/checkpoint_file.hpp"
 #include "protocols/command_line.hpp"
+#include "protocols/progress.hpp"
 #include "scene/scene_of_state.hpp"
 
 int main(int argc, char** argv) {
@@ -41,6 +43,15 @@ int main(int argc, char** argv) {
     Simulation simulation(initial, scene, simulation_options);
     Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
     checkpoints.resume_into(simulation);
+    // The end is not known in advance: steps, their rate and the kinetic energy, every 30 s in
+    // a log (unless --quiet).
+    Progress progress("relax", 0, common.quiet);
+    const std::int64_t first_step = simulation.step();
+    simulation.set_observer(1000, [&](const Simulation& running) {
+      std::ostringstream detail;
+      detail << "E_kin = " << running.kinetic_energy() << " J";
+      progress.update(running.step() - first_step, detail.str());
+    });
     const RelaxResult result =
         relax(simulation, relax_line.method(), relax_line.criteria, &checkpoints);
     if (result.stopped_by == RelaxStop::step_limit && require_equilibrium)
