@@ -1,5 +1,5 @@
 # Figures F1-F14: one rule figure_<id> and one script each, from the table workflow/figures.yaml
-# (FIGURES), PNG (in the report) and PDF. Scripts read series HDF5 files (h5py) via
+# (FIGURES), PNG (in the report) and PDF; scripts/figure.py runs each rule's script. Scripts read series HDF5 files (h5py) via
 # scripts/common.py; the figures that mark the paper's values depend on
 # config/paper_values.yaml (PAPER_VALUES).
 
@@ -56,6 +56,8 @@ for figure_id, entry in FIGURES.items():
             f"figure_{figure_id}"
         input:
             **{key: FIGURE_FILES[files] for key, files in entry["input"].items()},
+            # the figure's script (scripts/figure.py runs it): a change to it reruns the figure
+            script=os.path.join(workflow.basedir, "scripts", entry["script"]),
         output:
             png=report(
                 figure(figure_id, "png"),
@@ -66,6 +68,7 @@ for figure_id, entry in FIGURES.items():
             **{key: f"{RES}/{path}" for key, path in entry.get("output", {}).items()},
         params:
             **PLOT_PARAMS,
+            script=entry["script"],
         conda:
             "../envs/python.yaml"
         log:
@@ -74,7 +77,7 @@ for figure_id, entry in FIGURES.items():
             bench(f"figure_{figure_id}")
         threads: 1
         script:
-            f"../scripts/{entry['script']}"
+            "../scripts/figure.py"
 
 
 rule timings:
