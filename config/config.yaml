@@ -26,6 +26,7 @@ polydispersity: 3          # w = r_max / r_min of the main runs
 radius: 1.0e-3             # <r> [m]
 density: 2000              # [kg/m^3]
 seed: 1
+realizations: 1            # independent preparations (seeds seed, seed + 1, ...): docs/workflow.md
 gas: {nu: 0.3, velocity: 0.1}
 
 # --- preparation (section 3) -------------------------------------------------------------------

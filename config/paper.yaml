@@ -14,6 +14,7 @@ polydispersity: 3
 radius: 1.0e-3
 density: 2000
 seed: 1
+realizations: 1
 gas: {nu: 0.3, velocity: 0.1}
 
 compression:

@@ -74,6 +74,41 @@ SCENE = cfg("scene")
 THREADS_SIM = int(cfg("threads", "simulation", default=1))
 THREADS_PROBE = int(cfg("threads", "probe", default=1))
 
+# --- realizations ------------------------------------------------------------------------------
+# Independent preparations (generate --seed seed, seed + 1, ...) run through the whole chain.
+# Every per-realization path carries the wildcard {real}: empty with one realization, so that
+# the default run's files stay where they were, "r<k>/" with several (results/<name>/r<k>/...).
+# With several, the figures read the realizations' means (rule realization_mean, under mean/)
+# and fit/params.yaml is the pooled fit with the realization-to-realization scatter.
+REALIZATIONS = int(cfg("realizations", default=1))
+ENSEMBLE = REALIZATIONS > 1
+REALS = [f"r{k}/" for k in range(1, REALIZATIONS + 1)] if ENSEMBLE else [""]
+# what the figures and the model lines read: the one realization, or the means
+SUMMARY = "mean/" if ENSEMBLE else ""
+
+
+# The imposed strain along which the series of a driven run are averaged, by the end of the
+# file name (the realizations share the strain path, not their rows or times); other files (path
+# tables, gathered probes, the model's series) are averaged row by row.
+ALIGNED_ON = {
+    "series.h5": "deviatoric_strain",  # shear and cyclic shear
+    "unloading.h5": "volume_fraction",
+    ".path.h5": "applied_strain",  # load-unload probes
+}
+
+
+def mean_of(path):
+    """(mean file, the realizations' files, along) of one file under mean/."""
+    what = path[len(f"{RES}/{SUMMARY}") :]
+    along = next((column for end, column in ALIGNED_ON.items() if what.endswith(end)), "rows")
+    return path, [f"{RES}/{real}{what}" for real in REALS], along
+
+
+def realization_seed(real):
+    """generate --seed of a realization ("" or "r<k>/"): seed + k - 1."""
+    return int(cfg("seed", default=1)) + (int(real[1:-1]) - 1 if real else 0)
+
+
 # The figures, by id: file name, script, report title, inputs (workflow/figures.yaml).
 with open(os.path.join(workflow.basedir, "figures.yaml")) as figures_file:
     FIGURES = yaml.safe_load(figures_file)
@@ -197,69 +232,85 @@ wildcard_constraints:
     mode="isotropic|deviatoric",
     sign="pos|neg",
     stage="unrelaxed|relaxed",
+    real="r[0-9]+/" if ENSEMBLE else "(?:)",  # "(?:)": only the empty text
 
 
 # --- paths -------------------------------------------------------------------------------------
-def states_dir(w):
-    return f"{RES}/compress/w{w}/states"
+def states_dir(real, w):
+    return f"{RES}/{real}compress/w{w}/states"
 
 
-def unloading_state(w, nu):
-    return f"{states_dir(w)}/nu{nu}.h5"
+def unloading_state(real, w, nu):
+    return f"{states_dir(real, w)}/nu{nu}.h5"
 
 
-def shear_series(w, nu):
-    return f"{RES}/shear/w{w}/nu{nu}/series.h5"
+def shear_series(real, w, nu):
+    return f"{RES}/{real}shear/w{w}/nu{nu}/series.h5"
 
 
-def snapshots_dir(w, nu):
-    return f"{RES}/shear/w{w}/nu{nu}/snapshots"
+def snapshots_dir(real, w, nu):
+    return f"{RES}/{real}shear/w{w}/nu{nu}/snapshots"
 
 
-def snapshot_file(w, nu, eps):
-    return f"{snapshots_dir(w, nu)}/eps{eps}.h5"
+def snapshot_file(real, w, nu, eps):
+    return f"{snapshots_dir(real, w, nu)}/eps{eps}.h5"
 
 
-def relaxed_file(w, nu, eps):
-    return f"{RES}/relaxed/w{w}/nu{nu}/eps{eps}.h5"
+def relaxed_file(real, w, nu, eps):
+    return f"{RES}/{real}relaxed/w{w}/nu{nu}/eps{eps}.h5"
 
 
-def moduli_file(w, nu, eps):
-    return f"{RES}/moduli/w{w}/nu{nu}/eps{eps}.h5"
+def moduli_file(real, w, nu, eps):
+    return f"{RES}/{real}moduli/w{w}/nu{nu}/eps{eps}.h5"
 
 
-def probe_file(w, nu, eps, mode, sign, amp):
-    return f"{RES}/probe/w{w}/nu{nu}/eps{eps}/{mode}/{sign}{amp}.h5"
+def probe_file(real, w, nu, eps, mode, sign, amp):
+    return f"{RES}/{real}probe/w{w}/nu{nu}/eps{eps}/{mode}/{sign}{amp}.h5"
 
 
-def probe_sweep(w, nu, eps, mode):
-    return f"{RES}/probe/w{w}/nu{nu}/eps{eps}/{mode}.h5"
+def probe_sweep(real, w, nu, eps, mode):
+    return f"{RES}/{real}probe/w{w}/nu{nu}/eps{eps}/{mode}.h5"
 
 
-def load_unload_file(w, nu, eps, mode, amp):
+def load_unload_file(real, w, nu, eps, mode, amp):
     """The series along a load-unload probe's path (probe --series)."""
-    return f"{RES}/loadunload/w{w}/nu{nu}/eps{eps}/{mode}/a{amp}.path.h5"
+    return f"{RES}/{real}loadunload/w{w}/nu{nu}/eps{eps}/{mode}/a{amp}.path.h5"
 
 
-def path_table(w, nu):
-    return f"{RES}/path/w{w}/nu{nu}.h5"
+def path_table(real, w, nu):
+    return f"{RES}/{real}path/w{w}/nu{nu}.h5"
 
 
 def moduli_states(wildcards):
     """The states predict --moduli-at evaluates: the smoothed unloading branch, or the probed
-    states along the path at one nu (path table)."""
+    states along the path at one nu (path table; the realizations' mean table with several)."""
     if wildcards.states == "unloading":
         return f"{RES}/model/w{wildcards.w}/unloading_smoothed.h5"
-    return path_table(wildcards.w, wildcards.states[len("nu") :])
+    return path_table(SUMMARY, wildcards.w, wildcards.states[len("nu") :])
+
+
+def fit_inputs(real):
+    """fit's inputs from one realization: its unloading branch, path tables and shear series."""
+    return {
+        "compression": f"{RES}/{real}compress/w{W_MAIN}/unloading.h5",
+        "moduli": [path_table(real, W_MAIN, nu) for nu in NU_MAIN],
+        "shear": [shear_series(real, W_MAIN, nu) for nu in FIT_SHEAR_NUS],
+    }
+
+
+# the command of rule fit and, on every realization's files, of rule fit_pooled
+FIT_SHELL = (
+    "{params.bin}/fit --compression {input.compression} --moduli {input.moduli}"
+    " --shear {input.shear} {params.extra} --out {output.params} --out-h5 {output.h5}"
+    " --table {params.prefix} > {log} 2>&1"
+)
 
 
 FIT_PARAMS = f"{RES}/fit/params.yaml"
-FIT_H5 = f"{RES}/fit/params.h5"
 TABLE_PREFIX = f"{RES}/fit/table"
 TABLE_FILES = [f"{TABLE_PREFIX}.md", f"{TABLE_PREFIX}.csv"]
-CYC_DEM = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/series.h5"
-CYC_MODEL = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/model.h5"
-CYC_INITIAL = f"{RES}/cyclic/w{W_MAIN}/nu{CYC_NU}/initial_measure.h5"
+CYC_DEM = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{CYC_NU}/series.h5"
+CYC_MODEL = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{CYC_NU}/model.h5"
 
 def figure(fid, ext):
     return f"{RES}/figures/{fid}_{FIGURES[fid]['name']}.{ext}"
@@ -290,4 +341,4 @@ def path_probes(mode):
     """Gathered probes of every state along the path at sweep.nu (panels (a) of F10-F13)."""
     if not PATH_AMPLITUDES:
         return []
-    return [probe_sweep(W_MAIN, NU_SWEEP, e, mode) for e in STATE_STRAINS]
+    return [probe_sweep(SUMMARY, W_MAIN, NU_SWEEP, e, mode) for e in STATE_STRAINS]

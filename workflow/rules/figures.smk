@@ -19,21 +19,23 @@ PLOT_PARAMS = {
     "polydispersity": W_MAIN,
     "config_name": NAME,
     "particles": cfg("particles"),
+    "realizations": REALIZATIONS,
 }
 
 
-# The file sets the figures read, by the names workflow/figures.yaml gives them.
+# The file sets the figures read, by the names workflow/figures.yaml gives them: the run's own
+# files, or with several realizations their means (SUMMARY, rules/ensemble.smk).
 FIGURE_FILES = {
     "paper_values": PAPER_VALUES,
-    "shear_main": [shear_series(W_MAIN, nu) for nu in NU_MAIN],
-    "shear_change": [shear_series(W_MAIN, nu) for nu in NU_CHANGE],
-    "shear_fabric_comparison": [shear_series(w, FAB_NU) for w in FAB_WS],
-    "shear_sweep": shear_series(W_MAIN, NU_SWEEP),
-    "path_tables_main": [path_table(W_MAIN, nu) for nu in NU_MAIN],
-    "path_table_sweep": path_table(W_MAIN, NU_SWEEP),
-    "sweep_probes": [probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
+    "shear_main": [shear_series(SUMMARY, W_MAIN, nu) for nu in NU_MAIN],
+    "shear_change": [shear_series(SUMMARY, W_MAIN, nu) for nu in NU_CHANGE],
+    "shear_fabric_comparison": [shear_series(SUMMARY, w, FAB_NU) for w in FAB_WS],
+    "shear_sweep": shear_series(SUMMARY, W_MAIN, NU_SWEEP),
+    "path_tables_main": [path_table(SUMMARY, W_MAIN, nu) for nu in NU_MAIN],
+    "path_table_sweep": path_table(SUMMARY, W_MAIN, NU_SWEEP),
+    "sweep_probes": [probe_sweep(SUMMARY, W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
     "load_unload_probes": [
-        load_unload_file(W_MAIN, nu, LU_STRAIN, m, LU_AMPLITUDES[s])
+        load_unload_file(SUMMARY, W_MAIN, nu, LU_STRAIN, m, LU_AMPLITUDES[s])
         for s in ("small", "medium", "large")
         for nu in LU_NUS
         for m in MODES

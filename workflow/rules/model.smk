@@ -4,20 +4,19 @@
 
 rule fit:
     """Fits Eqs. (B), (A_1), (A_2), (iso_GB), (G) and the shear-evolution parameters to the
-    unloading branch, the moduli of every probed state and the shear series; Table 1."""
+    unloading branch, the moduli of every probed state and the shear series of one realization;
+    Table 1. With one realization this is the run's fit (fit/params.yaml)."""
     input:
-        compression=f"{RES}/compress/w{W_MAIN}/unloading.h5",
-        moduli=[path_table(W_MAIN, nu) for nu in NU_MAIN],
-        shear=[shear_series(W_MAIN, nu) for nu in FIT_SHEAR_NUS],
+        unpack(lambda wc: fit_inputs(wc.real)),
     output:
-        params=FIT_PARAMS,
-        h5=FIT_H5,
+        params=f"{RES}/{{real}}fit/params.yaml",
+        h5=f"{RES}/{{real}}fit/params.h5",
         table=report(
-            TABLE_FILES[1],
+            f"{RES}/{{real}}fit/table.csv",
             caption="../report/T1.rst",
             category="T1 fit parameters",
         ),
-        markdown=TABLE_FILES[0],
+        markdown=f"{RES}/{{real}}fit/table.md",
     params:
         bin=BIN,
         prefix=lambda wildcards, output: output.markdown[: -len(".md")],
@@ -25,23 +24,22 @@ rule fit:
     conda:
         "../envs/tools.yaml"
     log:
-        log("fit"),
+        log("fit", "{real}main"),
     benchmark:
-        bench("fit")
+        bench("fit", "{real}main")
     threads: 1
     shell:
-        "{params.bin}/fit --compression {input.compression} --moduli {input.moduli}"
-        " --shear {input.shear} {params.extra} --out {output.params} --out-h5 {output.h5}"
-        " --table {params.prefix} > {log} 2>&1"
+        FIT_SHELL
 
 
 rule predict_cyclic:
-    """The incremental model along the DEM cyclic path, from the measured initial state."""
+    """The incremental model along the DEM cyclic path, from the measured initial state of one
+    realization (with the run's fit: the pooled one with several realizations)."""
     input:
         params=FIT_PARAMS,
-        initial=f"{RES}/cyclic/w{{w}}/nu{{nu}}/initial_measure.h5",
+        initial=f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/initial_measure.h5",
     output:
-        f"{RES}/cyclic/w{{w}}/nu{{nu}}/model.h5",
+        f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/model.h5",
     params:
         bin=BIN,
         path=cfg("cyclic", "model_path")
@@ -52,9 +50,9 @@ rule predict_cyclic:
     conda:
         "../envs/tools.yaml"
     log:
-        log("predict_cyclic", "w{w}_nu{nu}"),
+        log("predict_cyclic", "{real}w{w}_nu{nu}"),
     benchmark:
-        bench("predict_cyclic", "w{w}_nu{nu}")
+        bench("predict_cyclic", "{real}w{w}_nu{nu}")
     threads: 1
     shell:
         "{params.bin}/predict --params {input.params} --in {input.initial} --path '{params.path}'"
@@ -64,9 +62,9 @@ rule predict_cyclic:
 rule smooth_unloading_branch:
     """F_v(nu) of the unloading branch smoothed for Eq. (B), which needs d ln F_v / d(-eps_v):
     a cubic in ln(nu) through the rows from 1 % above the fitted nu_c (row-to-row gradients of a
-    finite packing are noise)."""
+    finite packing are noise). With several realizations: their mean branch (realization_mean)."""
     input:
-        compression=f"{RES}/compress/w{{w}}/unloading.h5",
+        compression=f"{RES}/{SUMMARY}compress/w{{w}}/unloading.h5",
         fit=FIT_PARAMS,
     output:
         f"{RES}/model/w{{w}}/unloading_smoothed.h5",

@@ -7,7 +7,7 @@ rule generate:
     input:
         scene=[SCENE] if SCENE else [],
     output:
-        f"{RES}/gas/w{{w}}.h5",
+        f"{RES}/{{real}}gas/w{{w}}.h5",
     params:
         bin=BIN,
         n=cfg("particles", default=1000),
@@ -15,14 +15,14 @@ rule generate:
         radius=cfg("radius", default=1.0e-3),
         density=cfg("density", default=2000),
         velocity=cfg("gas", "velocity", default=0.1),
-        seed=cfg("seed", default=1),
+        seed=lambda wc: realization_seed(wc.real),
         scene=f"--scene {SCENE}" if SCENE else "",
     conda:
         "../envs/tools.yaml"
     log:
-        log("generate", "w{w}"),
+        log("generate", "{real}w{w}"),
     benchmark:
-        bench("generate", "w{w}")
+        bench("generate", "{real}w{w}")
     threads: 1
     shell:
         "{params.bin}/generate --n {params.n} --w {wildcards.w} --nu {params.nu}"
@@ -33,10 +33,10 @@ rule generate:
 rule compress_initial:
     """Isotropic compression of the gas to nu0 (below jamming), then relaxation."""
     input:
-        f"{RES}/gas/w{{w}}.h5",
+        f"{RES}/{{real}}gas/w{{w}}.h5",
     output:
-        state=f"{RES}/compress/w{{w}}/initial.h5",
-        series=f"{RES}/compress/w{{w}}/gas_compression.h5",
+        state=f"{RES}/{{real}}compress/w{{w}}/initial.h5",
+        series=f"{RES}/{{real}}compress/w{{w}}/gas_compression.h5",
     params:
         bin=BIN,
         nu=NU0,
@@ -46,9 +46,9 @@ rule compress_initial:
     conda:
         "../envs/tools.yaml"
     log:
-        log("compress_initial", "w{w}"),
+        log("compress_initial", "{real}w{w}"),
     benchmark:
-        bench("compress_initial", "w{w}")
+        bench("compress_initial", "{real}w{w}")
     threads: THREADS_SIM
     shell:
         "{params.bin}/compress --in {input} --nu {params.nu} --rate {params.rate} --relax"
@@ -59,10 +59,10 @@ rule compress_initial:
 rule compress_load:
     """Loading branch: isotropic compression from nu0 to nu_max (series: C*, phi_r, P*, F_v)."""
     input:
-        f"{RES}/compress/w{{w}}/initial.h5",
+        f"{RES}/{{real}}compress/w{{w}}/initial.h5",
     output:
-        state=f"{RES}/compress/w{{w}}/loaded.h5",
-        series=f"{RES}/compress/w{{w}}/loading.h5",
+        state=f"{RES}/{{real}}compress/w{{w}}/loaded.h5",
+        series=f"{RES}/{{real}}compress/w{{w}}/loading.h5",
     params:
         bin=BIN,
         nu=NU_MAX,
@@ -72,9 +72,9 @@ rule compress_load:
     conda:
         "../envs/tools.yaml"
     log:
-        log("compress_load", "w{w}"),
+        log("compress_load", "{real}w{w}"),
     benchmark:
-        bench("compress_load", "w{w}")
+        bench("compress_load", "{real}w{w}")
     threads: THREADS_SIM
     shell:
         "{params.bin}/compress --in {input} --nu {params.nu} --rate {params.rate}"
@@ -86,11 +86,11 @@ rule compress_unload:
     """Unloading branch from nu_max back to nu0; the relaxed state at each nu_i goes to
     states/nu<nu_i>.h5 (the starting points of the shear tests)."""
     input:
-        f"{RES}/compress/w{{w}}/loaded.h5",
+        f"{RES}/{{real}}compress/w{{w}}/loaded.h5",
     output:
-        state=f"{RES}/compress/w{{w}}/unloaded.h5",
-        series=f"{RES}/compress/w{{w}}/unloading.h5",
-        states=directory(f"{RES}/compress/w{{w}}/states"),
+        state=f"{RES}/{{real}}compress/w{{w}}/unloaded.h5",
+        series=f"{RES}/{{real}}compress/w{{w}}/unloading.h5",
+        states=directory(f"{RES}/{{real}}compress/w{{w}}/states"),
     params:
         bin=BIN,
         nu=NU0,
@@ -98,14 +98,14 @@ rule compress_unload:
         interval=cfg("compression", "series_interval", default=0),
         extra=options(("compression", "options")),
         snapshots=lambda wc: " ".join(
-            f"--snapshot {nu}={unloading_state(wc.w, nu)}" for nu in unloading_nus(wc.w)
+            f"--snapshot {nu}={unloading_state(wc.real, wc.w, nu)}" for nu in unloading_nus(wc.w)
         ),
     conda:
         "../envs/tools.yaml"
     log:
-        log("compress_unload", "w{w}"),
+        log("compress_unload", "{real}w{w}"),
     benchmark:
-        bench("compress_unload", "w{w}")
+        bench("compress_unload", "{real}w{w}")
     threads: THREADS_SIM
     shell:
         "mkdir -p {output.states} && "
@@ -117,18 +117,18 @@ rule compress_unload:
 rule measure_unloading_state:
     """The measurement of one unloading state (the initial state of the model prediction)."""
     input:
-        f"{RES}/compress/w{{w}}/states",
+        f"{RES}/{{real}}compress/w{{w}}/states",
     output:
-        f"{RES}/cyclic/w{{w}}/nu{{nu}}/initial_measure.h5",
+        f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/initial_measure.h5",
     params:
         bin=BIN,
-        state=lambda wc: unloading_state(wc.w, wc.nu),
+        state=lambda wc: unloading_state(wc.real, wc.w, wc.nu),
     conda:
         "../envs/tools.yaml"
     log:
-        log("measure_unloading_state", "w{w}_nu{nu}"),
+        log("measure_unloading_state", "{real}w{w}_nu{nu}"),
     benchmark:
-        bench("measure_unloading_state", "w{w}_nu{nu}")
+        bench("measure_unloading_state", "{real}w{w}_nu{nu}")
     threads: 1
     shell:
         "{params.bin}/measure --in {params.state} --out {output} --threads {threads} > {log} 2>&1"

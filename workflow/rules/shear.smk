@@ -6,28 +6,28 @@ rule shear:
     """Shear at constant volume from the unloading state nu_i to eps_dev = shear.to; series of
     every measured quantity and (unrelaxed) snapshots at the configured eps_dev."""
     input:
-        f"{RES}/compress/w{{w}}/states",
+        f"{RES}/{{real}}compress/w{{w}}/states",
     output:
-        series=f"{RES}/shear/w{{w}}/nu{{nu}}/series.h5",
-        state=f"{RES}/shear/w{{w}}/nu{{nu}}/final.h5",
-        snapshots=directory(f"{RES}/shear/w{{w}}/nu{{nu}}/snapshots"),
+        series=f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/series.h5",
+        state=f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/final.h5",
+        snapshots=directory(f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/snapshots"),
     params:
         bin=BIN,
-        state=lambda wc: unloading_state(wc.w, wc.nu),
+        state=lambda wc: unloading_state(wc.real, wc.w, wc.nu),
         rate=cfg("shear", "rate"),
         to=SHEAR_TO,
         interval=cfg("shear", "series_interval", default=0),
         extra=options(("shear", "options")),
         snapshots=lambda wc: " ".join(
-            f"--snapshot {eps}={snapshot_file(wc.w, wc.nu, eps)}"
+            f"--snapshot {eps}={snapshot_file(wc.real, wc.w, wc.nu, eps)}"
             for eps in snapshot_strains(wc.w, wc.nu)
         ),
     conda:
         "../envs/tools.yaml"
     log:
-        log("shear", "w{w}_nu{nu}"),
+        log("shear", "{real}w{w}_nu{nu}"),
     benchmark:
-        bench("shear", "w{w}_nu{nu}")
+        bench("shear", "{real}w{w}_nu{nu}")
     threads: THREADS_SIM
     shell:
         "mkdir -p {output.snapshots} && "
@@ -39,13 +39,13 @@ rule shear:
 rule shear_cyclic:
     """The DEM cyclic shear test (loading, reversal, reloading) at cyclic.nu (Fig. cyclic)."""
     input:
-        f"{RES}/compress/w{{w}}/states",
+        f"{RES}/{{real}}compress/w{{w}}/states",
     output:
-        series=f"{RES}/cyclic/w{{w}}/nu{{nu}}/series.h5",
-        state=f"{RES}/cyclic/w{{w}}/nu{{nu}}/final.h5",
+        series=f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/series.h5",
+        state=f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/final.h5",
     params:
         bin=BIN,
-        state=lambda wc: unloading_state(wc.w, wc.nu),
+        state=lambda wc: unloading_state(wc.real, wc.w, wc.nu),
         rate=cfg("cyclic", "rate", default=cfg("shear", "rate")),
         turning=",".join(fmt(t) for t in CYC_TURNING),
         interval=cfg("cyclic", "series_interval", default=cfg("shear", "series_interval", default=0)),
@@ -53,9 +53,9 @@ rule shear_cyclic:
     conda:
         "../envs/tools.yaml"
     log:
-        log("shear_cyclic", "w{w}_nu{nu}"),
+        log("shear_cyclic", "{real}w{w}_nu{nu}"),
     benchmark:
-        bench("shear_cyclic", "w{w}_nu{nu}")
+        bench("shear_cyclic", "{real}w{w}_nu{nu}")
     threads: THREADS_SIM
     shell:
         "{params.bin}/shear --in {params.state} --rate {params.rate}"
@@ -67,19 +67,19 @@ rule shear_cyclic:
 rule relax:
     """Relaxation of one state along the shear path (kinetic energy dissipated)."""
     input:
-        f"{RES}/shear/w{{w}}/nu{{nu}}/snapshots",
+        f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/snapshots",
     output:
-        f"{RES}/relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+        f"{RES}/{{real}}relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
     params:
         bin=BIN,
-        state=lambda wc: snapshot_file(wc.w, wc.nu, wc.eps),
+        state=lambda wc: snapshot_file(wc.real, wc.w, wc.nu, wc.eps),
         extra=options(("relax",)),
     conda:
         "../envs/tools.yaml"
     log:
-        log("relax", "w{w}_nu{nu}_eps{eps}"),
+        log("relax", "{real}w{w}_nu{nu}_eps{eps}"),
     benchmark:
-        bench("relax", "w{w}_nu{nu}_eps{eps}")
+        bench("relax", "{real}w{w}_nu{nu}_eps{eps}")
     threads: THREADS_PROBE
     shell:
         "{params.bin}/relax --in {params.state} {params.extra} --threads {threads} --resume"
@@ -89,18 +89,18 @@ rule relax:
 rule measure_unrelaxed:
     """Measurement of a state on the shear path as reached (before relaxation)."""
     input:
-        f"{RES}/shear/w{{w}}/nu{{nu}}/snapshots",
+        f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/snapshots",
     output:
-        f"{RES}/measure/w{{w}}/nu{{nu}}/eps{{eps}}.unrelaxed.h5",
+        f"{RES}/{{real}}measure/w{{w}}/nu{{nu}}/eps{{eps}}.unrelaxed.h5",
     params:
         bin=BIN,
-        state=lambda wc: snapshot_file(wc.w, wc.nu, wc.eps),
+        state=lambda wc: snapshot_file(wc.real, wc.w, wc.nu, wc.eps),
     conda:
         "../envs/tools.yaml"
     log:
-        log("measure_unrelaxed", "w{w}_nu{nu}_eps{eps}"),
+        log("measure_unrelaxed", "{real}w{w}_nu{nu}_eps{eps}"),
     benchmark:
-        bench("measure_unrelaxed", "w{w}_nu{nu}_eps{eps}")
+        bench("measure_unrelaxed", "{real}w{w}_nu{nu}_eps{eps}")
     threads: 1
     shell:
         "{params.bin}/measure --in {params.state} --out {output} --threads {threads} > {log} 2>&1"
@@ -109,17 +109,17 @@ rule measure_unrelaxed:
 rule measure_relaxed:
     """Measurement of a relaxed state on the shear path."""
     input:
-        f"{RES}/relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+        f"{RES}/{{real}}relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
     output:
-        f"{RES}/measure/w{{w}}/nu{{nu}}/eps{{eps}}.relaxed.h5",
+        f"{RES}/{{real}}measure/w{{w}}/nu{{nu}}/eps{{eps}}.relaxed.h5",
     params:
         bin=BIN,
     conda:
         "../envs/tools.yaml"
     log:
-        log("measure_relaxed", "w{w}_nu{nu}_eps{eps}"),
+        log("measure_relaxed", "{real}w{w}_nu{nu}_eps{eps}"),
     benchmark:
-        bench("measure_relaxed", "w{w}_nu{nu}_eps{eps}")
+        bench("measure_relaxed", "{real}w{w}_nu{nu}_eps{eps}")
     threads: 1
     shell:
         "{params.bin}/measure --in {input} --out {output} --threads {threads} > {log} 2>&1"

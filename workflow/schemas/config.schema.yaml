@@ -101,9 +101,16 @@ properties:
     description: particle density [kg/m^3]
     $ref: "#/definitions/positive_number"
   seed:
-    description: generate --seed of the main runs
+    description: generate --seed of the main runs (of the first realization)
     type: integer
     minimum: 0
+  realizations:
+    description: >-
+      independent preparations run through the whole chain (realization k: generate --seed
+      seed + k - 1); figures show their mean ± standard error, fit the pooled value ± the
+      standard error of the per-realization values (1: a single run)
+    type: integer
+    minimum: 1
   gas:
     type: object
     additionalProperties: false

@@ -140,6 +140,98 @@ class Series:
     def has_prefixed(self, prefix, key):
         return f"{prefix}_{COLUMNS.get(key, key)}" in self.columns
 
+    def resampled(self, along, at):
+        """A copy with every column interpolated linearly at the path coordinates `at` of the
+        column `along` (a realization on the rows of the realizations' mean, realization_mean)."""
+        own = path_coordinate(self.col(along))
+        copy = object.__new__(Series)
+        copy.__dict__.update(self.__dict__)
+        copy.columns = {n: np.interp(at, own, v) for n, v in self.columns.items()}
+        copy.rows = len(at)
+        return copy
+
+
+def path_coordinate(values):
+    """Accumulated |change| of a column: the distance along an imposed strain path, rising
+    even where the path turns back (the cyclic test)."""
+    return np.concatenate(([0.0], np.cumsum(np.abs(np.diff(values)))))
+
+
+# --- realizations (config key `realizations`, rule realization_mean) ---------------------------
+# A mean file holds the realizations' mean of every column, <column>_standard_error beside it,
+# and in its attributes the realizations' files (one a line) and how their rows were matched
+# (along: the column of the imposed strain whose path coordinate they share, or rows). A run of one realization has neither: its errors are None and nothing is drawn.
+ERROR_SUFFIX = "_standard_error"
+
+
+def standard_error(values):
+    """Standard error of the mean over the first axis (the realizations), ddof = 1."""
+    values = np.asarray(values, dtype=float)
+    return np.std(values, axis=0, ddof=1) / np.sqrt(values.shape[0])
+
+
+def realizations(series):
+    """The realizations of a mean file on its rows, or [series] itself for a single run."""
+    paths = series.attrs.get("realizations")
+    if not paths:
+        return [series]
+    members = [read(p) for p in paths.split("\n")]
+    along = series.attrs["along"]
+    if along != "rows":
+        at = path_coordinate(series.col(along))
+        members = [m.resampled(along, at) for m in members]
+    return members
+
+
+def mean_and_error(series, quantity):
+    """(mean, standard error) over the realizations of quantity(realization) -- a derived value
+    such as a ratio of columns, computed per realization before averaging; error None for a
+    single run."""
+    values = [np.asarray(quantity(m), dtype=float) for m in realizations(series)]
+    if len(values) == 1:
+        return values[0], None
+    return np.mean(values, axis=0), standard_error(values)
+
+
+def values_and_errors(pairs):
+    """Arrays (values, errors) from a list of mean_and_error results; errors None for one run."""
+    values = np.array([v for v, _ in pairs])
+    errors = None if pairs[0][1] is None else np.array([e for _, e in pairs])
+    return values, errors
+
+
+def subset(error, rows):
+    """error[rows], or None for one run."""
+    return None if error is None else error[rows]
+
+
+def column_error(series, key):
+    """The standard error over the realizations of a column of a mean file, else None."""
+    return series.get(COLUMNS.get(key, key) + ERROR_SUFFIX)
+
+
+def band(ax, x, y, error, *args, **kwargs):
+    """A line; with an error, its mean +- standard error as a shaded band (x rising) or as two
+    thin lines (a path that turns back, e.g. the cyclic test)."""
+    lines = ax.plot(x, y, *args, **kwargs)
+    if error is None:
+        return lines
+    colour = lines[0].get_color()
+    if np.all(np.diff(x) >= 0):
+        ax.fill_between(x, y - error, y + error, color=colour, alpha=0.25, lw=0)
+    else:
+        for sign in (-1, 1):
+            ax.plot(x, y + sign * error, "-", color=colour, lw=0.5, alpha=0.6)
+    return lines
+
+
+def points(ax, x, y, fmt, xerr=None, yerr=None, every=1, **kwargs):
+    """Symbols; with errors, error bars of the standard error (each `every`-th point)."""
+    if xerr is None and yerr is None:
+        return ax.plot(x, y, fmt, **kwargs)
+    return ax.errorbar(x, y, xerr=xerr, yerr=yerr, fmt=fmt, errorevery=every, capsize=1.5,
+                       elinewidth=0.7, **kwargs)
+
 
 def _text(value):
     if isinstance(value, bytes):
@@ -265,14 +357,17 @@ def save(fig, snakemake, title=None):
 
 def shear_series_figure(snakemake, left, left_axes, right, right_axes):
     """Two panels of the quantities `left` and `right` versus eps_dev, one line for each nu of
-    the shear series (input.shear); `left_axes`, `right_axes`: the panels' Axes.set keywords."""
+    the shear series (input.shear; with realizations their mean and its standard error as a
+    band); `left_axes`, `right_axes`: the panels' Axes.set keywords."""
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.6))
     paths = sorted(snakemake.input.shear, key=path_nu)
     for colour, path in zip(colours(len(paths)), paths):
         s = read(path)
         label = f"ν = {path_nu(path):g}"
-        a.plot(s.col("eps_dev"), s.col(left), color=colour, lw=1, label=label)
-        b.plot(s.col("eps_dev"), s.col(right), color=colour, lw=1, label=label)
+        band(a, s.col("eps_dev"), s.col(left), column_error(s, left), color=colour, lw=1,
+             label=label)
+        band(b, s.col("eps_dev"), s.col(right), column_error(s, right), color=colour, lw=1,
+             label=label)
     a.set(**left_axes)
     b.set(**right_axes)
     a.legend()
@@ -287,7 +382,9 @@ def colours(n):
 
 def subtitle(snakemake):
     p = snakemake.params
-    return f"config {p.config_name}: N = {p.particles}, w = {p.polydispersity}"
+    ensemble = (f", mean ± standard error of {p.realizations} realizations"
+                if p.realizations > 1 else "")
+    return f"config {p.config_name}: N = {p.particles}, w = {p.polydispersity}{ensemble}"
 
 
 def paper_hline(ax, y, label, color="crimson", style=":"):
@@ -372,8 +469,11 @@ def elastic_slope(amp, y, limit):
     return float(np.sum(amp[mask] * y[mask]) / np.sum(amp[mask] ** 2))
 
 
+def modulus_column_name(table, key):
+    """The quantity modulus_column reads: the DEM-probe value, else the linear response."""
+    return key if table.has(key) or not table.has(key + "_lin") else key + "_lin"
+
+
 def modulus_column(table, key):
     """A modulus of a moduli table: the DEM-probe value, else the linear response."""
-    if table.has(key) or not table.has(key + "_lin"):
-        return table.col(key)
-    return table.col(key + "_lin")
+    return table.col(modulus_column_name(table, key))

@@ -1,6 +1,7 @@
 """F2 (paper Fig. changewithnu): final - initial P* and F_v versus nu; Delta B marked; zero
 crossings (ours dashed, paper's dotted). Final = mean over eps_dev >= states.steady_from,
-initial = first row of the shear series."""
+initial = first row of the shear series; with realizations each difference per realization,
+then their mean ± standard error (error bars)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -11,35 +12,50 @@ import matplotlib.pyplot as plt  # noqa: E402
 smk = common.smk_setup()
 
 p = smk.params
+
+
+def steady_minus_initial(key):
+    """Final (steady mean) minus initial (first row) of a quantity of one shear series."""
+    return lambda t: (common.steady_mean(t.col("eps_dev"), t.col(key), p.steady_from)
+                      - t.col(key)[0])
+
+
+# per nu: the value and its standard error over the realizations (None for one run)
 nus, dP, dF = [], [], []
 for path in smk.input.shear:
     s = common.read(path)
-    eps = s.col("eps_dev")
     nus.append(common.path_nu(path))
-    dP.append(common.steady_mean(eps, s.col("P"), p.steady_from) - s.col("P")[0])
-    dF.append(common.steady_mean(eps, s.col("Fv"), p.steady_from) - s.col("Fv")[0])
+    dP.append(common.mean_and_error(s, steady_minus_initial("P")))
+    dF.append(common.mean_and_error(s, steady_minus_initial("Fv")))
 order = np.argsort(nus)
-nus, dP, dF = np.array(nus)[order], np.array(dP)[order], np.array(dF)[order]
+nus = np.array(nus)[order]
+dP, dF = [dP[i] for i in order], [dF[i] for i in order]
+
+
+dP, dP_error = common.values_and_errors(dP)
+dF, dF_error = common.values_and_errors(dF)
 
 bnu, dB = [], []
 for path in smk.input.paths:
     t = common.read(path)
     eps = t.col("target_strain")
-    B = common.modulus_column(t, "B")
     initial = eps <= p.initial_up_to
     if not initial.any():
         raise common.WorkflowDataError(f"{path}: no state with eps_dev <= {p.initial_up_to}")
     bnu.append(common.path_nu(path))
-    dB.append(common.steady_mean(eps, B, p.steady_from) - float(np.mean(B[initial])))
+    dB.append(common.mean_and_error(t, lambda m: common.steady_mean(
+        eps, common.modulus_column(m, "B"), p.steady_from)
+        - float(np.mean(common.modulus_column(m, "B")[initial]))))
+dB, dB_error = common.values_and_errors(dB)
 
 fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.6))
-a.plot(nus, dP, "ko-", label=r"$\Delta P^*$ (final − initial)")
+common.points(a, nus, dP, "ko-", yerr=dP_error, label=r"$\Delta P^*$ (final − initial)")
 a.axhline(0, color="grey", lw=0.8)
 ab = a.twinx()
-ab.plot(bnu, dB, "rs", label=r"$\Delta B$ (steady − initial)")
+common.points(ab, bnu, dB, "rs", yerr=dB_error, label=r"$\Delta B$ (steady − initial)")
 ab.set_ylabel(r"$\Delta B$ [–]", color="red")
 ab.grid(False)
-b.plot(nus, dF, "ko-", label=r"$\Delta F_v$ (final − initial)")
+common.points(b, nus, dF, "ko-", yerr=dF_error, label=r"$\Delta F_v$ (final − initial)")
 b.axhline(0, color="grey", lw=0.8)
 for ax, y, paper, name in ((a, dP, common.PAPER["pressure_sign_change_volume_fraction"], r"\nu_d^p"),
                            (b, dF, common.PAPER["fabric_sign_change_volume_fraction"], r"\nu_d^F")):

@@ -2,7 +2,8 @@
 (large symbols) during shear at nu = 0.685 for w = 1, 2, 3. Eq. (fabricrelation) as printed,
 F^o ~ 3F/tr F, compares a tensor of trace 1 with one of trace 3; the relation meant is
 F^o ~ F/tr F (both of trace 1), drawn here. The principal axes of this path are the box axes,
-so the principal values are the diagonal components xx, yy, zz."""
+so the principal values are the diagonal components xx, yy, zz. With realizations: their
+means, error bars of the standard error (F/tr F per realization first)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -19,13 +20,17 @@ styles = {"xx": ("tab:blue", "x: extension"), "yy": ("tab:red", "y: compression"
 for ax, path in zip(axes[0], paths):
     s = common.read(path)
     eps = s.col("eps_dev")
-    trace = s.col("Fv")
     every = max(1, len(eps) // 40)
     for comp, (colour, label) in styles.items():
-        ax.plot(eps[::every], s.col(f"orientation_fabric_{comp}")[::every], "o", ms=2.5,
-                color=colour, label=r"$F^o_{%s}$ (%s)" % (comp, label))
-        ax.plot(eps[::every], (s.col(f"fabric_{comp}") / trace)[::every], "s", ms=6,
-                mfc="none", color=colour, label=r"$F_{%s}/\mathrm{tr}F$" % comp)
+        orientation = f"orientation_fabric_{comp}"
+        error = common.column_error(s, orientation)
+        common.points(ax, eps[::every], s.col(orientation)[::every], "o",
+                      yerr=common.subset(error, slice(None, None, every)), ms=2.5, color=colour,
+                      label=r"$F^o_{%s}$ (%s)" % (comp, label))
+        ratio, error = common.mean_and_error(s, lambda m: m.col(f"fabric_{comp}") / m.col("Fv"))
+        common.points(ax, eps[::every], ratio[::every], "s",
+                      yerr=common.subset(error, slice(None, None, every)), ms=6, mfc="none",
+                      color=colour, label=r"$F_{%s}/\mathrm{tr}F$" % comp)
     ax.axhline(1 / 3, color="grey", lw=0.6)
     ax.set(xlabel=r"$\varepsilon_{dev}$ [–]", ylabel="principal value [–]",
            title=f"w = {common.path_w(path)}, ν = {smk.params.fab_nu}")

@@ -1,7 +1,8 @@
 """F6 (paper Fig. LONG): delta P*, delta sigma*_dev, delta F_v, delta F_dev (rows) versus
 amplitude for isotropic and deviatoric probes (columns) of the nearly isotropic and the steady
 state at sweep.nu. Red: linear fit over amplitudes < 1e-4; green dashed: zero-amplitude moduli
-of the state (probe --moduli) where a modulus applies (stress rows)."""
+of the state (probe --moduli) where a modulus applies (stress rows). With realizations: their
+means, error bars of the standard error, lines through the means."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -33,10 +34,13 @@ for c, (mode, eps, name) in enumerate(columns):
     for r, (key, ylabel) in enumerate(rows):
         ax = axes[r][c]
         amp, y, sign = common.probe_points(s, key)
+        error = common.column_error(s, key)
         pos = sign > 0
-        ax.plot(amp[pos], y[pos], "o", color="k", label="probe +")
+        common.points(ax, amp[pos], y[pos], "o", yerr=common.subset(error, pos),
+                      color="k", label="probe +")
         if (~pos).any():
-            ax.plot(amp[~pos], y[~pos], "o", mfc="none", color="k", label="probe − (×−1)")
+            common.points(ax, amp[~pos], y[~pos], "o", yerr=common.subset(error, ~pos),
+                          mfc="none", color="k", label="probe − (×−1)")
         grid = np.geomspace(amp.min(), amp.max(), 100)
         slope = common.elastic_slope(amp, y, limit)
         if slope is not None:

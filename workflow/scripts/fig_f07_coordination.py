@@ -1,5 +1,6 @@
 """F7 (paper Fig. smallperlongp_C): delta C* (black) and delta C*_p (red) versus amplitude
-for isotropic and deviatoric probes of the nearly isotropic and the steady state."""
+for isotropic and deviatoric probes of the nearly isotropic and the steady state (with
+realizations: their means, error bars of the standard error)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -22,11 +23,14 @@ for ax, (mode, eps, name) in zip(axes, panels):
     s = files[(mode, eps)]
     amp, _, sign = common.probe_points(s, "dP")
     for key, style, label in (("dCstar", "ko", r"$\delta C^*$"), ("dCstar_p", "r*", r"$\delta C^*_p$")):
-        y = s.col(key)
+        y, error = s.col(key), common.column_error(s, key)
         pos = sign > 0
-        ax.plot(amp[pos], y[pos], style, label=label + " (+)")
+        common.points(ax, amp[pos], y[pos], style, yerr=common.subset(error, pos),
+                      label=label + " (+)")
         if (~pos).any():
-            ax.plot(amp[~pos], y[~pos], style, mfc="none", alpha=0.6, label=label + " (−)")
+            common.points(ax, amp[~pos], y[~pos], style,
+                          yerr=common.subset(error, ~pos), mfc="none", alpha=0.6,
+                          label=label + " (−)")
     ax.axhline(0, color="grey", ls="--", lw=0.8)
     common.paper_vline(ax, common.PAPER["elastic_limit"],
                       "paper elastic limit %g" % common.PAPER["elastic_limit"])

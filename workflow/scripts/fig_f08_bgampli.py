@@ -1,6 +1,7 @@
 """F8 (paper Fig. BGampli): B = delta P*/(3 delta eps_v) and G^oct = delta sigma*_dev/
 delta eps_dev versus amplitude for the nearly isotropic and the steady state; dashed: moduli
-of probe --moduli (the small-amplitude values)."""
+of probe --moduli (the small-amplitude values). With realizations: their means, error bars of
+the standard error."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -24,12 +25,14 @@ for ax, mode, key, modulus, label in (
         (axes[1], "deviatoric", "dS", "G", r"$G^{oct} = \delta\sigma^*_{dev}/\delta\varepsilon_{dev}$")):
     for eps, name, marker, colour in states:
         amp, y, sign = common.probe_points(files[(mode, eps)], key)
+        error = common.column_error(files[(mode, eps)], key)
+        relative = None if error is None else error / amp
         ok = amp > 0
-        ax.plot(amp[ok & (sign > 0)], (y / amp)[ok & (sign > 0)], marker, color=colour,
-                label=f"{name} (ε_dev = {eps}), +")
-        neg = ok & (sign < 0)
-        if neg.any():
-            ax.plot(amp[neg], (y / amp)[neg], marker, mfc="none", color=colour, label=f"{name}, −")
+        for rows, keywords in ((ok & (sign > 0), dict(label=f"{name} (ε_dev = {eps}), +")),
+                               (ok & (sign < 0), dict(mfc="none", label=f"{name}, −"))):
+            if rows.any():
+                common.points(ax, amp[rows], (y / amp)[rows], marker, color=colour,
+                              yerr=common.subset(relative, rows), **keywords)
         m = common.modulus_column(table, modulus)[common.state_row(table, eps)]
         ax.axhline(m, color=colour, ls="--", lw=1, label=f"{modulus} (probe --moduli) = {m:.3g}")
     common.paper_vline(ax, common.PAPER["elastic_limit"],

@@ -3,7 +3,9 @@ probes of small, medium and large amplitude, isotropic and deviatoric, steady st
 load_unload volume fractions. A load-unload probe series (probe --load-unload --series) has one
 row per recorded step of the probe path: applied_strain rises to the amplitude (half 0,
 loading) and returns (half 1, unloading). Drawn as the
-change from the probe's start (P*_0, sigma*_dev,0) so that both nu share the axes."""
+change from the probe's start (P*_0, sigma*_dev,0) so that both nu share the axes. With
+realizations: their means at equal times, the standard error as error bars (loading) and a band
+(unloading)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -31,15 +33,18 @@ for r, size in enumerate(sizes):
         for i, nu in enumerate(sorted(float(n) for n in p.lu_nus)):
             s = files[(nu, mode, amp)]
             x = np.abs(s.col("probe_strain"))
-            y = s.col(key) - s.col(key)[0]
+            y, error = common.mean_and_error(s, lambda m: m.col(key) - m.col(key)[0])
             if s.has("phase"):
                 loading = s.col("phase") == s.col("phase")[0]
             else:
                 top = int(np.argmax(x))
                 loading = np.arange(len(x)) <= top
             (lc, lm), (uc, us) = styles[i % 2]
-            ax.plot(x[loading], y[loading], lm, color=lc, ms=4, label=f"ν = {nu:g} loading")
-            ax.plot(x[~loading], y[~loading], us, color=uc, lw=1, label=f"ν = {nu:g} unloading")
+            common.points(ax, x[loading], y[loading], lm, yerr=common.subset(error, loading),
+                          every=max(1, int(loading.sum()) // 20), color=lc, ms=4,
+                          label=f"ν = {nu:g} loading")
+            common.band(ax, x[~loading], y[~loading], common.subset(error, ~loading), us,
+                        color=uc, lw=1, label=f"ν = {nu:g} unloading")
         xlabel = r"$3\delta\varepsilon_v$" if mode == "isotropic" else r"$\delta\varepsilon_{dev}$"
         ax.set(xlabel=xlabel + " [–]",
                ylabel=(f"{size}, amplitude {amp}\n" if c == 0 else "") + ylabel + " [–]")

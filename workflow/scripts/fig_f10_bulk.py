@@ -1,7 +1,8 @@
 """F10 (paper Figs. dPdepsv, bulkplot): (a) delta P* versus 3 delta eps_v for the states along
 the path at sweep.nu; (b) B versus F_v for the five nu with Eq. (B) along the unloading branch
 (our fit and Table 1, evaluated by predict --moduli-at on the smoothed branch, rule model_moduli);
-the paper's F_v^min = 4.2 and B^min = 0.22 marked."""
+the paper's F_v^min = 4.2 and B^min = 0.22 marked. With realizations: the states' means with
+error bars of the standard error; the branch is their mean branch, the fit the pooled one."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -19,7 +20,9 @@ for t in tables:
     Fv = t.col("Fv")
     B = common.modulus_column(t, "B")
     ini, st = m.initial_steady(t)
-    b.plot(Fv, B, ".", color=colours[nu], label=f"ν = {nu:g}")
+    common.points(b, Fv, B, ".", xerr=common.column_error(t, "Fv"),
+                  yerr=common.column_error(t, common.modulus_column_name(t, "B")),
+                  color=colours[nu], label=f"ν = {nu:g}")
     b.plot(Fv[ini], B[ini], "s", mfc="none", ms=7, color=colours[nu])
     b.plot(Fv[st], B[st], "o", mfc="none", ms=7, color=colours[nu])
 b.plot([], [], "ks", mfc="none", label="initial states")

@@ -2,7 +2,9 @@
 versus eps_dev with Eq. (G); (c) G^oct/B versus F_v: initial (eps_dev <= initial_up_to) and
 steady averages, Eq. (iso_GB) ours and the paper's; (d) G^oct/B - (G^oct/B)_ini versus
 sigma*_dev F_dev with -g_I x (ours; paper 130 and 86). Eqs. (G) and (iso_GB) are evaluated by
-predict --moduli-at (rule model_moduli): at the probed states and along the unloading branch."""
+predict --moduli-at (rule model_moduli): at the probed states and along the unloading branch.
+With realizations: the states' means with error bars of the standard error (ratios and averages
+per realization first); the model at the mean states with the pooled fit."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -23,34 +25,48 @@ model_of = {common.path_nu(table): common.read(q)
 fig, axes = plt.subplots(2, 2, figsize=(10, 7.6))
 a, b, c, d = axes.flat
 m.path_probe_panel(a, "deviatoric", "dS", r"$\delta\varepsilon_{dev}$", r"$\delta\sigma^*_{dev}$", "G")
-xs_all, ys_all = [], []
+xs_all = []
 Fv_ini, GB_ini, Fv_st, GB_st = [], [], [], []
+
+
+def shear_to_bulk(m):
+    return common.modulus_column(m, "G") / common.modulus_column(m, "B")
+
+
 for t in tables:
     nu = common.path_nu(t.path)
     eps = t.col("target_strain")
     B = common.modulus_column(t, "B")
     G = common.modulus_column(t, "G")
-    Fv, Fdev, S = (t.col(k) for k in ("Fv", "Fdev", "S"))
+    Fv = t.col("Fv")
     ini, st = m.initial_steady(t)
-    b.plot(eps, G, "o", color=colours[nu], label=f"ν = {nu:g}")
+    common.points(b, eps, G, "o", yerr=common.column_error(t, common.modulus_column_name(t, "G")),
+                  color=colours[nu], label=f"ν = {nu:g}")
     o = np.argsort(eps)
     # Eq. (G) = B (G/B): the ratio of the model at the state times the state's measured B
     G_model = B * model_of[nu].col("model_shear_to_bulk_ratio")
     b.plot(eps[o], G_model[o], "-", color=colours[nu], lw=1)
-    ratio = G / B
-    c.plot(Fv, ratio, ".", color=colours[nu], alpha=0.5)
-    Fv_ini.append(np.mean(Fv[ini]))
-    GB_ini.append(np.mean(ratio[ini]))
-    Fv_st.append(np.mean(Fv[st]))
-    GB_st.append(np.mean(ratio[st]))
-    x = S * Fdev
-    d.plot(x, ratio - np.mean(ratio[ini]), "o", color=colours[nu], label=f"ν = {nu:g}")
+    ratio, ratio_error = common.mean_and_error(t, shear_to_bulk)
+    common.points(c, Fv, ratio, ".", xerr=common.column_error(t, "Fv"), yerr=ratio_error,
+                  color=colours[nu], alpha=0.5)
+    # per realization: the averages over its initial and steady states, then over realizations
+    Fv_ini.append(common.mean_and_error(t, lambda r: np.mean(r.col("Fv")[ini])))
+    GB_ini.append(common.mean_and_error(t, lambda r: np.mean(shear_to_bulk(r)[ini])))
+    Fv_st.append(common.mean_and_error(t, lambda r: np.mean(r.col("Fv")[st])))
+    GB_st.append(common.mean_and_error(t, lambda r: np.mean(shear_to_bulk(r)[st])))
+    x, x_error = common.mean_and_error(t, lambda r: r.col("S") * r.col("Fdev"))
+    y, y_error = common.mean_and_error(
+        t, lambda r: shear_to_bulk(r) - np.mean(shear_to_bulk(r)[ini]))
+    common.points(d, x, y, "o", xerr=x_error, yerr=y_error, color=colours[nu], label=f"ν = {nu:g}")
     xs_all.append(x)
 b.plot([], [], "k-", label="Eq. (G), our fit")
 b.set(xlabel=r"$\varepsilon_{dev}$ [–]", ylabel=r"$G^{oct}$ [–]", title="(b)")
 b.legend()
-c.plot(Fv_ini, GB_ini, "gs", ms=7, label=r"initial ($\varepsilon_{dev}$ ≤ %g)" % p.initial_up_to)
-c.plot(Fv_st, GB_st, "bo", ms=7, label=r"steady ($\varepsilon_{dev}$ ≥ %g)" % p.steady_from)
+for fabric, ratio, style, label in (
+        (Fv_ini, GB_ini, "gs", r"initial ($\varepsilon_{dev}$ ≤ %g)" % p.initial_up_to),
+        (Fv_st, GB_st, "bo", r"steady ($\varepsilon_{dev}$ ≥ %g)" % p.steady_from)):
+    (x, x_error), (y, y_error) = common.values_and_errors(fabric), common.values_and_errors(ratio)
+    common.points(c, x, y, style, xerr=x_error, yerr=y_error, ms=7, label=label)
 # Eq. (iso_GB) along the unloading branch's F_v; it holds above jamming only (F_v >= F_v^min):
 # below it the exponential runs away.
 for path, values, style, label in (

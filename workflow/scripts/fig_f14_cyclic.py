@@ -1,7 +1,9 @@
 """F14 (paper Fig. cyclic): P*, sigma*_dev, s_dev, F_dev versus eps_dev in the cyclic test at
 cyclic.nu: DEM loading (red), reversal and reloading (green), the model of predict (line); the
 paper's s_dev^max = 0.167, F_dev^max = 0.124, beta_F = 40.04 marked beside the values the model
-used at cyclic.nu (attributes of predict's series)."""
+used at cyclic.nu (attributes of predict's series). With realizations: the DEM's mean at equal
+times with error bars, and the model (the pooled fit from each realization's initial state)
+as its mean with the standard error; the comparison is of the means."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)  # noqa: F821
@@ -25,10 +27,14 @@ panels = [("P", r"$P^*$", "(a) pressure"), ("S", r"$\sigma^*_{dev}$", "(b) shear
           ("s_dev", r"$s_{dev} = \sigma^*_{dev}/P^*$", "(c) stress ratio"),
           ("Fdev", r"$F_{dev}$", "(d) deviatoric fabric")]
 for ax, (key, label, title) in zip(axes.flat, panels):
-    y = dem.col(key)
-    ax.plot(eps[loading], y[loading], "o", color="red", ms=2.5, label="DEM loading")
-    ax.plot(eps[~loading], y[~loading], "*", color="green", ms=3, label="DEM reversal, reloading")
-    ax.plot(model.col("eps_dev"), model.col(key), "k-", lw=1.2, label="model (predict)")
+    y, error = dem.col(key), common.column_error(dem, key)
+    every = max(1, len(eps) // 40)
+    common.points(ax, eps[loading], y[loading], "o", yerr=common.subset(error, loading),
+                  every=every, color="red", ms=2.5, label="DEM loading")
+    common.points(ax, eps[~loading], y[~loading], "*", yerr=common.subset(error, ~loading),
+                  every=every, color="green", ms=3, label="DEM reversal, reloading")
+    common.band(ax, model.col("eps_dev"), model.col(key), common.column_error(model, key), "k-",
+                lw=1.2, label="model (predict)")
     ax.set(xlabel=r"$\varepsilon_{dev}$ [–]", ylabel=label + " [–]", title=title)
 for ax, key, mine_key, name in (
         (axes.flat[2], "stress_ratio_max_0711", "s_dev_max", r"$s_{dev}^{max}$"),
@@ -45,14 +51,10 @@ for ax in axes.flat:
     ax.legend()
 
 
-def path_coordinate(strain):
-    """Accumulated |d eps_dev| along the path: both runs go out, back and out again."""
-    return np.concatenate(([0.0], np.cumsum(np.abs(np.diff(strain)))))
-
-
 # The issue's measure of agreement: RMS of DEM - model along the path, relative to the DEM's
 # saturation value (mean |y| on the loading leg beyond 60 % of its largest strain).
-dem_path, model_path = path_coordinate(eps), path_coordinate(model.col("eps_dev"))
+# accumulated |d eps_dev|: both runs go out, back and out again
+dem_path, model_path = common.path_coordinate(eps), common.path_coordinate(model.col("eps_dev"))
 saturated = loading & (np.abs(eps) >= 0.6 * np.abs(eps[loading]).max())
 rows = []
 for key, _, _ in panels:

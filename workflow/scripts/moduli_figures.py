@@ -1,7 +1,9 @@
 """Shared parts of the moduli figures F10-F13 (paper section 5): the per-nu path tables of the
 main polydispersity (input.paths), the fitted parameters (input.fit), one colour per nu, panel
 (a) (the response of the states along the path at sweep.nu to small probes, input.probes), the
-initial and steady states of a table, the two-panel figure and its saving.
+initial and steady states of a table, the two-panel figure and its saving. With realizations
+the tables and probes are their means, drawn with error bars of the standard error (a ratio
+of moduli per realization first).
 
 A script starts with `m = moduli_figures.setup()` (in place of `common.smk_setup()`)."""
 
@@ -56,8 +58,10 @@ class ModuliFigure:
                 eps = float(q.split("/eps")[-1].split("/")[0])
                 amp, y, sign = common.probe_points(s, key)
                 o = np.argsort(amp)
-                ax.plot(np.concatenate([[0], amp[o]]), np.concatenate([[0], y[o]]), "o-",
-                        color=cmap(norm(eps)), ms=3, lw=0.8)
+                error = common.column_error(s, key)
+                common.points(ax, np.concatenate([[0], amp[o]]), np.concatenate([[0], y[o]]),
+                              "o-", yerr=None if error is None else np.concatenate([[0], error[o]]),
+                              color=cmap(norm(eps)), ms=3, lw=0.8)
             how = "DEM probes"
         else:
             grid = np.array([0.0, 1e-4])
@@ -78,8 +82,10 @@ class ModuliFigure:
         for t in self.tables:
             nu = common.path_nu(t.path)
             Fdev = t.col("Fdev")
-            ratio = common.modulus_column(t, modulus) / common.modulus_column(t, "B")
-            ax.plot(Fdev, ratio, "o", color=self.colours[nu], label=f"ν = {nu:g}")
+            ratio, error = common.mean_and_error(t, lambda m: common.modulus_column(m, modulus)
+                                                 / common.modulus_column(m, "B"))
+            common.points(ax, Fdev, ratio, "o", xerr=common.column_error(t, "Fdev"), yerr=error,
+                          color=self.colours[nu], label=f"ν = {nu:g}")
             hi = max(hi, float(np.max(Fdev)))
         x = np.linspace(0, hi * 1.05, 50)
         relations.require(self.ours, [parameter], self.smk.input.fit)

@@ -51,6 +51,11 @@ with open(smk.input.params) as f:
 model = params.get("model", params) if isinstance(params, dict) else params
 parts.append("<details><summary>params.yaml: model</summary><pre>"
              + html.escape(yaml.safe_dump(model, sort_keys=False)) + "</pre></details>")
+if isinstance(params, dict) and "realizations" in params:
+    parts.append("<details><summary>params.yaml: realizations (pooled value, per-realization "
+                 "values, standard error)</summary><pre>"
+                 + html.escape(yaml.safe_dump(params["realizations"], sort_keys=False))
+                 + "</pre></details>")
 notes = params.get("notes") if isinstance(params, dict) else None
 if notes:
     parts.append("<p>Notes of fit:</p><ul>" + "".join(f"<li>{html.escape(str(n))}</li>"

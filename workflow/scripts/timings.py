@@ -10,12 +10,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 smk = common.smk_setup()
 rows = []
-for path in sorted(glob.glob(os.path.join(smk.params.bench_dir, "*", "*.tsv"))):
-    rule = os.path.basename(os.path.dirname(path))
+# benchmarks/<rule>/<job>.tsv; a job of one of several realizations is r<k>/<job>
+for path in sorted(glob.glob(os.path.join(smk.params.bench_dir, "**", "*.tsv"), recursive=True)):
+    rule, job = os.path.relpath(path, smk.params.bench_dir)[: -len(".tsv")].split(os.sep, 1)
     with open(path) as f:
         records = list(csv.DictReader(f, delimiter="\t"))
     for r in records:
-        rows.append({"rule": rule, "job": os.path.basename(path)[:-4], "s": float(r["s"]),
+        rows.append({"rule": rule, "job": job, "s": float(r["s"]),
                      "max_rss_MB": r.get("max_rss", "NA"), "cpu_time_s": r.get("cpu_time", "NA")})
 if not rows:
     raise common.WorkflowDataError(f"no benchmark files under {smk.params.bench_dir}")
