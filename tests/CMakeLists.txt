@@ -86,6 +86,12 @@ add_test(NAME workflow_smoke
          COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(workflow_smoke PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
                      RUN_SERIAL TRUE LABELS workflow)
+# The same DAG on two realizations (config/tiny_ensemble.yaml): per-realization chains and fits,
+# the means with standard errors the figures draw, the pooled fit with its realization scatter.
+add_test(NAME workflow_ensemble
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR} --ensemble)
+set_tests_properties(workflow_ensemble PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+                     RUN_SERIAL TRUE LABELS workflow)
 # Dry runs only (no tool is run; seconds): every shipped config plans its jobs, a misspelt key or a
 # value out of range stops the workflow naming it (workflow/schemas/config.schema.yaml).
 add_test(NAME workflow_config COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/dry_run.py)

@@ -14,9 +14,11 @@ import tempfile
 TOP = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 CONFIG = os.path.join(TOP, "config")
 # The configs a run is given, read over config.yaml as `--configfile` does: each whole one, and
-# accuracy_tiny.yaml as the docs give it, over tiny.yaml and accuracy.yaml.
-SHIPPED = [["config.yaml"], ["tiny.yaml"], ["paper.yaml"], ["accuracy.yaml"],
-           ["tiny.yaml", "accuracy.yaml", "accuracy_tiny.yaml"]]
+# accuracy_tiny.yaml as the docs give it, over tiny.yaml and accuracy.yaml, and tiny_ensemble.yaml
+# over tiny.yaml.
+STUDY_TINY = ["tiny.yaml", "accuracy.yaml", "accuracy_tiny.yaml"]
+SHIPPED = [["config.yaml"], ["tiny.yaml"], ["paper.yaml"], ["accuracy.yaml"], STUDY_TINY,
+           ["tiny.yaml", "tiny_ensemble.yaml"]]
 # Not a workflow config: the paper's stated values (read by the tools and figures).
 NOT_WORKFLOW_CONFIGS = {"paper_values.yaml"}
 
@@ -35,6 +37,7 @@ BROKEN = [
     ("value out of range on the command line", "", ["polydispersity=20"],
      ["polydispersity", "20"]),
     ("unknown figure", "figures: [F01, F99]\n", [], ["figures", "F99"]),
+    ("no realization", "realizations: 0\n", [], ["realizations", "0"]),
 ]
 
 
@@ -65,7 +68,7 @@ def main():
                 failures.append(f"shipped {' '.join(names)}: exit {code}\n{text[-3000:]}")
             else:
                 print(f"dry_run: {' + '.join(names)}: plans its jobs", file=sys.stderr)
-        study = [os.path.join(CONFIG, n) for n in SHIPPED[-1]]
+        study = [os.path.join(CONFIG, n) for n in STUDY_TINY]
         for number, (what, text, overrides, words) in enumerate(BROKEN):
             configfiles = study if "study" in text else [os.path.join(CONFIG, "tiny.yaml")]
             if text:
