@@ -1,5 +1,5 @@
 # Figures F1-F14: one rule figure_<id> and one script each, from the table workflow/figures.yaml
-# (FIGURES), PNG (in the report) and PDF. Scripts read series HDF5 files (h5py) via
+# (FIGURES), PNG (in the report) and PDF; scripts/figure.py runs each rule's script. Scripts read series HDF5 files (h5py) via
 # scripts/common.py; the figures that mark the paper's values depend on
 # config/paper_values.yaml (PAPER_VALUES).
 
@@ -19,21 +19,23 @@ PLOT_PARAMS = {
     "polydispersity": W_MAIN,
     "config_name": NAME,
     "particles": cfg("particles"),
+    "realizations": REALIZATIONS,
 }
 
 
-# The file sets the figures read, by the names workflow/figures.yaml gives them.
+# The file sets the figures read, by the names workflow/figures.yaml gives them: the run's own
+# files, or with several realizations their means (SUMMARY, rules/ensemble.smk).
 FIGURE_FILES = {
     "paper_values": PAPER_VALUES,
-    "shear_main": [shear_series(W_MAIN, nu) for nu in NU_MAIN],
-    "shear_change": [shear_series(W_MAIN, nu) for nu in NU_CHANGE],
-    "shear_fabric_comparison": [shear_series(w, FAB_NU) for w in FAB_WS],
-    "shear_sweep": shear_series(W_MAIN, NU_SWEEP),
-    "path_tables_main": [path_table(W_MAIN, nu) for nu in NU_MAIN],
-    "path_table_sweep": path_table(W_MAIN, NU_SWEEP),
-    "sweep_probes": [probe_sweep(W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
+    "shear_main": [shear_series(SUMMARY, W_MAIN, nu) for nu in NU_MAIN],
+    "shear_change": [shear_series(SUMMARY, W_MAIN, nu) for nu in NU_CHANGE],
+    "shear_fabric_comparison": [shear_series(SUMMARY, w, FAB_NU) for w in FAB_WS],
+    "shear_sweep": shear_series(SUMMARY, W_MAIN, NU_SWEEP),
+    "path_tables_main": [path_table(SUMMARY, W_MAIN, nu) for nu in NU_MAIN],
+    "path_table_sweep": path_table(SUMMARY, W_MAIN, NU_SWEEP),
+    "sweep_probes": [probe_sweep(SUMMARY, W_MAIN, NU_SWEEP, e, m) for m in MODES for e in SWEEP_STRAINS],
     "load_unload_probes": [
-        load_unload_file(W_MAIN, nu, LU_STRAIN, m, LU_AMPLITUDES[s])
+        load_unload_file(SUMMARY, W_MAIN, nu, LU_STRAIN, m, LU_AMPLITUDES[s])
         for s in ("small", "medium", "large")
         for nu in LU_NUS
         for m in MODES
@@ -56,8 +58,8 @@ for figure_id, entry in FIGURES.items():
             f"figure_{figure_id}"
         input:
             **{key: FIGURE_FILES[files] for key, files in entry["input"].items()},
-            # (an input, so that editing the script reruns the figure)
-            figure_script=os.path.join(workflow.basedir, "scripts", entry["script"]),
+            # the figure's script (scripts/figure.py runs it): a change to it reruns the figure
+            script=os.path.join(workflow.basedir, "scripts", entry["script"]),
         output:
             png=report(
                 figure(figure_id, "png"),
@@ -68,6 +70,7 @@ for figure_id, entry in FIGURES.items():
             **{key: f"{RES}/{path}" for key, path in entry.get("output", {}).items()},
         params:
             **PLOT_PARAMS,
+            script=entry["script"],
         conda:
             "../envs/python.yaml"
         log:
@@ -75,10 +78,8 @@ for figure_id, entry in FIGURES.items():
         benchmark:
             bench(f"figure_{figure_id}")
         threads: 1
-        # Snakemake evaluates a script path when the job runs, after this loop has moved on: the
-        # same driver for every figure runs the script of its own rule's entry.
         script:
-            "../scripts/draw_figure.py"
+            "../scripts/figure.py"
 
 
 rule timings:
