@@ -170,6 +170,7 @@ TEST_F(Checkpoint, ShearStartsOverWhenASnapshotWrittenBeforeTheCheckpointIsGone)
   expect_same_state(scratch.file("reference_snap.h5"), snapshot);
 }
 
+// SIGTERM at the first checkpoint, SIGKILL at a later one, for damped dynamics and for FIRE.
 TEST_F(Checkpoint, RelaxResumedIsBitIdenticalForBothMethods) {
   const std::string sheared = scratch.file("sheared.h5");
   run_ok("shear", {"--in", state, "--rate", "3000", "--to", "0.1", "--out", sheared, "--quiet"});
@@ -188,20 +189,27 @@ TEST_F(Checkpoint, RelaxResumedIsBitIdenticalForBothMethods) {
                                       "1e-6"};
     };
     run_ok("relax", args("reference"));
-    const std::string out = scratch.file("run" + method + ".h5");
-    Running run("relax", with(args("run"), {"--checkpoint-interval", "0.02"}));
-    if (run.wait_for(out + ".checkpoint.h5")) {
+    const std::string out = scratch.file("run" + method + ".h5"),
+                      checkpoint = out + ".checkpoint.h5";
+    const auto checkpointed = with(args("run"), {"--checkpoint-interval", "0.02", "--resume"});
+    {
+      Running run("relax", checkpointed);
+      ASSERT_TRUE(run.wait_for(checkpoint)) << method << ": no checkpoint";
       EXPECT_EQ(run.stop(SIGTERM), 3) << method;
-      run_ok("relax", with(args("run"), {"--resume"}));
-    } else {
-      ADD_FAILURE() << method << ": the relaxation ended before its first checkpoint";
     }
+    {
+      fs::remove(checkpoint);  // a fresh periodic one, then a kill without warning
+      Running run("relax", checkpointed);
+      if (run.wait_for(checkpoint)) run.stop(SIGKILL);
+      run.wait();
+    }
+    if (!fs::exists(out)) run_ok("relax", checkpointed);
     expect_same_state(scratch.file("reference" + method + ".h5"), out);
   }
 }
 
-// Killed at its first checkpoint (on the way to the snapshot) and again once the snapshot is
-// written (in the final relaxation or on the way to the target).
+// Stopped by SIGTERM at its first checkpoint (on the way to the snapshot), killed by SIGKILL
+// once the snapshot is written (in the final relaxation or on the way to the target).
 TEST_F(Checkpoint, CompressResumedAcrossSnapshotAndRelaxationIsBitIdentical) {
   const std::string gas = scratch.file("gas.h5");
   ASSERT_NO_FATAL_FAILURE(make_gas(gas, 250));
@@ -227,7 +235,7 @@ TEST_F(Checkpoint, CompressResumedAcrossSnapshotAndRelaxationIsBitIdentical) {
   {
     Running run("compress", checkpointed);
     ASSERT_TRUE(run.wait_for(checkpoint));
-    EXPECT_EQ(run.stop(SIGKILL), 128 + SIGKILL);
+    EXPECT_EQ(run.stop(SIGTERM), 3);
   }
   {
     Running run("compress", checkpointed);
