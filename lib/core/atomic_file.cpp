@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <charconv>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -116,6 +117,27 @@ void write_file_atomically(const std::string& path,
   if (descriptor >= 0) {
     ::fsync(descriptor);
     ::close(descriptor);
+  }
+}
+
+void remove_stale_temporaries(const std::string& path) {
+  const fs::path target(path);
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string prefix = target.filename().string() + ".tmp-";
+  std::error_code error;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    // "<pid>-<hex>": the writer's process id decides whether the file is still being written.
+    const std::string rest = name.substr(prefix.size());
+    const auto dash = rest.find('-');
+    if (dash == std::string::npos || dash == 0) continue;
+    long pid = 0;
+    const auto [end_of_pid, status] = std::from_chars(rest.data(), rest.data() + dash, pid);
+    if (status != std::errc() || end_of_pid != rest.data() + dash || pid <= 0) continue;
+    if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code ignored;
+    fs::remove(it->path(), ignored);
   }
 }
 

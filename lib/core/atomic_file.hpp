@@ -18,6 +18,10 @@ namespace anisogran {
 void write_file_atomically(const std::string& path,
                            const std::function<void(const std::string& temporary_path)>& write);
 
+// Removes the temporaries "<path>.tmp-<pid>-<hex>" that a writer killed before it could clean up
+// (SIGKILL, a power cut) left beside path: those whose process no longer exists.
+void remove_stale_temporaries(const std::string& path);
+
 // Throws Error if path names the same file as any of inputs (compared after
 // std::filesystem::weakly_canonical): a tool never overwrites its own input.
 void refuse_to_overwrite_inputs(const std::string& path, const std::vector<std::string>& inputs);

@@ -70,4 +70,10 @@ void OutputPlan::check() const {
   }
 }
 
+std::vector<std::string> OutputPlan::outputs() const {
+  std::vector<std::string> paths;
+  for (const Entry& entry : outputs_) paths.push_back(entry.path);
+  return paths;
+}
+
 }  // namespace anisogran

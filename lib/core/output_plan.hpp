@@ -19,6 +19,8 @@ class OutputPlan {
   OutputPlan& output(const std::string& option, const std::string& path);
   // Throws UsageError naming the options and paths of the first problem found.
   void check() const;
+  // The planned output paths.
+  std::vector<std::string> outputs() const;
 
  private:
   struct Entry {

@@ -44,9 +44,9 @@ std::string dimensions_of(const hdf5::FileReader& reader, const std::string& dat
   if (!reader.exists(dataset)) return {};
   const auto shape =
       integer ? reader.int64_dataset(dataset).shape : reader.float64_dataset(dataset).shape;
-  std::string text;
-  for (const auto extent : shape) text += (text.empty() ? "" : " ") + std::to_string(extent);
-  return text;
+  std::ostringstream text;
+  for (std::size_t k = 0; k < shape.size(); ++k) text << (k == 0 ? "" : " ") << shape[k];
+  return text.str();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/provenance.hpp"
@@ -223,9 +224,12 @@ Checkpoints CheckpointCommandLine::start(const CLI::App& app, const std::string&
   return checkpoints;
 }
 
-void CheckpointCommandLine::finish(const std::string& out) const {
+void CheckpointCommandLine::finish(const std::string& out,
+                                   const std::vector<std::string>& outputs) const {
   std::error_code ignored;
   std::filesystem::remove(checkpoint_path(out), ignored);
+  remove_stale_temporaries(checkpoint_path(out));
+  for (const std::string& output : outputs) remove_stale_temporaries(output);
 }
 
 }  // namespace anisogran

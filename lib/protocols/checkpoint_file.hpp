@@ -38,8 +38,9 @@ struct CheckpointCommandLine {
   // pass it); installs the stop-at-signal handler (engine/checkpoint.hpp).
   Checkpoints start(const CLI::App& app, const std::string& out,
                     const std::vector<std::string>& inputs) const;
-  // After the outputs are written: removes the checkpoint.
-  void finish(const std::string& out) const;
+  // After the outputs are written: removes the checkpoint of `out` and the temporaries that
+  // killed runs left beside any of `outputs` (core/atomic_file.hpp).
+  void finish(const std::string& out, const std::vector<std::string>& outputs) const;
 };
 
 }  // namespace anisogran

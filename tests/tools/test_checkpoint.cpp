@@ -133,9 +133,16 @@ TEST_F(Checkpoint, ShearResumedAfterSigtermAndSigkillIsBitIdentical) {
     ASSERT_TRUE(run.wait_for(checkpoint));
     EXPECT_EQ(run.stop(SIGKILL), 128 + SIGKILL);
   }
+  // A temporary that a killed writer left behind (its process is gone) is removed on success;
+  // one whose writer still runs (this test) is not.
+  const std::string stale = out + ".tmp-999999999-dead",
+                    alive = out + ".tmp-" + std::to_string(::getpid()) + "-beef";
+  for (const std::string& path : {stale, alive}) std::ofstream(path) << "partial";
   // Also on another thread count: results do not depend on it.
   run_ok("shear", with(args("run", "2"), {"--resume"}));
   EXPECT_FALSE(fs::exists(checkpoint)) << "the checkpoint is removed after success";
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(alive));
   expect_same_state(scratch.file("reference.h5"), out);
   expect_same_series(scratch.file("reference_series.h5"), scratch.file("run_series.h5"));
   expect_same_state(scratch.file("reference_snap.h5"), scratch.file("run_snap.h5"));

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         },
         &checkpoints);
     outputs.write(result.state, result.series, provenance);
-    checkpoint_line.finish(common.out);
+    checkpoint_line.finish(common.out, plan.outputs());
     std::ostringstream summary;
     summary << "compress: wrote " << common.out << " at nu = " << compression.target_volume_fraction
             << " (" << result.series.rows() << " series rows)";

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     relaxed.provenance = make_provenance("relax", argc, argv, inputs);
     relaxed.provenance.run_record = relax_run_record(result);
     write_state_and_sidecar(common.out, relaxed);
-    checkpoint_line.finish(common.out);
+    checkpoint_line.finish(common.out, plan.outputs());
     // The outcome on stdout (one machine-readable line), unless --quiet.
     if (!common.quiet)
       std::cout << "relax: " << to_string(relax_line.method()) << ": " << describe(result) << "\n";

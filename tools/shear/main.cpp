@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       }
     }();
     outputs.write(result.state, result.series, provenance);
-    checkpoint_line.finish(common.out);
+    checkpoint_line.finish(common.out, plan.outputs());
     std::ostringstream summary;
     summary << "shear: wrote " << common.out << " (" << result.series.rows() << " series rows)";
     info(common, summary.str());
