@@ -6,6 +6,7 @@
 # downloads the report's JavaScript and licences).
 #
 #   tests/workflow/smoke.sh [BUILD_DIR]        (default: build/; CTest passes its binary dir)
+#   SMOKE_SCENE=config/scenes/hertz.yaml tests/workflow/smoke.sh   (another scene; default paper)
 #
 # Exit 0: pass; 1: fail; 77: skipped (a tool is not built yet). KEEP=1 keeps the folder.
 set -euo pipefail
@@ -29,7 +30,7 @@ mkdir -p "$tmp/work"
 
 smk=(snakemake --snakefile "$top/workflow/Snakefile" --directory "$tmp/work"
      --configfile "$top/config/tiny.yaml"
-     --config "results_root=$tmp/results" "bin=$bin" "scene=$top/config/scenes/paper.yaml")
+     --config "results_root=$tmp/results" "bin=$bin" "scene=$(cd "$top" && realpath "${SMOKE_SCENE:-config/scenes/paper.yaml}")")
 
 echo "smoke: snakemake --lint" >&2
 (cd "$top" && snakemake --lint) > "$tmp/lint.txt" 2>&1 || { cat "$tmp/lint.txt" >&2; echo "smoke: lint FAILED" >&2; exit 1; }
@@ -71,7 +72,7 @@ fi
 echo "smoke: the accuracy study on config/accuracy_tiny.yaml" >&2
 study=(snakemake --snakefile "$top/workflow/Snakefile" --directory "$tmp/work"
        --configfile "$top/config/tiny.yaml" "$top/config/accuracy.yaml" "$top/config/accuracy_tiny.yaml"
-       --config "results_root=$tmp/results" "bin=$bin" "scene=$top/config/scenes/paper.yaml")
+       --config "results_root=$tmp/results" "bin=$bin" "scene=$(cd "$top" && realpath "${SMOKE_SCENE:-config/scenes/paper.yaml}")")
 start=$(date +%s)
 if ! "${study[@]}" --cores "$cores" --rerun-incomplete --show-failed-logs > "$tmp/study.txt" 2>&1; then
   tail -n 60 "$tmp/study.txt" >&2

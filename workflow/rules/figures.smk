@@ -49,6 +49,13 @@ FIGURE_FILES = {
 }
 
 
+# Each figure rule's script. Snakemake evaluates the script expression twice: when the rule is
+# defined (for --report) and again inside the job's code when it runs, after this loop, when
+# `entry` is the last figure's; there the job's own `rule` (its name) picks the right script, so
+# no rule runs F14's.
+FIGURE_SCRIPTS = {f"figure_{i}": f"../scripts/{e['script']}" for i, e in FIGURES.items()}
+
+
 for figure_id, entry in FIGURES.items():
 
     rule:
@@ -74,7 +81,7 @@ for figure_id, entry in FIGURES.items():
             bench(f"figure_{figure_id}")
         threads: 1
         script:
-            f"../scripts/{entry['script']}"
+            FIGURE_SCRIPTS[locals().get("rule", f"figure_{figure_id}")]
 
 
 rule timings:
