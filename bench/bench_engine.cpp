@@ -30,8 +30,7 @@ constexpr double kShearRate = 28.39;  // 1/s (DESIGN note 1)
 Scene paper_scene(bool background, bool gravity) {
   Scene scene;
   scene.name = "paper";
-  scene.normal.stiffness = 1e8;
-  scene.normal.damping = 1.0;
+  scene.normal = std::make_shared<LinearSpringDashpot>(1e8, 1.0);
   if (background) scene.background_damping = 0.1;
   if (gravity) scene.gravity = Vec3(0.0, 0.0, -9.81);
   return scene;

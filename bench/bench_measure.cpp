@@ -53,7 +53,10 @@ Workload paper_sized_lattice() {
           const auto pi = static_cast<std::size_t>(i), pj = static_cast<std::size_t>(j);
           const Vec3 branch = w.state.box.minimum_image(p.position[pi] - p.position[pj]);
           const double overlap = p.radius[pi] + p.radius[pj] - branch.norm();
-          w.contacts.push_back({i, j, branch, overlap, w.scene.normal.stiffness * overlap});
+          w.contacts.push_back(
+              {i, j, branch, overlap,
+               w.scene.normal->elastic_force(
+                   overlap, anisogran::effective_radius(p.radius[pi], p.radius[pj]))});
         }
   std::shuffle(w.contacts.begin(), w.contacts.end(), rng);
   return w;

@@ -1,15 +1,20 @@
-// The force loop of a scene: assembled once, at start-up, from exactly the effects the scene
-// lists (lib/scene/scene.hpp), as one separately compiled template instantiation. A disabled
-// effect is neither a branch in the inner loop nor memory.
+// The force loop of a scene: assembled once, at start-up, from exactly the contact law and the
+// effects the scene lists (lib/scene/scene.hpp). Two passes, each a separately compiled template
+// instantiation: the pair pass for the scene's normal law, the body pass for its subset of body
+// effects, so choosing a law and choosing effects add instantiations, never multiply them. A
+// disabled effect is neither a branch in the inner loop nor memory.
 //
-// Effects, one per file under engine/effects/ (after LAMMPS' one-style-per-file registration):
-//   pair:  linear_spring_dashpot.hpp  Eq. (contactmodel), always present
-//   body:  background_damping.hpp     f_b = -gamma_b v (scene.background_damping)
-//          gravity.hpp                m g              (scene.gravity)
+// Pair pass: one per normal law (scene/laws/: linear_spring_dashpot, Eq. (contactmodel); hertz),
+//   listed in NormalLaws of force_loop.cpp; the law is a final class, so its force is inlined.
+// Body effects, one per file under engine/effects/ (after LAMMPS' one-style-per-file
+// registration):
+//   background_damping.hpp     f_b = -gamma_b v (scene.background_damping)
+//   gravity.hpp                m g              (scene.gravity)
 // A body effect is a struct with `name`, `static bool listed(const Scene&)`, a constructor from
 // the Scene and `add_force(mass, velocity, force)`; adding one means writing its file and
 // naming it in the BodyEffects list of force_loop.cpp (as MercuryDPM composes
-// Species<NormalSpecies, ...> from independent parts).
+// Species<NormalSpecies, ...> from independent parts). docs/contact_laws.md says how a law, and
+// later a tangential law with per-contact history, plugs in.
 #pragma once
 
 #include <array>

@@ -49,13 +49,16 @@ constexpr double kFireMaximumContactFraction = 0.2;
 
 EquilibriumRatios equilibrium_ratios(const Simulation& simulation, double reference_overlap) {
   const PackingState state = simulation.state();
-  const double delta_ref = reference_overlap * mean_radius(state.particles);
-  const double k = simulation.scene().normal.stiffness;
-  const double energy_floor =
-      0.5 * static_cast<double>(simulation.size()) * k * delta_ref * delta_ref;
+  // The floors are those of a pair of mean radius (R' = <r>/2) at the reference overlap.
+  const double radius = mean_radius(state.particles);
+  const double delta_ref = reference_overlap * radius;
+  const NormalLaw& law = *simulation.scene().normal;
+  const double energy_floor = static_cast<double>(simulation.size()) *
+                              law.elastic_energy(delta_ref, effective_radius(radius, radius));
   return {ratio(simulation.kinetic_energy(), std::max(simulation.elastic_energy(), energy_floor)),
           ratio(simulation.max_unbalanced_force(),
-                std::max(simulation.mean_contact_force(), k * delta_ref))};
+                std::max(simulation.mean_contact_force(),
+                         law.elastic_force(delta_ref, effective_radius(radius, radius))))};
 }
 
 RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria,

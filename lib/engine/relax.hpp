@@ -26,8 +26,9 @@ struct RelaxCriteria {
   double force_ratio = 1e-4;    // max |f_i| / mean |f^n|
   // Below jamming E_el and the contact forces vanish, and the ratios would never fall. Both
   // denominators are therefore floored at the scale of a barely jammed packing: a contact at
-  // overlap delta_ref = reference_overlap * <r>, i.e. E_el >= N k delta_ref^2 / 2 and
-  // mean |f^n| >= k delta_ref. Above jamming (delta ~ 1e-2 <r>) the floor never acts.
+  // overlap delta_ref = reference_overlap * <r> between two spheres of mean radius, i.e.
+  // E_el >= N U(delta_ref) and mean |f^n| >= f(delta_ref) of the scene's law (N k delta_ref^2 / 2
+  // and k delta_ref for the paper's). Above jamming (delta ~ 1e-2 <r>) the floor never acts.
   double reference_overlap = 1e-3;
   std::int64_t check_interval = 1000;   // steps
   std::int64_t max_steps = 10'000'000;  // give up after this many steps
@@ -54,7 +55,8 @@ struct RelaxResult {
 // With checkpoints, a safe point before every chunk of steps (cursor "relax.*"); when the
 // cursor already holds "relax.steps", the relaxation continues from a restored checkpoint.
 // FIRE uses the standard parameters (N_min = 5, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1,
-// f_alpha = 0.99, dt_max = 10 dt, at most max(dt, 0.2 t_c of the smallest pair)) starting from the simulation's time step, which it restores.
+// f_alpha = 0.99, dt_max = 10 dt, at most max(dt, 0.2 t_c of the smallest pair)) starting from the
+// simulation's time step, which it restores.
 RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria = {},
                   Checkpoints* checkpoints = nullptr);
 

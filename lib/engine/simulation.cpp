@@ -28,6 +28,12 @@ std::int64_t steps_for(double duration, double dt) {
   return static_cast<std::int64_t>(std::ceil(ratio));
 }
 
+// The particle of the smallest mass: two of it make the fastest pair, whose contact duration the
+// time step resolves.
+std::size_t lightest_particle(const std::vector<double>& mass) {
+  return static_cast<std::size_t>(std::min_element(mass.begin(), mass.end()) - mass.begin());
+}
+
 }  // namespace
 
 Simulation::Simulation(const PackingState& state, const Scene& scene,
@@ -53,8 +59,10 @@ Simulation::Simulation(const PackingState& state, const Scene& scene,
     throw Error("simulation: check_interval " + std::to_string(options.check_interval) +
                 "; expected >= 1");
   if (options.reorder_interval < 0) throw Error("simulation: reorder_interval must be >= 0");
-  const double smallest_mass = *std::min_element(particles_.mass.begin(), particles_.mass.end());
-  dt_ = options.time_step ? *options.time_step : anisogran::time_step(scene, smallest_mass);
+  const std::size_t lightest = lightest_particle(particles_.mass);
+  dt_ = options.time_step
+            ? *options.time_step
+            : anisogran::time_step(scene, particles_.radius[lightest], particles_.mass[lightest]);
   if (!(dt_ > 0) || !std::isfinite(dt_))
     throw Error("simulation: time step " + std::to_string(dt_) + " s; expected > 0");
   rebuild();
@@ -68,8 +76,9 @@ Simulation::Simulation(const PackingState& state, const Scene& scene,
 Simulation::~Simulation() = default;
 
 double Simulation::smallest_contact_duration() const {
-  const double smallest_mass = *std::min_element(particles_.mass.begin(), particles_.mass.end());
-  return anisogran::time_step(scene_, smallest_mass) / scene_.time_step_fraction;
+  const std::size_t lightest = lightest_particle(particles_.mass);
+  return scene_.normal->contact_duration(
+      ContactPair::equal(particles_.radius[lightest], particles_.mass[lightest]));
 }
 
 void Simulation::set_strain_path(const StrainPath& path) {
@@ -238,7 +247,8 @@ void Simulation::check_blow_up() {
     lowest_undriven_energy_.reset();
     return;
   }
-  const double energy = kinetic_energy() + anisogran::elastic_energy(touching, scene_.normal);
+  const double energy =
+      kinetic_energy() + anisogran::elastic_energy(touching, particles_.radius, *scene_.normal);
   if (lowest_undriven_energy_ &&
       energy > (1.0 + options_.max_energy_growth) * *lowest_undriven_energy_) {
     std::ostringstream out;
@@ -343,7 +353,8 @@ double Simulation::kinetic_energy() const {
 }
 
 double Simulation::elastic_energy() const {
-  return anisogran::elastic_energy(force_loop_->contacts(force_input(), particles_), scene_.normal);
+  return anisogran::elastic_energy(force_loop_->contacts(force_input(), particles_),
+                                   particles_.radius, *scene_.normal);
 }
 
 double Simulation::max_unbalanced_force() const {

@@ -108,7 +108,7 @@ class Simulation {
   void set_observer(std::int64_t every, std::function<void(const Simulation&)> observer);
 
   double time_step() const { return dt_; }  // s
-  // t_c of the smallest pair (scene/scene.hpp), s: the time scale the step must resolve.
+  // t_c of the smallest pair (the scene's law), s: the time scale the step must resolve.
   double smallest_contact_duration() const;
   // Changes the step (FIRE does); not while a strain path is being followed.
   void set_time_step(double dt);
@@ -134,7 +134,7 @@ class Simulation {
   // Touching pairs now (indices in input order, i < j, sorted), for lib/measures.
   ContactList contacts() const;
   double kinetic_energy() const;        // (1/2) sum m v^2 of the peculiar velocities, J
-  double elastic_energy() const;        // (1/2) sum k delta^2, J
+  double elastic_energy() const;        // sum of the law's U(delta) over contacts, J
   double max_unbalanced_force() const;  // max_i |f_i| of the total force, N
   double mean_contact_force() const;    // mean |f^n| over contacts, N (0 without contacts)
   Vec3 momentum() const;                // sum m v, kg m/s

@@ -13,6 +13,7 @@
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "measures/packing.hpp"
+#include "scene/laws/hertz.hpp"
 
 namespace anisogran {
 
@@ -109,12 +110,58 @@ void finish_box(const Lines& lines, const Bounds& bounds, PackingState& state) {
   }
 }
 
+// LAMMPS' tsuji damping turns its restitution argument e_L into alpha by the polynomial fit of
+// Tsuji's curve below, but multiplies alpha by sqrt(m' k_n) (our convention), where the fit's
+// values are ours / sqrt(2): given e_L = e itself, LAMMPS' collision would rebound with 0.928
+// instead of 0.9 (measured). So the argument is the e_L whose fitted alpha is the law's alpha
+// (bisection; the fit decreases from 1.2728 at e_L = 0 to 0 at 1), which LAMMPS then turns back
+// into that alpha, to the fit's 0.3 %.
+double lammps_tsuji_argument(const HertzTsuji& law) {
+  const auto fit = [](double e) {
+    return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) +
+           27.467 * std::pow(e, 4) - 18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
+  };
+  const double alpha = law.damping_ratio();
+  if (alpha == 0.0) return 1.0;
+  if (alpha > fit(0.0))
+    throw Error("LAMMPS commands: hertz e = " + exact_number(law.restitution) +
+                " (alpha = " + exact_number(alpha) +
+                ") is beyond LAMMPS' tsuji damping (alpha <= 1.2728)");
+  double low = 0.0, high = 1.0;
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double middle = 0.5 * (low + high);
+    (fit(middle) > alpha ? low : high) = middle;
+  }
+  return 0.5 * (low + high);
+}
+
+// LAMMPS' granular normal and damping sub-models of a normal law.
+struct LammpsNormalModel {
+  std::string normal;   // "hooke k gamma"
+  std::string damping;  // "velocity"
+};
+
+LammpsNormalModel lammps_normal_model(const NormalLaw& law) {
+  if (const auto* linear = dynamic_cast<const LinearSpringDashpot*>(&law))
+    return {"hooke " + exact_number(linear->stiffness) + " " + exact_number(linear->damping),
+            "velocity"};
+  // hertz/material takes E, e and nu of one material (E* = E / (2 (1 - nu^2))) and computes
+  // k_n delta^(3/2) with k_n = (4/3) E* sqrt(R'), as the law does.
+  if (const auto* hertz = dynamic_cast<const HertzTsuji*>(&law))
+    return {"hertz/material " + exact_number(hertz->youngs_modulus) + " " +
+                exact_number(lammps_tsuji_argument(*hertz)) + " " +
+                exact_number(hertz->poisson_ratio),
+            "tsuji"};
+  throw Error(std::string("LAMMPS commands: no LAMMPS pair_coeff for the contact law '") +
+              law.name() + "'");
+}
+
 }  // namespace
 
 std::string lammps_scene_commands(const Scene& scene) {
-  std::string commands =
-      "pair_style granular\npair_coeff * * hooke " + exact_number(scene.normal.stiffness) + " " +
-      exact_number(scene.normal.damping) + " tangential linear_nohistory 0 0 damping velocity\n";
+  const LammpsNormalModel model = lammps_normal_model(*scene.normal);
+  std::string commands = "pair_style granular\npair_coeff * * " + model.normal +
+                         " tangential linear_nohistory 0 0 damping " + model.damping + "\n";
   if (scene.background_damping)
     commands += "fix background all viscous " + exact_number(*scene.background_damping) + "\n";
   if (scene.gravity && scene.gravity->norm() > 0)

@@ -16,10 +16,17 @@ double kinetic_energy(const Particles& particles) {
   return 0.5 * twice;
 }
 
-double elastic_energy(const ContactList& contacts, const LinearSpringDashpot& law) {
+double elastic_energy(const ContactList& contacts, const std::vector<double>& radius,
+                      const NormalLaw& law) {
   double sum = 0;
-  for (const Contact& contact : contacts) sum += contact.overlap * contact.overlap;
-  return 0.5 * law.stiffness * sum;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const Contact& contact = contacts[c];
+    check_contact_particles(contact, c, radius.size());
+    sum += law.elastic_energy(contact.overlap,
+                              effective_radius(radius[static_cast<std::size_t>(contact.i)],
+                                               radius[static_cast<std::size_t>(contact.j)]));
+  }
+  return sum;
 }
 
 }  // namespace anisogran

@@ -138,7 +138,7 @@ Measurement measure(const PackingState& state, const ContactList& contacts, cons
   m.contact_pairs = static_cast<std::int64_t>(contacts.size());
   m.coordination = coordination(contacts_per_particle(particles.size(), contacts));
 
-  m.stiffness_scale = stiffness_scale(scene.normal, m.mean_radius);
+  m.stiffness_scale = stiffness_scale(*scene.normal, m.mean_radius);
   m.stress = contact_stress(contacts, m.box_volume);
   m.stress_eigenvalues = sorted_eigenvalues(m.stress);
   m.pressure = isotropic_part(m.stress);
@@ -158,7 +158,7 @@ Measurement measure(const PackingState& state, const ContactList& contacts, cons
   m.g3 = g3_factor(m.isotropic_fabric, m.volume_fraction, m.coordination.coordination_number);
 
   m.kinetic_energy = kinetic_energy(particles);
-  m.elastic_energy = elastic_energy(contacts, scene.normal);
+  m.elastic_energy = elastic_energy(contacts, state.particles.radius, *scene.normal);
   const OverlapStatistics overlaps = overlap_statistics(particles, contacts);
   m.mean_overlap = overlaps.mean_overlap;
   m.max_overlap = overlaps.max_overlap;

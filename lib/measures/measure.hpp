@@ -28,7 +28,7 @@ struct Measurement {
   std::int64_t contact_pairs = 0;  // N_c
   Coordination coordination;       // N, M, M1..M4, N4, C, C*, C*_p, phi_r
 
-  double stiffness_scale = 0;              // k* = k / (2 <r>), Pa
+  double stiffness_scale = 0;              // k*, the law's stress scale (k / (2 <r>) linear), Pa
   Mat3 stress = Mat3::Zero();              // sigma, Pa
   Vec3 stress_eigenvalues = Vec3::Zero();  // Pa, ascending
   double pressure = 0;                     // P = tr(sigma)/3, Pa
@@ -54,7 +54,7 @@ struct Measurement {
   double max_relative_overlap = 0;  // delta / min(r_i, r_j)
 };
 
-// All of the above from a state, its contacts (as found by the engine) and its scene (for k).
+// All of the above from a state, its contacts (as found by the engine) and its scene (its law).
 // reference_H0 orients the deviatoric magnitudes (Fsgn). Throws Error on an inconsistent state or
 // contact list, and if any result is not finite.
 Measurement measure(const PackingState& state, const ContactList& contacts, const Scene& scene,

@@ -44,11 +44,11 @@ std::vector<Mat3> particle_stress(const ContactList& contacts, const std::vector
   return stress;
 }
 
-double stiffness_scale(const LinearSpringDashpot& law, double mean_radius) {
+double stiffness_scale(const NormalLaw& law, double mean_radius) {
   if (!(mean_radius > 0.0) || !std::isfinite(mean_radius))
     throw Error("stiffness scale: mean radius " + std::to_string(mean_radius) +
                 " m; expected finite and > 0");
-  return law.stiffness / (2.0 * mean_radius);
+  return law.stiffness_scale(mean_radius);
 }
 
 }  // namespace anisogran

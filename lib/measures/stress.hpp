@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "measures/contact.hpp"
-#include "scene/scene.hpp"
+#include "scene/contact_law.hpp"
 
 namespace anisogran {
 
@@ -21,7 +21,8 @@ Mat3 contact_stress(const ContactList& contacts, double volume);
 // radius.
 std::vector<Mat3> particle_stress(const ContactList& contacts, const std::vector<double>& radius);
 
-// k* = k / (2 <r>), Pa: P* = P / k*, sigma*_dev = sigma_dev / k*. Throws Error unless <r> > 0.
-double stiffness_scale(const LinearSpringDashpot& law, double mean_radius);
+// The law's stress scale k*, Pa: P* = P / k*, sigma*_dev = sigma_dev / k* (the paper's
+// k* = k / (2 <r>) for Eq. (contactmodel)). Throws Error unless <r> > 0.
+double stiffness_scale(const NormalLaw& law, double mean_radius);
 
 }  // namespace anisogran

@@ -19,10 +19,11 @@ namespace {
 // Frictionless spheres in 3D need at least 4 contacts to be held in place (section 2.1).
 constexpr int kMinimumContacts = 4;
 
-// A pivot of the pinned Hessian below this fraction of k means a zero mode other than the
-// translations: in exact arithmetic the pivot would be 0, so only round-off sets its size. Every
-// pivot of a positive definite matrix is at least its smallest eigenvalue, which for a jammed
-// network is a small but finite fraction of k (of order the overlaps over the radii).
+// A pivot of the pinned Hessian below this fraction of the mean contact stiffness k_n means a zero
+// mode other than the translations: in exact arithmetic the pivot would be 0, so only round-off
+// sets its size. Every pivot of a positive definite matrix is at least its smallest eigenvalue,
+// which for a jammed network is a small but finite fraction of k_n (of order the overlaps over
+// the radii).
 constexpr double kFloppyPivot = 1e-10;
 
 // Below this ratio |s| / |sigma| the state counts as isotropic, where the deviatoric magnitude is
@@ -73,12 +74,18 @@ double deviatoric_increment(const Mat3& stress, const Mat3& increment) {
   return deviatoric_sign(stress) * s.cwiseProduct(increment).sum() / magnitude;
 }
 
+// R' of a contact whose particles have the radii `radius`.
+double contact_effective_radius(const Contact& contact, const std::vector<double>& radius) {
+  return effective_radius(radius[static_cast<std::size_t>(contact.i)],
+                          radius[static_cast<std::size_t>(contact.j)]);
+}
+
 // Triplets of the Hessian of the contacts with positive overlap. Particles below `first_free`
 // are pinned: their rows and columns are left out and the others shift down.
-Eigen::SparseMatrix<double> assemble_hessian(std::size_t particle_count,
-                                             const ContactList& contacts,
-                                             const LinearSpringDashpot& law,
+Eigen::SparseMatrix<double> assemble_hessian(const std::vector<double>& radius,
+                                             const ContactList& contacts, const NormalLaw& law,
                                              std::size_t first_free) {
+  const std::size_t particle_count = radius.size();
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(36 * contacts.size());
   const auto add_block = [&](std::size_t row_particle, std::size_t col_particle, const Mat3& k) {
@@ -92,7 +99,8 @@ Eigen::SparseMatrix<double> assemble_hessian(std::size_t particle_count,
     const Contact& contact = contacts[c];
     check_contact_particles(contact, c, particle_count);
     if (!(contact.overlap > 0.0)) continue;
-    const Mat3 k = contact_stiffness(contact.branch, contact.overlap, law);
+    const Mat3 k = contact_stiffness(contact.branch, contact.overlap,
+                                     contact_effective_radius(contact, radius), law);
     const auto i = static_cast<std::size_t>(contact.i), j = static_cast<std::size_t>(contact.j);
     // l = r_i - r_j, so d l / d r_i = I and d l / d r_j = -I.
     add_block(i, i, k);
@@ -131,14 +139,20 @@ ElasticModuli moduli_of_probes(const Mat6& stiffness, double stiffness_scale,
 
 // Non-affine displacements u (one column per strain mode) solving H u = -Xi, by LDL^T of H with
 // particle 0 pinned (Xi sums to zero, so the translation removed by pinning changes no u_i - u_j).
-Eigen::MatrixXd solve_direct(std::size_t n, const ContactList& contacts,
-                             const LinearSpringDashpot& law, const Eigen::MatrixXd& affine_force) {
+Eigen::MatrixXd solve_direct(const std::vector<double>& radius, const ContactList& contacts,
+                             const NormalLaw& law, const Eigen::MatrixXd& affine_force) {
+  const std::size_t n = radius.size();
   Eigen::MatrixXd displacement = Eigen::MatrixXd::Zero(affine_force.rows(), affine_force.cols());
   if (n < 2) return displacement;
-  const Eigen::SparseMatrix<double> pinned = assemble_hessian(n, contacts, law, 1);
+  const Eigen::SparseMatrix<double> pinned = assemble_hessian(radius, contacts, law, 1);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(pinned);
   const Eigen::VectorXd& pivots = factor.vectorD();
-  const double threshold = kFloppyPivot * law.stiffness;
+  double mean_stiffness = 0;
+  for (const Contact& contact : contacts)
+    mean_stiffness +=
+        law.elastic_stiffness(contact.overlap, contact_effective_radius(contact, radius));
+  const double threshold = kFloppyPivot * mean_stiffness /
+                           static_cast<double>(std::max<std::size_t>(contacts.size(), 1));
   const auto soft = (pivots.array() <= threshold).count();
   if (factor.info() != Eigen::Success || soft > 0) {
     std::ostringstream message;
@@ -157,10 +171,11 @@ Eigen::MatrixXd solve_direct(std::size_t n, const ContactList& contacts,
 // The same by conjugate gradients on the full, singular H: the right side is orthogonal to the
 // translations, so the iterates stay in H's range (up to round-off, which only adds a harmless
 // translation). A floppy mode in Xi's way leaves the system inconsistent and CG unconverged.
-Eigen::MatrixXd solve_iterative(std::size_t n, const ContactList& contacts,
-                                const LinearSpringDashpot& law, const Eigen::MatrixXd& affine_force,
+Eigen::MatrixXd solve_iterative(const std::vector<double>& radius, const ContactList& contacts,
+                                const NormalLaw& law, const Eigen::MatrixXd& affine_force,
                                 double tolerance, std::int64_t& iterations) {
-  const Eigen::SparseMatrix<double> hessian = assemble_hessian(n, contacts, law, 0);
+  const std::size_t n = radius.size();
+  const Eigen::SparseMatrix<double> hessian = assemble_hessian(radius, contacts, law, 0);
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
   solver.setTolerance(tolerance);
   solver.compute(hessian);
@@ -190,7 +205,8 @@ Eigen::MatrixXd solve_iterative(std::size_t n, const ContactList& contacts,
 }
 }  // namespace
 
-Mat3 contact_stiffness(const Vec3& branch, double overlap, const LinearSpringDashpot& law) {
+Mat3 contact_stiffness(const Vec3& branch, double overlap, double effective_radius,
+                       const NormalLaw& law) {
   const double length = branch.norm();
   if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(overlap)) {
     std::ostringstream message;
@@ -200,8 +216,9 @@ Mat3 contact_stiffness(const Vec3& branch, double overlap, const LinearSpringDas
   }
   const Vec3 n = branch / length;
   const Mat3 normal = n * n.transpose();
-  const double force = law.stiffness * overlap;  // Eq. (contactmodel) at rest: f = k delta
-  return law.stiffness * normal - (force / length) * (Mat3::Identity() - normal);
+  const double force = law.elastic_force(overlap, effective_radius);  // at rest: no dashpot
+  return law.elastic_stiffness(overlap, effective_radius) * normal -
+         (force / length) * (Mat3::Identity() - normal);
 }
 
 RigidNetwork rigid_network(std::size_t particle_count, const ContactList& contacts) {
@@ -267,10 +284,9 @@ RigidNetwork rigid_network(std::size_t particle_count, const ContactList& contac
   return network;
 }
 
-Eigen::SparseMatrix<double> stiffness_matrix(std::size_t particle_count,
-                                             const ContactList& contacts,
-                                             const LinearSpringDashpot& law) {
-  return assemble_hessian(particle_count, contacts, law, 0);
+Eigen::SparseMatrix<double> stiffness_matrix(const std::vector<double>& radius,
+                                             const ContactList& contacts, const NormalLaw& law) {
+  return assemble_hessian(radius, contacts, law, 0);
 }
 
 ElasticModuli elastic_moduli(const Mat6& stiffness, const Mat3& stress, double stiffness_scale) {
@@ -287,16 +303,12 @@ ElasticModuli path_projected_moduli(const Mat6& stiffness, double stiffness_scal
 }
 
 LinearResponse linear_response(const PackingState& state, const ContactList& contacts,
-                               const LinearSpringDashpot& law,
-                               const LinearResponseOptions& options) {
+                               const NormalLaw& law, const LinearResponseOptions& options) {
   const std::size_t particle_count = state.particles.size();
   const double volume = state.box.volume();
   if (!(volume > 0.0) || !std::isfinite(volume))
     throw Error("linear response: box volume " + std::to_string(volume) +
                 " m^3; expected finite and > 0");
-  if (!(law.stiffness > 0.0) || !std::isfinite(law.stiffness))
-    throw Error("linear response: spring stiffness k = " + std::to_string(law.stiffness) +
-                " kg/s^2; expected finite and > 0");
   if (options.solver == LinearSolver::conjugate_gradient &&
       !(options.tolerance > 0.0 && options.tolerance < 1.0))
     throw Error("linear response: conjugate-gradient tolerance " +
@@ -315,13 +327,22 @@ LinearResponse linear_response(const PackingState& state, const ContactList& con
   response.contacts_kept = static_cast<std::int64_t>(network.contacts.size());
   response.contacts_removed = network.contacts_removed;
 
-  // The static forces f = k delta of the kept contacts, in the measures' stress definition.
-  for (Contact& contact : network.contacts) contact.normal_force = law.stiffness * contact.overlap;
+  std::vector<double> radius(n);  // of the kept particles, in the network's numbering
+  for (std::size_t p = 0; p < n; ++p)
+    radius[p] = state.particles.radius[static_cast<std::size_t>(network.particles[p])];
+
+  // The static forces f(delta) of the kept contacts, in the measures' stress definition.
+  for (Contact& contact : network.contacts)
+    contact.normal_force =
+        law.elastic_force(contact.overlap, contact_effective_radius(contact, radius));
   response.stress = contact_stress(network.contacts, volume);
 
   std::vector<Mat3> stiffness(network.contacts.size());
-  for (std::size_t c = 0; c < network.contacts.size(); ++c)
-    stiffness[c] = contact_stiffness(network.contacts[c].branch, network.contacts[c].overlap, law);
+  for (std::size_t c = 0; c < network.contacts.size(); ++c) {
+    const Contact& contact = network.contacts[c];
+    stiffness[c] = contact_stiffness(contact.branch, contact.overlap,
+                                     contact_effective_radius(contact, radius), law);
+  }
 
   // Xi_i = d F_i / d(-e): the force on i per unit (extension positive) strain e of the six
   // compression modes E = -e, from the affine change of branch e l of each contact.
@@ -339,8 +360,8 @@ LinearResponse linear_response(const PackingState& state, const ContactList& con
   // Non-affine displacements: the forces stay balanced, H u + Xi = 0.
   const Eigen::MatrixXd displacement =
       options.solver == LinearSolver::direct
-          ? solve_direct(n, network.contacts, law, affine_force)
-          : solve_iterative(n, network.contacts, law, affine_force, options.tolerance,
+          ? solve_direct(radius, network.contacts, law, affine_force)
+          : solve_iterative(radius, network.contacts, law, affine_force, options.tolerance,
                             response.solver_iterations);
 
   // delta sigma = -tr(e) sigma + (1/V) sum_c [dl (x) f n - l (x) K dl], the change of

@@ -18,19 +18,22 @@
 
 #include "core/state.hpp"
 #include "measures/contact.hpp"
-#include "scene/scene.hpp"
+#include "scene/contact_law.hpp"
 
 namespace anisogran {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-// Hessian with respect to the branch vector l of one contact's spring energy
-// U = (k/2) (r_i + r_j - |l|)^2, with f = k delta the (repulsive) force magnitude and n = l/|l|:
-//   K = k n n^T - (f/|l|) (I - n n^T).
-// The second term is the pre-stress ("geometric") term: a compressed spring shortens when its
-// ends move apart sideways, so transverse motion releases energy and lowers the stiffness.
-// Throws Error unless the branch is finite and non-zero.
-Mat3 contact_stiffness(const Vec3& branch, double overlap, const LinearSpringDashpot& law);
+// Hessian with respect to the branch vector l of one contact's elastic energy U(delta),
+// delta = r_i + r_j - |l|, for any central law: with f(delta) the (repulsive) elastic force,
+// k_n = df/d(delta) (NormalLaw::elastic_stiffness) and n = l/|l|,
+//   K = k_n n n^T - (f/|l|) (I - n n^T)
+// (k_n = k and f = k delta for the paper's Eq. (contactmodel); the effective radius R' enters a
+// Hertzian law). The second term is the pre-stress ("geometric") term: a compressed spring
+// shortens when its ends move apart sideways, so transverse motion releases energy and lowers
+// the stiffness. Throws Error unless the branch is finite and non-zero.
+Mat3 contact_stiffness(const Vec3& branch, double overlap, double effective_radius,
+                       const NormalLaw& law);
 
 // The part of a contact network that can carry load in the static limit.
 struct RigidNetwork {
@@ -50,11 +53,11 @@ RigidNetwork rigid_network(std::size_t particle_count, const ContactList& contac
 
 // The 3n x 3n Hessian of sum_c U_c with respect to the particle positions (block (i, j) couples
 // the displacements of particles i and j), from contact_stiffness of every contact with positive
-// overlap; both triangles are stored. Without rattler removal it is singular for a network with
-// rattlers; rigid_network first gives the matrix that linear_response factorises.
-Eigen::SparseMatrix<double> stiffness_matrix(std::size_t particle_count,
-                                             const ContactList& contacts,
-                                             const LinearSpringDashpot& law);
+// overlap; both triangles are stored. radius: one per particle (n = radius.size()). Without
+// rattler removal it is singular for a network with rattlers; rigid_network first gives the
+// matrix that linear_response factorises.
+Eigen::SparseMatrix<double> stiffness_matrix(const std::vector<double>& radius,
+                                             const ContactList& contacts, const NormalLaw& law);
 
 // The four non-dimensional moduli of Eq. (eqnarray:moduli).
 struct ElasticModuli {
@@ -109,8 +112,8 @@ struct LinearResponse {
 
   Mat6 relaxed_stiffness = Mat6::Zero();  // d sigma / d E after relaxation, Pa
   Mat6 affine_stiffness = Mat6::Zero();   // d sigma / d E with affine motion (Born term), Pa
-  Mat3 stress = Mat3::Zero();             // sigma of the rigid network with f = k delta, Pa
-  double stiffness_scale = 0;             // k* = k / (2 <r>), <r> over all particles, Pa
+  Mat3 stress = Mat3::Zero();             // sigma of the rigid network with f = f(delta), Pa
+  double stiffness_scale = 0;             // the law's k* (k / (2 <r>) linear), all particles, Pa
 
   std::int64_t particles_kept = 0;
   std::int64_t rattlers_removed = 0;
@@ -120,15 +123,16 @@ struct LinearResponse {
 };
 
 // Linear response of a relaxed packing: contacts of `contacts` (found by the engine on `state`)
-// with the spring stiffness k of `law`. Forces are taken as f = k delta (the static limit: the
-// dashpot carries nothing at rest, so Contact::normal_force is not used). Non-affine
-// displacements solve H u = -Xi on the rigid network; the three translations, H's only zero
-// modes in a stable periodic network, leave u_i - u_j and hence the stress unchanged. Throws
-// Error if the state has no particles or no positive volume, a contact is inconsistent with it,
-// no rigid network remains, or the network is floppy or unstable (direct: a pivot <= 1e-10 k;
-// conjugate gradients: no convergence), i.e. the state is not a relaxed, jammed packing.
+// with the elastic part of `law`, any central normal law. Forces are taken as its elastic force
+// f(delta) (the static limit: a dashpot carries nothing at rest, so Contact::normal_force is not
+// used), stiffnesses as df/d(delta) at each contact's overlap and R'. Non-affine displacements
+// solve H u = -Xi on the rigid network; the three translations, H's only zero modes in a stable
+// periodic network, leave u_i - u_j and hence the stress unchanged. Throws Error if the state
+// has no particles or no positive volume, a contact is inconsistent with it, no rigid network
+// remains, or the network is floppy or unstable (direct: a pivot <= 1e-10 of the mean contact
+// stiffness; conjugate gradients: no convergence), i.e. the state is not a relaxed, jammed
+// packing.
 LinearResponse linear_response(const PackingState& state, const ContactList& contacts,
-                               const LinearSpringDashpot& law,
-                               const LinearResponseOptions& options = {});
+                               const NormalLaw& law, const LinearResponseOptions& options = {});
 
 }  // namespace anisogran

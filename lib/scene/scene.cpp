@@ -1,84 +1,40 @@
 #include "scene/scene.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <algorithm>
-#include <cmath>
 #include <fstream>
-#include <numbers>
-#include <set>
 #include <sstream>
-#include <vector>
+
+#include "scene/laws/hertz.hpp"
+#include "scene/scene_reader.hpp"
 
 namespace anisogran {
 
 namespace {
 
-// Walks the YAML tree of one scene; every message names the source file and
-// the dotted key ("contact.normal.stiffness").
-class SceneReader {
- public:
-  explicit SceneReader(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void fail(const std::string& message) const {
-    throw Error(source_ + ": " + message);
-  }
-
-  // A mapping whose keys are all among allowed (each at most once).
-  void expect_mapping(const YAML::Node& node, const std::string& key,
-                      const std::vector<std::string>& allowed) const {
-    if (!node.IsMap())
-      fail((key.empty() ? std::string("the scene") : "'" + key + "'") +
-           " must be a mapping of keys to values");
-    std::set<std::string> seen;
-    for (const auto& entry : node) {
-      const std::string name = entry.first.Scalar();
-      const std::string full = key.empty() ? name : key + "." + name;
-      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-        std::string expected;
-        for (const auto& each : allowed) {
-          if (!expected.empty()) expected += ", ";
-          expected += each;
-        }
-        fail("unknown key '" + full + "' (expected one of: " + expected + ")");
-      }
-      if (!seen.insert(name).second) fail("key '" + full + "' appears twice");
-    }
-  }
-
-  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& name,
-                     const std::string& meaning) const {
-    const YAML::Node node = map[name];
-    if (!node) fail("missing required key '" + join(key, name) + "' (" + meaning + ")");
-    return node;
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail("'" + key + "' must be a number");
-    try {
-      const double value = node.as<double>();
-      if (!std::isfinite(value)) fail(key + " = " + node.Scalar() + ": expected a finite number");
-      return value;
-    } catch (const YAML::BadConversion&) {
-      fail(key + " = " + node.Scalar() + ": expected a number");
-    }
-  }
-
-  // A number within the range that the caller's test accepts.
-  double number_in(const YAML::Node& node, const std::string& key, bool (*accept)(double),
-                   const std::string& expected) const {
-    const double value = number(node, key);
-    if (!accept(value)) fail(key + " = " + node.Scalar() + ": expected " + expected);
-    return value;
-  }
-
-  static std::string join(const std::string& key, const std::string& name) {
-    return key.empty() ? name : key + "." + name;
-  }
-
- private:
-  std::string source_;
+// The normal laws a scene can name (contact.normal.law), each reading its own keys; the engine's
+// force loop lists the same classes (engine/force_loop.cpp).
+struct NormalLawEntry {
+  const char* name;
+  std::shared_ptr<const NormalLaw> (*parse)(const SceneReader&, const YAML::Node&,
+                                            const std::string&);
 };
+constexpr NormalLawEntry kNormalLaws[] = {
+    {LinearSpringDashpot::kName, &LinearSpringDashpot::parse},
+    {HertzTsuji::kName, &HertzTsuji::parse},
+};
+
+std::shared_ptr<const NormalLaw> parse_normal_law(const SceneReader& reader,
+                                                  const YAML::Node& normal) {
+  const std::string key = "contact.normal";
+  std::string names;
+  for (const NormalLawEntry& entry : kNormalLaws)
+    names += (names.empty() ? "" : ", ") + std::string(entry.name);
+  if (!normal.IsMap()) reader.fail("'" + key + "' must be a mapping of keys to values");
+  const YAML::Node law = reader.require(normal, key, "law", "one of: " + names);
+  const std::string name = law.IsScalar() ? law.Scalar() : std::string("?");
+  for (const NormalLawEntry& entry : kNormalLaws)
+    if (name == entry.name) return entry.parse(reader, normal, key);
+  reader.fail(key + ".law = " + name + ": unknown contact law (expected one of: " + names + ")");
+}
 
 }  // namespace
 
@@ -102,17 +58,7 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source) {
   const YAML::Node contact = reader.require(root, "", "contact", "the contact law");
   reader.expect_mapping(contact, "contact", {"normal"});
   const YAML::Node normal = reader.require(contact, "contact", "normal", "the normal contact law");
-  reader.expect_mapping(normal, "contact.normal", {"law", "stiffness", "damping"});
-  const YAML::Node law = reader.require(normal, "contact.normal", "law", "linear_spring_dashpot");
-  if (!law.IsScalar() || law.Scalar() != "linear_spring_dashpot")
-    reader.fail("contact.normal.law = " + (law.IsScalar() ? law.Scalar() : std::string("?")) +
-                ": unknown contact law (expected linear_spring_dashpot)");
-  scene.normal.stiffness = reader.number_in(
-      reader.require(normal, "contact.normal", "stiffness", "k, kg/s^2"),
-      "contact.normal.stiffness", [](double k) { return k > 0.0; }, "k > 0 kg/s^2");
-  scene.normal.damping = reader.number_in(
-      reader.require(normal, "contact.normal", "damping", "gamma, kg/s"), "contact.normal.damping",
-      [](double gamma) { return gamma >= 0.0; }, "gamma >= 0 kg/s");
+  scene.normal = parse_normal_law(reader, normal);
 
   if (const YAML::Node damping = root["background_damping"])
     scene.background_damping = reader.number_in(
@@ -148,34 +94,9 @@ Scene load_scene(const std::string& path) {
   return parse_scene(text.str(), path);
 }
 
-double reduced_mass(double mass_1, double mass_2) { return mass_1 * mass_2 / (mass_1 + mass_2); }
-
-double contact_duration(const LinearSpringDashpot& law, double reduced_mass) {
-  if (!std::isfinite(reduced_mass) || reduced_mass <= 0.0)
-    throw Error("contact duration: reduced mass = " + std::to_string(reduced_mass) +
-                " kg, expected a finite mass > 0 kg");
-  const double natural_frequency_squared = law.stiffness / reduced_mass;  // 1/s^2
-  const double decay_rate = law.damping / (2.0 * reduced_mass);           // 1/s
-  if (natural_frequency_squared <= decay_rate * decay_rate) {
-    std::ostringstream message;
-    message << "overdamped contact: k/m' = " << natural_frequency_squared
-            << " s^-2 <= (gamma/(2 m'))^2 = " << decay_rate * decay_rate
-            << " s^-2 (k = " << law.stiffness << " kg/s^2, gamma = " << law.damping
-            << " kg/s, m' = " << reduced_mass
-            << " kg): such a pair never rebounds; reduce the damping gamma";
-    throw Error(message.str());
-  }
-  return std::numbers::pi / std::sqrt(natural_frequency_squared - decay_rate * decay_rate);
-}
-
-double restitution_coefficient(const LinearSpringDashpot& law, double reduced_mass) {
-  return std::exp(-law.damping * contact_duration(law, reduced_mass) / (2.0 * reduced_mass));
-}
-
-double time_step(const Scene& scene, double smallest_particle_mass) {
+double time_step(const Scene& scene, double smallest_radius, double smallest_mass) {
   return scene.time_step_fraction *
-         contact_duration(scene.normal,
-                          reduced_mass(smallest_particle_mass, smallest_particle_mass));
+         scene.normal->contact_duration(ContactPair::equal(smallest_radius, smallest_mass));
 }
 
 }  // namespace anisogran

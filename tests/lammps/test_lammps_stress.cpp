@@ -11,27 +11,13 @@
 #include "core/hdf5_file.hpp"
 #include "core/state_io.hpp"
 #include "interchange/lammps.hpp"
+#include "lammps/lammps_helpers.hpp"
 #include "measures/packing.hpp"
 #include "scene/scene.hpp"
 #include "tools/tool_fixtures.hpp"
 
 namespace anisogran::testing {
 namespace {
-
-bool have_lmp() { return std::system("command -v lmp >/dev/null 2>&1") == 0; }
-
-// The numbers of the first line after the line that starts with `header`.
-std::vector<double> numbers_after(const std::string& text, const std::string& header) {
-  std::vector<double> values;
-  const auto lines = lines_of(text);
-  for (std::size_t k = 0; k + 1 < lines.size(); ++k)
-    if (lines[k].rfind(header, 0) == 0) {
-      std::istringstream in(lines[k + 1]);
-      for (double v; in >> v;) values.push_back(v);
-      break;
-    }
-  return values;
-}
 
 struct LammpsRun {
   std::vector<double> pressure;         // pxx pyy pzz pxy pxz pyz of the pair virial, Pa
@@ -55,12 +41,9 @@ LammpsRun run_lammps(const std::string& state_path, const ScratchDir& dir) {
      << " id c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]\ndump_modify d format float %.17g\n"
      << "run 0\n";
   in.close();
-  const std::string log = dir.file("log.lammps");
-  const std::string command =
-      "cd '" + dir.path().string() + "' && lmp -in in.stress -log '" + log + "' -screen none";
-  EXPECT_EQ(std::system(command.c_str()), 0) << file_bytes(log);
-  run.pressure = numbers_after(file_bytes(log), "   Step ");
-  if (run.pressure.empty()) run.pressure = numbers_after(file_bytes(log), "Step ");
+  const std::string log = run_lmp(dir, "in.stress");
+  run.pressure = numbers_after(log, "   Step ");
+  if (run.pressure.empty()) run.pressure = numbers_after(log, "Step ");
   if (!run.pressure.empty()) run.pressure.erase(run.pressure.begin());  // the step
   const auto lines = lines_of(file_bytes(dir.file("stress.dump")));
   bool atoms = false;

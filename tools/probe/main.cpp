@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
       } else {
         const auto linear_start = std::chrono::steady_clock::now();
         const LinearResponse linear = named([&] {
-          return linear_response(probe.reference(), probe.reference_contacts(), scene.normal);
+          return linear_response(probe.reference(), probe.reference_contacts(), *scene.normal);
         });
         // The readings of the table's (and the DEM line's) moduli: delta sigma_dev projected
         // onto the shear path (the magnitude reading is in the table's magnitude_ columns).

@@ -9,7 +9,9 @@
 
 #include "core/state.hpp"
 #include "engine/simulation.hpp"
+#include "scene/laws/hertz.hpp"
 #include "scene/scene.hpp"
+#include "support/test_support.hpp"
 
 namespace anisogran::testing {
 
@@ -24,9 +26,19 @@ inline double sphere_mass(double radius) {
 inline Scene paper_scene(bool contact_damping = true, bool background = true) {
   Scene scene;
   scene.name = "paper";
-  scene.normal.stiffness = 1e8;
-  scene.normal.damping = contact_damping ? 1.0 : 0.0;
+  scene.normal = std::make_shared<LinearSpringDashpot>(1e8, contact_damping ? 1.0 : 0.0);
   if (background) scene.background_damping = 0.1;
+  return scene;
+}
+
+// config/scenes/hertz.yaml with another restitution coefficient, with or without its background
+// damping.
+inline Scene hertz_scene(double restitution, bool background = true) {
+  Scene scene = load_scene(source_path("config/scenes/hertz.yaml"));
+  const auto& law = dynamic_cast<const HertzTsuji&>(*scene.normal);
+  scene.normal = std::make_shared<HertzTsuji>(law.youngs_modulus, law.poisson_ratio, restitution,
+                                              law.impact_speed);
+  if (!background) scene.background_damping.reset();
   return scene;
 }
 

@@ -24,8 +24,7 @@ TEST(BlowUp, TooLargeTimeStepIsDetected) {
   const Scene scene = paper_scene();
   SimulationOptions options;
   // Velocity Verlet is unstable beyond dt = 2/omega = (2/pi) t_c for the stiffest pair.
-  const double m_min = *std::min_element(state.particles.mass.begin(), state.particles.mass.end());
-  options.time_step = 1.5 * contact_duration(scene.normal, reduced_mass(m_min, m_min));
+  options.time_step = 1.5 * Simulation(state, scene).smallest_contact_duration();
   Simulation simulation(state, scene, options);
   const std::string message = failure_of(simulation, 100000);
   ASSERT_FALSE(message.empty()) << "no blow-up detected";
@@ -46,8 +45,7 @@ TEST(BlowUp, EnergyGrowthWithoutDrivingIsDetected) {
   const PackingState state = dense_packing(100, 3.0, 0.70, 41);
   const Scene scene = paper_scene(/*contact_damping=*/false, /*background=*/false);
   SimulationOptions options;
-  const double m_min = *std::min_element(state.particles.mass.begin(), state.particles.mass.end());
-  options.time_step = 0.7 * contact_duration(scene.normal, reduced_mass(m_min, m_min));
+  options.time_step = 0.7 * Simulation(state, scene).smallest_contact_duration();
   options.max_overlap_fraction = std::numeric_limits<double>::infinity();
   options.check_interval = 10;
   Simulation simulation(state, scene, options);

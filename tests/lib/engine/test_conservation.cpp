@@ -11,15 +11,15 @@
 namespace anisogran::testing {
 namespace {
 
-TEST(Conservation, EnergyAndMomentumWithoutDissipation) {
-  // A relaxed jammed packing (mean overlap ~1e-2 r), set vibrating.
+// A relaxed jammed packing (mean overlap ~1e-2 r, relaxed with `relaxing_scene`), set vibrating
+// under `scene`, which must dissipate nothing: energy and momentum are conserved.
+void expect_energy_and_momentum_conserved(const Scene& relaxing_scene, const Scene& scene) {
   PackingState state = dense_packing(100, 3.0, 0.70, 7);
   {
-    Simulation relaxing(state, paper_scene());
+    Simulation relaxing(state, relaxing_scene);
     ASSERT_EQ(relax(relaxing, RelaxMethod::fire).stopped_by, RelaxStop::equilibrium);
     state = relaxing.state();
   }
-  const Scene scene = paper_scene(/*contact_damping=*/false, /*background=*/false);
   // Random velocities carrying a kinetic energy of 0.1 % of the elastic energy (small vibrations:
   // few contacts open or close, where the force law has its kink and Verlet its largest error).
   randomise_velocities(state, 1.0, 8);
@@ -53,9 +53,20 @@ TEST(Conservation, EnergyAndMomentumWithoutDissipation) {
   simulation.advance(98000);
   const double after = window_mean();
   EXPECT_LT(std::fabs(after - before) / total, 1e-6) << "before " << before << " after " << after;
-  RecordProperty("relative_energy_drift", std::to_string(std::fabs(after - before) / total));
+  ::testing::Test::RecordProperty("relative_energy_drift",
+                                  std::to_string(std::fabs(after - before) / total));
   EXPECT_LT((simulation.momentum() - momentum_before).norm() / momentum_scale, 1e-12);
   EXPECT_GT(simulation.neighbor_list_builds(), 1);  // the particles moved across list builds
+}
+
+TEST(Conservation, EnergyAndMomentumWithoutDissipation) {
+  expect_energy_and_momentum_conserved(
+      paper_scene(), paper_scene(/*contact_damping=*/false, /*background=*/false));
+}
+
+// The same with Hertz's law, e = 1 (no Tsuji damping) and no background damping.
+TEST(Conservation, HertzEnergyAndMomentumWithoutDissipation) {
+  expect_energy_and_momentum_conserved(hertz_scene(0.9), hertz_scene(1.0, /*background=*/false));
 }
 
 TEST(Conservation, BackgroundDampingAloneDecaysExponentially) {

@@ -9,6 +9,7 @@
 #include "engine/force_loop.hpp"
 #include "engine/simulation.hpp"
 #include "engine_fixtures.hpp"
+#include "support/linear_law.hpp"
 
 namespace anisogran::testing {
 namespace {
@@ -59,7 +60,8 @@ TEST(ForceLoop, ContactsOfAStateMatchBruteForceWithTheContactLaw) {
     EXPECT_NEAR(c.overlap, expected.at({c.i, c.j}), 1e-15);
     // Eq. (contactmodel) with d(delta)/dt = -(v_i - v_j) . n in a held box.
     const double overlap_rate = -(p.velocity[i] - p.velocity[j]).dot(l.normalized());
-    const double f = scene.normal.stiffness * c.overlap + scene.normal.damping * overlap_rate;
+    const double f =
+        linear_law(scene).stiffness * c.overlap + linear_law(scene).damping * overlap_rate;
     EXPECT_NEAR(c.normal_force, f, 1e-9 * std::fabs(f));
   }
 }
@@ -79,7 +81,8 @@ TEST(ForceLoop, DashpotSeesTheAffineStreamingVelocity) {
   ASSERT_EQ(contacts.size(), 1u);
   const double l = 1.99e-3;
   EXPECT_NEAR(contacts[0].normal_force,
-              scene.normal.stiffness * (2e-3 - l) + scene.normal.damping * rate * l, 1e-9);
+              linear_law(scene).stiffness * (2e-3 - l) + linear_law(scene).damping * rate * l,
+              1e-9);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ TEST_P(NeighborSearch, ContactsMatchBruteForceBeforeAndAfterLargeShear) {
 
   // Nearly force-free particles (tiny k), so they fly ballistically through each other.
   Scene scene = paper_scene(/*contact_damping=*/false, /*background=*/false);
-  scene.normal.stiffness = 1e-9;
+  scene.normal = std::make_shared<LinearSpringDashpot>(1e-9, 0.0);
   SimulationOptions options;
   options.time_step = 1e-6;
   options.max_overlap_fraction = std::numeric_limits<double>::infinity();

@@ -13,9 +13,11 @@
 namespace anisogran {
 namespace {
 
+const LinearSpringDashpot kLaw{1e8, 1.0};  // the paper's k [kg/s^2], gamma [kg/s]
+
 Scene paper_scene() {
   Scene scene;
-  scene.normal = {1e8, 1.0};
+  scene.normal = std::make_shared<LinearSpringDashpot>(kLaw);
   return scene;
 }
 
@@ -28,9 +30,9 @@ TEST(Measure, CompressedSimpleCubicLattice) {
   const Vec3 drift(0.1, -0.2, 0.3);  // common velocity: no relative motion, no dashpot force
   for (Vec3& v : state.particles.velocity) v = drift;
   const Scene scene = paper_scene();
-  const ContactList contacts = testing::brute_force_contacts(state, scene.normal);
+  const ContactList contacts = testing::brute_force_contacts(state, kLaw);
   const Measurement m = measure(state, contacts, scene);
-  const double n = 64, k = scene.normal.stiffness;
+  const double n = 64, k = kLaw.stiffness;
   const double mass = testing::kDensity * 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3);
 
   EXPECT_EQ(m.step, 42);
@@ -79,7 +81,7 @@ double stress_ratio_of_contact_along(int axis) {
   const PackingState state =
       testing::make_state(Vec3::Constant(10e-3), {centre, centre - offset}, {radius, radius});
   const Scene scene = paper_scene();
-  return measure(state, testing::brute_force_contacts(state, scene.normal), scene).stress_ratio;
+  return measure(state, testing::brute_force_contacts(state, kLaw), scene).stress_ratio;
 }
 
 TEST(Measure, StressRatioSignFollowsTheShearReference) {
@@ -100,7 +102,7 @@ TEST(Measure, LoosePackingHasZeroRatiosNotNaN) {
 TEST(Measure, InconsistentStatesAreErrors) {
   PackingState state = testing::simple_cubic(3, 1e-3, 1e-6);
   const Scene scene = paper_scene();
-  const ContactList contacts = testing::brute_force_contacts(state, scene.normal);
+  const ContactList contacts = testing::brute_force_contacts(state, kLaw);
 
   PackingState nan_velocity = state;
   nan_velocity.particles.velocity[3].x() = std::nan("");

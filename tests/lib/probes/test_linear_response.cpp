@@ -15,6 +15,8 @@
 #include "measures/invariants.hpp"
 #include "measures/stress.hpp"
 #include "probes/linear_response.hpp"
+#include "scene/laws/hertz.hpp"
+#include "scene/laws/linear_spring_dashpot.hpp"
 
 namespace anisogran {
 namespace {
@@ -74,7 +76,7 @@ TEST(ContactStiffness, IsTheHessianOfThePairEnergy) {
   const Vec3 branch(1.1e-3, -0.4e-3, 0.7e-3);
   const double overlap = 3e-5;
   const double contact_distance = branch.norm() + overlap;
-  const Mat3 k = contact_stiffness(branch, overlap, law);
+  const Mat3 k = contact_stiffness(branch, overlap, /*effective_radius (unused)=*/0.5e-3, law);
   // Central differences of the analytic gradient dU/dl = -k (R - |l|) n.
   const auto gradient = [&](const Vec3& l) {
     return Vec3(-law.stiffness * (contact_distance - l.norm()) * l.normalized());
@@ -103,7 +105,34 @@ TEST(ContactStiffness, IsTheHessianOfThePairEnergy) {
   EXPECT_NEAR(p.dot(k * p), expected, 1e-12 * law.stiffness);
   EXPECT_NEAR(n.dot(k * n), law.stiffness, 1e-12 * law.stiffness);
 
-  EXPECT_THROW(contact_stiffness(Vec3::Zero(), overlap, law), Error);
+  EXPECT_THROW(contact_stiffness(Vec3::Zero(), overlap, 0.5e-3, law), Error);
+}
+
+// For Hertz's law the Hessian is that of U(delta) = (2/5) k_n delta^(5/2), k_n = (4/3) E* sqrt(R'),
+// with df/d(delta) = (3/2) k_n delta^(1/2) along n and -f/|l| across: second differences of the
+// energy itself.
+TEST(ContactStiffness, IsTheHessianOfTheHertzPairEnergy) {
+  const HertzTsuji law(1.36e12, 0.2, 0.9, 1.0);
+  const Vec3 branch(1.1e-3, -0.4e-3, 0.7e-3);
+  const double overlap = 3e-5, radius = 0.4e-3;  // R'
+  const double contact_distance = branch.norm() + overlap;
+  const Mat3 k = contact_stiffness(branch, overlap, radius, law);
+  const auto energy = [&](const Vec3& l) {
+    return 0.4 * 4.0 / 3.0 * law.effective_modulus() * std::sqrt(radius) *
+           std::pow(contact_distance - l.norm(), 2.5);
+  };
+  const double h = 1e-4 * overlap;
+  Mat3 numeric;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const Vec3 da = h * Vec3::Unit(a), db = h * Vec3::Unit(b);
+      numeric(a, b) = (energy(branch + da + db) - energy(branch + da - db) -
+                       energy(branch - da + db) + energy(branch - da - db)) /
+                      (4 * h * h);
+    }
+  EXPECT_LT((numeric - k).norm(), 1e-5 * k.norm());
+  const Vec3 n = branch.normalized();
+  EXPECT_NEAR(n.dot(k * n), law.elastic_stiffness(overlap, radius), 1e-12 * k.norm());
 }
 
 TEST(RigidNetwork, RemovesRattlersUntilEveryParticleHasFourContacts) {
@@ -243,6 +272,7 @@ struct Network {
   std::vector<std::array<std::int32_t, 2>> pairs;
   std::vector<Vec3> branch;              // l0
   std::vector<double> contact_distance;  // r_i + r_j
+  std::vector<double> radius;            // of each particle
   double volume = 0;
   LinearSpringDashpot law{1.0, 0.0};
 
@@ -273,7 +303,7 @@ struct Network {
     const auto free = static_cast<Eigen::Index>(3 * particles - 3);
     for (int iteration = 0; iteration < 8; ++iteration) {
       const ContactList list = contacts(e, u);
-      const Eigen::SparseMatrix<double> h = stiffness_matrix(particles, list, law);
+      const Eigen::SparseMatrix<double> h = stiffness_matrix(radius, list, law);
       const Eigen::SparseMatrix<double> pinned = h.bottomRightCorner(free, free);
       Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(pinned);
       u.tail(free) += factor.solve(forces(list).tail(free));
@@ -382,7 +412,7 @@ JammedPacking make_jammed_packing() {
   Network& net = packing.network;
   net.particles = rigid.particles.size();
   net.volume = state.box.volume();
-  net.law = law;
+  for (const std::int32_t p : rigid.particles) net.radius.push_back(radii[p]);
   for (const Contact& c : rigid.contacts) {
     net.pairs.push_back({c.i, c.j});
     net.branch.push_back(c.branch);
@@ -421,8 +451,10 @@ TEST(StiffnessMatrix, IsSymmetricPositiveSemidefiniteWithOnlyTheTranslationsAsZe
   const JammedPacking& packing = jammed_packing();
   const RigidNetwork rigid = rigid_network(packing.state.particles.size(), packing.contacts);
   const LinearSpringDashpot law{1.0, 0.0};
-  const Eigen::MatrixXd h =
-      Eigen::MatrixXd(stiffness_matrix(rigid.particles.size(), rigid.contacts, law));
+  std::vector<double> rigid_radius;
+  for (const std::int32_t p : rigid.particles)
+    rigid_radius.push_back(packing.state.particles.radius[p]);
+  const Eigen::MatrixXd h = Eigen::MatrixXd(stiffness_matrix(rigid_radius, rigid.contacts, law));
   EXPECT_LT((h - h.transpose()).norm(), 1e-15 * h.norm());
   const Eigen::VectorXd eigenvalues =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues();
@@ -437,16 +469,17 @@ TEST(StiffnessMatrix, IsSymmetricPositiveSemidefiniteWithOnlyTheTranslationsAsZe
 
   // Without rattler removal the same contacts leave the rattlers' modes at zero (or below).
   const Eigen::MatrixXd full =
-      Eigen::MatrixXd(stiffness_matrix(packing.state.particles.size(), packing.contacts, law));
+      Eigen::MatrixXd(stiffness_matrix(packing.state.particles.radius, packing.contacts, law));
   const Eigen::VectorXd all = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(full).eigenvalues();
   EXPECT_LT(all(3), 1e-6);
 }
 
 TEST(LinearResponse, RelaxationSoftensTheAffineResponse) {
   const JammedPacking& packing = jammed_packing();
-  const LinearResponse r = linear_response(packing.state, packing.contacts, {1.0, 0.0});
+  const LinearSpringDashpot law{1.0, 0.0};
+  const LinearResponse r = linear_response(packing.state, packing.contacts, law);
   const LinearResponse direct =
-      linear_response(packing.state, packing.contacts, {1.0, 0.0}, {LinearSolver::direct});
+      linear_response(packing.state, packing.contacts, law, {LinearSolver::direct});
   EXPECT_LT((r.relaxed_stiffness - direct.relaxed_stiffness).norm(),
             1e-8 * r.relaxed_stiffness.norm());
   EXPECT_GT(r.solver_iterations, 0);

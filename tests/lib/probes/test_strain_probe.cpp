@@ -17,30 +17,47 @@
 namespace anisogran {
 namespace {
 
+// The elastic-range tests need a packing in which no contact opens or closes under probes of
+// up to kElasticAmplitude. Whether a given small packing is one depends on its realization
+// (a contact of almost no overlap opens under any extension), and the realization on the
+// round-off of the whole preparation (docs/engine.md, "Skin: speed only"), so the fixture
+// takes the first seed whose packing is elastic there, rather than relying on one seed.
+constexpr double kElasticAmplitude = 2e-6;
+
+struct ElasticPacking {
+  std::unique_ptr<PackingState> compressed;
+  std::unique_ptr<StrainProbe> probe;
+  bool elastic = false;  // false: no seed gave an elastic packing (probe is the last seed's)
+};
+
+// N = 300, w = 3, compressed fast to nu = 0.70 under `scene` and relaxed with FIRE.
+ElasticPacking elastic_packing(const Scene& scene) {
+  CompressionOptions compression;
+  compression.target_volume_fraction = 0.70;
+  compression.volumetric_strain_rate = 1000.0;  // fast: only the relaxed end state matters
+  compression.relax_at_end = true;
+  compression.relax_method = RelaxMethod::fire;
+  compression.quiet = true;
+  ElasticPacking packing;
+  for (std::uint64_t seed = 7; seed < 17; ++seed) {
+    const PackingState gas = testing::random_packing(300, 3.0, 0.35, seed, true);
+    packing.compressed =
+        std::make_unique<PackingState>(compress_isotropically(gas, scene, compression).state);
+    packing.probe = std::make_unique<StrainProbe>(*packing.compressed, scene);
+    packing.elastic = !probe_moduli(*packing.probe, kElasticAmplitude).contacts_changed();
+    if (packing.elastic) break;
+  }
+  return packing;
+}
+
 class StrainProbeTest : public ::testing::Test {
  protected:
-  // The elastic-range tests need a packing in which no contact opens or closes under probes of
-  // up to kElasticAmplitude. Whether a given small packing is one depends on its realization
-  // (a contact of almost no overlap opens under any extension), and the realization on the
-  // round-off of the whole preparation (docs/engine.md, "Skin: speed only"), so the fixture
-  // takes the first seed whose packing is elastic there, rather than relying on one seed.
-  static constexpr double kElasticAmplitude = 2e-6;
   static void SetUpTestSuite() {
     scene_ = std::make_unique<Scene>(testing::paper_scene());
-    CompressionOptions compression;
-    compression.target_volume_fraction = 0.70;
-    compression.volumetric_strain_rate = 1000.0;  // fast: only the relaxed end state matters
-    compression.relax_at_end = true;
-    compression.relax_method = RelaxMethod::fire;
-    compression.quiet = true;
-    for (std::uint64_t seed = 7; seed < 17; ++seed) {
-      const PackingState gas = testing::random_packing(300, 3.0, 0.35, seed, true);
-      compressed_ =
-          std::make_unique<PackingState>(compress_isotropically(gas, *scene_, compression).state);
-      probe_ = std::make_unique<StrainProbe>(*compressed_, *scene_);
-      if (!probe_moduli(*probe_, kElasticAmplitude).contacts_changed()) return;
-    }
-    FAIL() << "no packing of seeds 7-16 is elastic at " << kElasticAmplitude;
+    ElasticPacking packing = elastic_packing(*scene_);
+    compressed_ = std::move(packing.compressed);
+    probe_ = std::move(packing.probe);
+    if (!packing.elastic) FAIL() << "no packing of seeds 7-16 is elastic at " << kElasticAmplitude;
   }
   static void TearDownTestSuite() {
     probe_.reset();
@@ -193,10 +210,13 @@ TEST_F(StrainProbeTest, OppositeSignsAgreeInTheElasticRange) {
 // The DEM error is the relaxation error (about force tolerance / (a B / P*)) plus O(a) per sign
 // and O(a^2) central: at a = 1e-6 every central modulus lies within 1e-4 B of linear response,
 // and the per-sign moduli are closer at 1e-6 than at 1e-4.
-TEST_F(StrainProbeTest, ModuliConvergeToLinearResponse) {
+// The central moduli of probes of amplitude 1e-6 against linear response with the scene's law,
+// within 1e-4 B; returns the linear response.
+LinearResponse expect_moduli_match_linear_response(const StrainProbe& probe, const Scene& scene) {
   const LinearResponse linear =
-      linear_response(probe().reference(), probe().reference_contacts(), scene_->normal);
-  const ProbeModuli small = probe_moduli(probe(), 1e-6);
+      linear_response(probe.reference(), probe.reference_contacts(), *scene.normal);
+  const ProbeModuli small = probe_moduli(probe, 1e-6);
+  EXPECT_FALSE(small.contacts_changed());
   const double tolerance = 1e-4 * linear.bulk_modulus;
   // Path-projected deviatoric response (the default reading) ...
   const ElasticModuli& path = linear.path_projected;
@@ -208,11 +228,35 @@ TEST_F(StrainProbeTest, ModuliConvergeToLinearResponse) {
   const ElasticModuli& magnitude = small.magnitude_central;
   EXPECT_NEAR(magnitude.second_anisotropy_modulus, linear.second_anisotropy_modulus, tolerance);
   EXPECT_NEAR(magnitude.octahedral_shear_modulus, linear.octahedral_shear_modulus, tolerance);
+  ::testing::Test::RecordProperty(
+      "bulk_modulus_relative_difference",
+      std::to_string(small.central.bulk_modulus / path.bulk_modulus - 1.0));
+  ::testing::Test::RecordProperty(
+      "shear_modulus_relative_difference",
+      std::to_string(small.central.octahedral_shear_modulus / path.octahedral_shear_modulus - 1.0));
+  return linear;
+}
+
+TEST_F(StrainProbeTest, ModuliConvergeToLinearResponse) {
+  const LinearResponse linear = expect_moduli_match_linear_response(probe(), *scene_);
+  const ElasticModuli& path = linear.path_projected;
+  const ProbeModuli small = probe_moduli(probe(), 1e-6);
   const ProbeModuli large = probe_moduli(probe(), 1e-4);
   EXPECT_LT(std::abs(small.plus.bulk_modulus - path.bulk_modulus),
             std::abs(large.plus.bulk_modulus - path.bulk_modulus));
   EXPECT_LT(std::abs(small.plus.octahedral_shear_modulus - path.octahedral_shear_modulus),
             std::abs(large.plus.octahedral_shear_modulus - path.octahedral_shear_modulus));
+}
+
+// The same for Hertz's law (config/scenes/hertz.yaml): the linear response takes df/d(delta) and
+// f/|l| of each contact at its own overlap, the DEM probe integrates the law itself.
+TEST(HertzStrainProbe, ModuliConvergeToLinearResponse) {
+  const Scene scene = testing::hertz_scene(0.9);
+  const ElasticPacking packing = elastic_packing(scene);
+  ASSERT_TRUE(packing.elastic) << "no packing of seeds 7-16 is elastic at " << kElasticAmplitude;
+  const LinearResponse linear = expect_moduli_match_linear_response(*packing.probe, scene);
+  EXPECT_GT(linear.bulk_modulus, 0.0);
+  EXPECT_GT(linear.octahedral_shear_modulus, 0.0);
 }
 
 // Figure "elas": an elastic probe loaded and unloaded returns to the reference stress, to the

@@ -1,13 +1,16 @@
 // Scenes: the paper's time scales (section 2), the contact duration and
 // restitution against a direct integration of one collision, and every way a
-// scene file can be wrong.
+// scene file can be wrong (the Hertz law's keys too; its physics: test_hertz.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <numbers>
 
+#include "scene/head_on_collision.hpp"
+#include "scene/laws/hertz.hpp"
 #include "scene/scene.hpp"
+#include "support/linear_law.hpp"
 #include "support/test_support.hpp"
 
 namespace anisogran {
@@ -24,8 +27,8 @@ Scene paper() { return load_scene(testing::source_path("config/scenes/paper.yaml
 TEST(Scene, PaperFileHasThePaperParameters) {
   const Scene scene = paper();
   EXPECT_EQ(scene.name, "paper");
-  EXPECT_EQ(scene.normal.stiffness, 1e8);
-  EXPECT_EQ(scene.normal.damping, 1.0);
+  EXPECT_EQ(testing::linear_law(scene).stiffness, 1e8);
+  EXPECT_EQ(testing::linear_law(scene).damping, 1.0);
   ASSERT_TRUE(scene.background_damping.has_value());
   EXPECT_EQ(*scene.background_damping, 0.1);
   EXPECT_FALSE(scene.gravity.has_value());
@@ -38,16 +41,16 @@ TEST(Scene, PaperFileHasThePaperParameters) {
 // Section 2: average pair (<r> = 1 mm) and smallest pair (r_min = 0.5 mm for w = 3).
 TEST(Scene, PaperTimeScales) {
   const Scene scene = paper();
-  const double average = reduced_mass(sphere_mass(1e-3), sphere_mass(1e-3));
+  const ContactPair average = ContactPair::equal(1e-3, sphere_mass(1e-3));
   // The paper prints m_avg = 8.377 [ug]; rho 4/3 pi r^3 is 8.377 mg (the unit is
   // a misprint), and only 8.377e-6 kg gives the paper's t_c.
   EXPECT_NEAR(sphere_mass(1e-3), 8.377e-6, 0.005 * 8.377e-6);
-  EXPECT_NEAR(contact_duration(scene.normal, average), 0.6431e-6, 0.005 * 0.6431e-6);
-  EXPECT_NEAR(restitution_coefficient(scene.normal, average), 0.926, 0.005 * 0.926);
-  const double smallest = reduced_mass(sphere_mass(0.5e-3), sphere_mass(0.5e-3));
-  EXPECT_NEAR(contact_duration(scene.normal, smallest), 0.2279e-6, 0.005 * 0.2279e-6);
-  EXPECT_NEAR(restitution_coefficient(scene.normal, smallest), 0.804, 0.005 * 0.804);
-  EXPECT_NEAR(time_step(scene, sphere_mass(0.5e-3)), 4.56e-9, 0.005 * 4.56e-9);
+  EXPECT_NEAR(scene.normal->contact_duration(average), 0.6431e-6, 0.005 * 0.6431e-6);
+  EXPECT_NEAR(scene.normal->restitution_coefficient(average), 0.926, 0.005 * 0.926);
+  const ContactPair smallest = ContactPair::equal(0.5e-3, sphere_mass(0.5e-3));
+  EXPECT_NEAR(scene.normal->contact_duration(smallest), 0.2279e-6, 0.005 * 0.2279e-6);
+  EXPECT_NEAR(scene.normal->restitution_coefficient(smallest), 0.804, 0.005 * 0.804);
+  EXPECT_NEAR(time_step(scene, 0.5e-3, sphere_mass(0.5e-3)), 4.56e-9, 0.005 * 4.56e-9);
 }
 
 TEST(Scene, ReducedMass) {
@@ -56,64 +59,50 @@ TEST(Scene, ReducedMass) {
 }
 
 // One collision, m' x'' = -k x - gamma x' with x the overlap, integrated with
-// RK4 from first touch (x = 0, x' = v0) until the overlap is gone: its duration
+// RK4 from first touch (x = 0, x' = 1) until the overlap is gone: its duration
 // is t_c and the ratio of separation to approach speeds is e.
 TEST(Scene, ContactDurationAndRestitutionMatchOneIntegratedCollision) {
   const LinearSpringDashpot law{1e8, 1.0};
+  const ContactPair pair{0.7e-3, 1.3e-3, sphere_mass(0.7e-3), sphere_mass(1.3e-3)};
   const double mass = reduced_mass(sphere_mass(0.7e-3), sphere_mass(1.3e-3));
-  const double expected_duration = contact_duration(law, mass);
+  const double expected_duration = law.contact_duration(pair);
   const double dt = expected_duration / 200000.0;
   const auto acceleration = [&](double x, double v) {
     return (-law.stiffness * x - law.damping * v) / mass;
   };
-  double x = 0.0, v = 1.0, t = 0.0;
-  for (;;) {
-    const double k1x = v, k1v = acceleration(x, v);
-    const double k2x = v + 0.5 * dt * k1v, k2v = acceleration(x + 0.5 * dt * k1x, k2x);
-    const double k3x = v + 0.5 * dt * k2v, k3v = acceleration(x + 0.5 * dt * k2x, k3x);
-    const double k4x = v + dt * k3v, k4v = acceleration(x + dt * k3x, k4x);
-    const double x_next = x + dt / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    const double v_next = v + dt / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    if (x_next < 0.0) {  // overlap ends inside this step: interpolate linearly
-      const double fraction = x / (x - x_next);
-      t += fraction * dt;
-      v += fraction * (v_next - v);
-      break;
-    }
-    x = x_next;
-    v = v_next;
-    t += dt;
-  }
-  EXPECT_NEAR(t, expected_duration, 1e-5 * expected_duration);
-  EXPECT_NEAR(-v, restitution_coefficient(law, mass), 1e-5);
+  const auto collision = integrate_head_on_collision(acceleration, dt, 100.0 * expected_duration);
+  ASSERT_TRUE(collision.has_value());
+  EXPECT_NEAR(collision->duration, expected_duration, 1e-5 * expected_duration);
+  EXPECT_NEAR(collision->restitution, law.restitution_coefficient(pair), 1e-5);
 }
 
 TEST(Scene, UndampedSceneIsElastic) {
   const Scene scene = load_scene(testing::source_path("config/scenes/undamped.yaml"));
-  EXPECT_EQ(scene.normal.damping, 0.0);
+  EXPECT_EQ(testing::linear_law(scene).damping, 0.0);
   EXPECT_FALSE(scene.background_damping.has_value());
   const double mass = 1e-6;
-  EXPECT_EQ(restitution_coefficient(scene.normal, mass), 1.0);
-  EXPECT_DOUBLE_EQ(contact_duration(scene.normal, mass),
-                   std::numbers::pi * std::sqrt(mass / scene.normal.stiffness));
+  const ContactPair pair = ContactPair::equal(1e-3, 2 * mass);  // m' = mass
+  EXPECT_EQ(scene.normal->restitution_coefficient(pair), 1.0);
+  EXPECT_DOUBLE_EQ(scene.normal->contact_duration(pair),
+                   std::numbers::pi * std::sqrt(mass / testing::linear_law(scene).stiffness));
 }
 
 TEST(Scene, GravitySceneAddsGravity) {
   const Scene scene = load_scene(testing::source_path("config/scenes/gravity.yaml"));
   ASSERT_TRUE(scene.gravity.has_value());
   EXPECT_EQ(*scene.gravity, Vec3(0.0, 0.0, -9.81));
-  EXPECT_EQ(scene.normal.stiffness, paper().normal.stiffness);
+  EXPECT_EQ(testing::linear_law(scene).stiffness, testing::linear_law(paper()).stiffness);
 }
 
 TEST(Scene, OverdampedPairIsAnError) {
   const LinearSpringDashpot law{1.0, 10.0};
   try {
-    contact_duration(law, 1.0);
+    law.contact_duration(ContactPair::equal(1e-3, 2.0));  // m' = 1 kg
     FAIL() << "expected an Error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("overdamped"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(time_step(paper(), 0.0), Error);
+  EXPECT_THROW(time_step(paper(), 1e-3, 0.0), Error);
 }
 
 // ---- bad scene files
@@ -190,9 +179,9 @@ TEST(SceneFile, NonPhysicalValuesAreNamedWithTheirRange) {
                   "time_step.fraction_of_contact_duration = 0: expected a value in (0, 0.2]");
   expect_rejected(replaced(kValid, "duration: 0.02", "duration: 0.3"),
                   "time_step.fraction_of_contact_duration = 0.3: expected a value in (0, 0.2]");
-  expect_rejected(
-      replaced(kValid, "law: linear_spring_dashpot", "law: hertz"),
-      "contact.normal.law = hertz: unknown contact law (expected linear_spring_dashpot)");
+  expect_rejected(replaced(kValid, "law: linear_spring_dashpot", "law: hooke"),
+                  "contact.normal.law = hooke: unknown contact law (expected one of: "
+                  "linear_spring_dashpot, hertz)");
   expect_rejected(replaced(kValid, "stiffness: 1.0e8", "stiffness: stiff"),
                   "contact.normal.stiffness = stiff: expected a number");
   expect_rejected(replaced(kValid, "stiffness: 1.0e8", "stiffness: .inf"),
@@ -212,6 +201,51 @@ TEST(SceneFile, MalformedYamlAndMissingFile) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml"), std::string::npos);
   }
+}
+
+// ---- bad Hertz scene files
+
+const char* const kValidHertz = R"(name: h
+contact:
+  normal:
+    law: hertz
+    youngs_modulus: 1.0e10
+    poisson_ratio: 0.3
+    restitution_coefficient: 0.8
+    impact_speed: 1.0
+time_step:
+  fraction_of_contact_duration: 0.02
+)";
+
+TEST(HertzSceneFile, ValidTextParses) {
+  const Scene scene = parse_scene(kValidHertz, "good.yaml");
+  const auto& law = dynamic_cast<const HertzTsuji&>(*scene.normal);
+  EXPECT_EQ(law.youngs_modulus, 1e10);
+  EXPECT_EQ(law.poisson_ratio, 0.3);
+  EXPECT_EQ(law.restitution, 0.8);
+  EXPECT_EQ(law.impact_speed, 1.0);
+}
+
+TEST(HertzSceneFile, KeysAndValuesAreChecked) {
+  expect_rejected(
+      replaced(kValidHertz, "    impact_speed: 1.0\n", "    impact_speed: 1.0\n    stiffness: 1\n"),
+      "unknown key 'contact.normal.stiffness' (expected one of: law, youngs_modulus, "
+      "poisson_ratio, restitution_coefficient, impact_speed)");
+  expect_rejected(replaced(kValidHertz, "    poisson_ratio: 0.3\n", ""),
+                  "missing required key 'contact.normal.poisson_ratio'");
+  expect_rejected(replaced(kValidHertz, "    impact_speed: 1.0\n", ""),
+                  "missing required key 'contact.normal.impact_speed'");
+  expect_rejected(replaced(kValidHertz, "youngs_modulus: 1.0e10", "youngs_modulus: -1"),
+                  "contact.normal.youngs_modulus = -1: expected E > 0 Pa");
+  expect_rejected(replaced(kValidHertz, "poisson_ratio: 0.3", "poisson_ratio: 0.5"),
+                  "contact.normal.poisson_ratio = 0.5: expected -1 < nu < 0.5");
+  expect_rejected(
+      replaced(kValidHertz, "restitution_coefficient: 0.8", "restitution_coefficient: 1.2"),
+      "contact.normal.restitution_coefficient = 1.2: expected 0.05 <= e <= 1");
+  expect_rejected(replaced(kValidHertz, "impact_speed: 1.0", "impact_speed: 0"),
+                  "contact.normal.impact_speed = 0: expected v > 0 m/s");
+  expect_rejected(replaced(kValidHertz, "impact_speed: 1.0", "impact_speed: fast"),
+                  "contact.normal.impact_speed = fast: expected a number");
 }
 
 }  // namespace
