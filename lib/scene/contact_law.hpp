@@ -2,11 +2,9 @@
 // restitution and energy live with the law, and LAMMPS' granular sub-models, one class per
 // model registered by name): everything the engine, the measures, the relaxation and the linear
 // response need of a normal contact law is one small interface, NormalLaw. Each law is one final
-// class in scene/laws/ (docs/contact_laws.md); nothing outside scene/ and the force loop names a
-// concrete law.
+// class in scene/laws/ (docs/contact_laws.md); only scene/, the force loop's list of pair passes
+// and the LAMMPS export (which translates each law) name a concrete law.
 #pragma once
-
-#include <string>
 
 namespace anisogran {
 
@@ -42,8 +40,6 @@ class NormalLaw {
   virtual ~NormalLaw() = default;
   // The scene's contact.normal.law, e.g. "linear_spring_dashpot".
   virtual const char* name() const = 0;
-  // Its parameters with units, for logs and reports: "k = 1e+08 kg/s^2, gamma = 1 kg/s".
-  virtual std::string parameters() const = 0;
 
   // f^n, N: elastic part plus dissipation, at overlap delta (m) > 0 and d(delta)/dt (m/s).
   virtual double force(double overlap, double overlap_rate, const ContactPair& pair) const = 0;

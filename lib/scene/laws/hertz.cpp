@@ -94,14 +94,6 @@ std::shared_ptr<const NormalLaw> HertzTsuji::parse(const SceneReader& reader,
   return std::make_shared<HertzTsuji>(e_modulus, nu, e, speed);
 }
 
-std::string HertzTsuji::parameters() const {
-  std::ostringstream out;
-  out << "E = " << youngs_modulus << " Pa, nu = " << poisson_ratio << ", e = " << restitution
-      << ", v = " << impact_speed << " m/s (E* = " << effective_modulus()
-      << " Pa, alpha = " << damping_ratio_ << ")";
-  return out.str();
-}
-
 double HertzTsuji::contact_duration_at(const ContactPair& pair, double speed) const {
   const double mass = pair.reduced_mass(), radius = pair.effective_radius();
   if (!(mass > 0.0) || !std::isfinite(mass) || !(radius > 0.0) || !std::isfinite(radius) ||

@@ -52,7 +52,6 @@ class HertzTsuji final : public NormalLaw {
   double damping_ratio() const { return damping_ratio_; }            // alpha = alpha(e)
 
   const char* name() const final { return kName; }
-  std::string parameters() const final;
 
   // f^n = s delta + alpha sqrt(m' s) d(delta)/dt with the secant stiffness s = k_n delta^(1/2),
   // since sqrt(m' k_n) delta^(1/4) = sqrt(m' s). Not clipped near separation, like the linear

@@ -45,12 +45,6 @@ std::shared_ptr<const NormalLaw> LinearSpringDashpot::parse(const SceneReader& r
   return std::make_shared<LinearSpringDashpot>(k, gamma);
 }
 
-std::string LinearSpringDashpot::parameters() const {
-  std::ostringstream out;
-  out << "k = " << stiffness << " kg/s^2, gamma = " << damping << " kg/s";
-  return out.str();
-}
-
 double LinearSpringDashpot::contact_duration(const ContactPair& pair) const {
   const double mass = checked_reduced_mass(pair);
   const double natural_frequency_squared = stiffness / mass;  // 1/s^2

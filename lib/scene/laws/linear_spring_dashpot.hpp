@@ -28,7 +28,6 @@ class LinearSpringDashpot final : public NormalLaw {
   const double damping;    // gamma, kg/s
 
   const char* name() const final { return kName; }
-  std::string parameters() const final;
 
   // Eq. (contactmodel): f^n = k delta + gamma d(delta)/dt, N, positive repulsive; d(delta)/dt
   // from the full relative velocity (peculiar + affine streaming of the deforming box, see
