@@ -13,9 +13,11 @@ contact:
     youngs_modulus: 1.36e12
     poisson_ratio: 0.2
     restitution_coefficient: 0.9   # e, the same for every pair and speed (sets alpha = 0.0749)
-    # v [m/s] of the collision whose t_c sets the time step: the smallest pair (r = 0.5 mm) hitting
-    # at 36 m/s reaches delta = 5e-6 m, 1 % of its radius, as in a dense packing; t_c = 0.41 us.
-    impact_speed: 36.0
+    # v [m/s] of the collision whose t_c sets the time step (and FIRE's largest step, 0.2 t_c):
+    # the smallest pair (r = 0.5 mm) hitting at 635 m/s reaches delta = 5e-5 m, 10 % of its
+    # radius, the mean overlap of the densest states (nu = 0.81: <delta> = 0.1 <r>); t_c = 0.23 us,
+    # the paper scene's. At 36 m/s (delta = 1 %) FIRE's step was unstable at nu = 0.81.
+    impact_speed: 635.0
 background_damping: 0.1          # gamma_b [kg/s]: f_b = -gamma_b v on every particle; omit to switch off
 time_step:
   fraction_of_contact_duration: 0.02   # dt = t_c,min / 50

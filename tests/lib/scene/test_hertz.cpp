@@ -119,7 +119,12 @@ TEST(HertzScene, FileHasTheDocumentedTimeScales) {
   EXPECT_NEAR(law.elastic_stiffness(1e-5, 0.5e-3), 1e8, 0.005 * 1e8);
   EXPECT_NEAR(law.damping_ratio(), 0.07495, 1e-5);
   const ContactPair smallest = ContactPair::equal(0.5e-3, sphere_mass(0.5e-3));
-  EXPECT_NEAR(law.contact_duration(smallest), 0.41e-6, 0.01e-6);
+  EXPECT_NEAR(law.contact_duration(smallest), 0.23e-6, 0.005e-6);
+  // The collision at the law's speed reaches delta = 10 % of r_min (energy m' v^2 / 2 = U).
+  const double peak = 0.05e-3;
+  EXPECT_NEAR(0.5 * smallest.reduced_mass() * law.impact_speed * law.impact_speed /
+                  law.elastic_energy(peak, smallest.effective_radius()),
+              1.0, 1e-3);
   EXPECT_EQ(law.restitution_coefficient(smallest), 0.9);
   EXPECT_DOUBLE_EQ(time_step(scene, 0.5e-3, sphere_mass(0.5e-3)),
                    0.02 * law.contact_duration(smallest));
