@@ -11,6 +11,7 @@
 # (config/tiny_ensemble.yaml over tiny.yaml): each realization's chain and fit, the means the
 # figures draw and the pooled fit with its realization scatter (check_outputs.py --realizations 2),
 # and a second dry run with nothing to do.
+#   SMOKE_SCENE=config/scenes/hertz.yaml tests/workflow/smoke.sh   (another scene; default paper)
 #
 # Exit 0: pass; 1: fail; 77: skipped (a tool is not built yet). KEEP=1 keeps the folder.
 set -euo pipefail
@@ -60,7 +61,8 @@ nothing_to_do() {
 }
 
 workflow=(snakemake --snakefile "$top/workflow/Snakefile" --directory "$tmp/work")
-settings=(--config "results_root=$tmp/results" "bin=$bin" "scene=$top/config/scenes/paper.yaml")
+settings=(--config "results_root=$tmp/results" "bin=$bin"
+          "scene=$(cd "$top" && realpath "${SMOKE_SCENE:-config/scenes/paper.yaml}")")
 
 if [ "$ensemble" = --ensemble ]; then
   smk=("${workflow[@]}" --configfile "$top/config/tiny.yaml" "$top/config/tiny_ensemble.yaml"
