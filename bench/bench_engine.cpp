@@ -4,22 +4,31 @@
 // E_dot = 28.39 s^-1 diag(-1, +1, 0), on 1 and 2 threads. Variants: normal force only (no
 // background damping) and with gravity, to show that effects cost only their own work.
 //
-// The dense state is prepared once per process, the way a LAMMPS run of the same scene is set up for the speed comparison: a
-// gas on a cubic lattice (spacing 3.2 mm, random velocities) compressed isotropically to
-// nu = 0.70 in 8000 steps and settled by FIRE to a loose equilibrium (at most 5000 steps), so
-// that the contact network and the neighbour-list rebuild rate are those of a dense packing.
-// Reported counter: particle_steps_per_s (compare with LAMMPS gran/hooke on the same machine,
-// in the same run: these machines are noisy).
+// The dense state is prepared once per process, the way a LAMMPS run of the same scene is set up
+// for the speed comparison: a gas on a cubic lattice (spacing 3.2 mm, random velocities) compressed
+// isotropically to nu = 0.70 in 8000 steps and settled by FIRE to a loose equilibrium (at most 5000
+// steps), so that the contact network and the neighbour-list rebuild rate are those of a dense
+// packing. Reported counter: particle_steps_per_s (compare with LAMMPS gran/hooke on the same
+// machine, in the same run: these machines are noisy). BM_FrictionalShear: the same packing and
+// shear in config/scenes/frictional.yaml's scene (tangential spring-dashpot with history, mu = 0.5,
+// rotations), beside LAMMPS pair granular `tangential linear_history` by
+// bench/lammps_frictional.sh, which takes the dense state this program writes when
+// ANISOGRAN_BENCH_STATE names a file (a LAMMPS data file, convert's format).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <numbers>
 #include <random>
 
 #include "engine/relax.hpp"
 #include "engine/simulation.hpp"
+#include "interchange/lammps.hpp"
 #include "measures/packing.hpp"
+#include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 
 namespace anisogran {
 namespace {
@@ -33,6 +42,14 @@ Scene paper_scene(bool background, bool gravity) {
   scene.normal = std::make_shared<LinearSpringDashpot>(1e8, 1.0);
   if (background) scene.background_damping = 0.1;
   if (gravity) scene.gravity = Vec3(0.0, 0.0, -9.81);
+  return scene;
+}
+
+// config/scenes/frictional.yaml: k_t = (2/7) k, gamma_t = (2/7) gamma, mu = 0.5.
+Scene frictional_scene() {
+  Scene scene = paper_scene(true, false);
+  scene.name = "frictional";
+  scene.tangential = std::make_shared<LinearSpringDashpotCoulomb>(2.0 / 7.0 * 1e8, 2.0 / 7.0, 0.5);
   return scene;
 }
 
@@ -72,7 +89,24 @@ const PackingState& dense_state() {
     criteria.check_interval = 250;
     criteria.max_steps = 5000;
     relax(simulation, RelaxMethod::fire, criteria);
-    return simulation.state();
+    PackingState out = simulation.state();
+    if (const char* path = std::getenv("ANISOGRAN_BENCH_STATE")) {
+      // For bench/lammps_frictional.sh: the state, and beside it the frictional scene's LAMMPS
+      // commands with this engine's time step.
+      PackingState exported = out;
+      exported.scene_yaml.clear();
+      write_lammps_data(path, exported);
+      const Scene friction = frictional_scene();
+      const std::size_t lightest = static_cast<std::size_t>(
+          std::min_element(out.particles.mass.begin(), out.particles.mass.end()) -
+          out.particles.mass.begin());
+      std::ofstream commands(std::string(path) + ".scene");
+      commands.precision(17);
+      commands << lammps_scene_commands(friction) << "timestep "
+               << time_step(friction, out.particles.radius[lightest], out.particles.mass[lightest])
+               << "\n";
+    }
+    return out;
   }();
   return state;
 }
@@ -102,6 +136,7 @@ void shear(benchmark::State& bench, const Scene& scene, const SimulationOptions&
 void BM_PaperShear(benchmark::State& bench) { shear(bench, paper_scene(true, false)); }
 void BM_NormalForceOnly(benchmark::State& bench) { shear(bench, paper_scene(false, false)); }
 void BM_PaperShearWithGravity(benchmark::State& bench) { shear(bench, paper_scene(true, true)); }
+void BM_FrictionalShear(benchmark::State& bench) { shear(bench, frictional_scene()); }
 // Skin scan: second argument is the skin in percent of <r> (the default, 15, is BM_PaperShear).
 void BM_PaperShearSkin(benchmark::State& bench) {
   SimulationOptions options;
@@ -126,6 +161,12 @@ BENCHMARK(BM_PaperShearSkin)
     ->Args({1, 30})
     ->Args({1, 50})
     ->Args({1, 80})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK(BM_FrictionalShear)
+    ->Arg(1)
+    ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);

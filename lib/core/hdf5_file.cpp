@@ -143,7 +143,7 @@ std::string describe_shape(const std::vector<hsize_t>& shape) {
 }
 
 FileReader::FileReader(const std::string& path, const std::string& expected_format,
-                       int expected_version)
+                       int expected_version, int oldest_version)
     : path_(path) {
   silence_automatic_error_printing();
   std::error_code error;
@@ -168,9 +168,15 @@ FileReader::FileReader(const std::string& path, const std::string& expected_form
     fail(attribute_label("/", "format_version"),
          std::to_string(version) + " is newer than this build reads (" +
              std::to_string(expected_version) + "); update anisogran");
-  if (version != expected_version)
+  const int oldest = oldest_version > 0 ? oldest_version : expected_version;
+  if (version < oldest)
     fail(attribute_label("/", "format_version"),
-         "expected " + std::to_string(expected_version) + ", found " + std::to_string(version));
+         "expected " +
+             (oldest == expected_version
+                  ? std::to_string(expected_version)
+                  : std::to_string(oldest) + " to " + std::to_string(expected_version)) +
+             ", found " + std::to_string(version));
+  version_ = version;
 }
 
 void FileReader::fail(const std::string& object, const std::string& problem) const {

@@ -28,11 +28,13 @@ std::string describe_shape(const std::vector<hsize_t>& shape);
 class FileReader {
  public:
   // Opens path read-only and checks the root attributes format == expected_format
-  // and format_version == expected_version (a missing, non-HDF5 or truncated file
-  // is reported as such).
-  FileReader(const std::string& path, const std::string& expected_format, int expected_version);
+  // and oldest_version <= format_version <= expected_version (oldest_version 0: exactly
+  // expected_version); a missing, non-HDF5 or truncated file is reported as such.
+  FileReader(const std::string& path, const std::string& expected_format, int expected_version,
+             int oldest_version = 0);
 
   const std::string& path() const { return path_; }
+  std::int64_t version() const { return version_; }  // the file's format_version
   // Whether a group or dataset exists at an absolute path such as "/particles/radius".
   bool exists(const std::string& object) const;
   std::vector<std::string> attribute_names(const std::string& object) const;
@@ -58,6 +60,7 @@ class FileReader {
 
   std::string path_;
   Handle file_;
+  std::int64_t version_ = 0;
 };
 
 class FileWriter {

@@ -1,6 +1,7 @@
 // In-memory packing state: the content of a packing-state file (docs/format.md).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -17,6 +18,8 @@ struct Particles {
   std::vector<double> mass;    // kg
   std::vector<Vec3> position;  // m, wrapped into the box
   std::vector<Vec3> velocity;  // m/s
+  // rad/s, only in a state of a scene with a tangential law (format version 2); empty otherwise.
+  std::vector<Vec3> angular_velocity;
 
   std::size_t size() const { return radius.size(); }
   void resize(std::size_t n) {
@@ -41,6 +44,17 @@ struct Provenance {
   std::map<std::string, double> run_record;
 };
 
+// The history of the touching pairs of a frictional state (/contact_history, format version 2):
+// for each pair, its two particle ids (first < second) and the tangential spring's stretch xi of
+// the first's contact point relative to the second's, m. Sorted by the id pair. Keyed by ids, so
+// it does not depend on the order of particles in a file or in the engine.
+struct ContactHistory {
+  std::vector<std::array<std::int64_t, 2>> ids;
+  std::vector<Vec3> tangential_displacement;  // m
+
+  std::size_t size() const { return ids.size(); }
+};
+
 struct PackingState {
   PeriodicBox box;
   Particles particles;
@@ -48,6 +62,8 @@ struct PackingState {
   std::int64_t step = 0;
   double time = 0.0;      // s
   Provenance provenance;  // filled on read; set by write_state's caller through make_provenance
+  // Frictional states only (particles.angular_velocity not empty): the contacts' history.
+  ContactHistory contact_history;
 };
 
 // Per-particle quantities derived from the contacts, stored beside a state for viewers

@@ -95,6 +95,50 @@ void check_values(const PackingState& state, const Fail& fail) {
   }
 }
 
+// A frictional state's rotation and contact history (format version 2): one finite angular
+// velocity per particle, and history pairs of existing ids, first < second, strictly sorted,
+// with finite stretches. A frictionless state has neither.
+void check_friction(const PackingState& state, const Fail& fail) {
+  const Particles& particles = state.particles;
+  const ContactHistory& history = state.contact_history;
+  if (particles.angular_velocity.empty()) {
+    if (history.size() != 0)
+      fail("group /contact_history",
+           "a contact history without /particles/angular_velocity: expected both or neither");
+    return;
+  }
+  if (particles.angular_velocity.size() != particles.size())
+    fail("dataset /particles/angular_velocity", std::to_string(particles.angular_velocity.size()) +
+                                                    " entries, expected one per particle (" +
+                                                    std::to_string(particles.size()) + ")");
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(particles.angular_velocity[i][a]))
+        fail("dataset /particles/angular_velocity",
+             particle(state, i) + ": " + kAxis[a] + " = " +
+                 number(particles.angular_velocity[i][a]) +
+                 ": expected a finite angular velocity (rad/s)");
+  if (history.tangential_displacement.size() != history.ids.size())
+    fail("group /contact_history", std::to_string(history.ids.size()) + " id pairs and " +
+                                       std::to_string(history.tangential_displacement.size()) +
+                                       " displacements: expected one per pair");
+  std::unordered_map<std::int64_t, bool> known;
+  for (const std::int64_t id : particles.id) known.emplace(id, true);
+  for (std::size_t c = 0; c < history.size(); ++c) {
+    const auto& ids = history.ids[c];
+    const std::string pair = "pair " + std::to_string(c) + " (ids " + std::to_string(ids[0]) +
+                             ", " + std::to_string(ids[1]) + ")";
+    if (!known.count(ids[0]) || !known.count(ids[1]))
+      fail("dataset /contact_history/id_first", pair + ": expected ids of particles of the state");
+    if (!(ids[0] < ids[1]) || (c > 0 && !(history.ids[c - 1] < ids)))
+      fail("dataset /contact_history/id_first",
+           pair + ": expected first id < second id, pairs strictly sorted by (first, second)");
+    if (!history.tangential_displacement[c].allFinite())
+      fail("dataset /contact_history/tangential_displacement",
+           pair + ": expected a finite displacement (m)");
+  }
+}
+
 // The optional per-particle fields: absent, or one finite entry per particle.
 void check_fields(const ParticleFields& fields, std::size_t n, const Fail& fail) {
   if (!fields.contacts.empty() && fields.contacts.size() != n)
@@ -150,7 +194,7 @@ void check_state_values(const PackingState& state, const std::string& context) {
 }
 
 PackingState read_state(const std::string& path) {
-  const hdf5::FileReader reader(path, kFormat, kStateFormatVersion);
+  const hdf5::FileReader reader(path, kFormat, kStateFormatVersion, kOldestStateFormatVersion);
   PackingState state;
   state.step = reader.integer_attribute("/", "step");
   state.time = reader.float_attribute("/", "time");
@@ -180,9 +224,28 @@ PackingState read_state(const std::string& path) {
   state.particles.mass = std::move(mass.values);
   state.particles.position = unflatten(position.values);
   state.particles.velocity = unflatten(velocity.values);
-  check_values(state, [&](const std::string& object, const std::string& problem) {
+  if (reader.version() >= 2 && reader.exists("/particles/angular_velocity")) {
+    auto angular = reader.float64_dataset("/particles/angular_velocity");
+    expect_shape(reader, "/particles/angular_velocity", angular.shape, {n, 3}, per_vector);
+    state.particles.angular_velocity = unflatten(angular.values);
+    auto first = reader.int64_dataset("/contact_history/id_first");
+    const hsize_t pairs = first.shape.empty() ? 0 : first.shape[0];
+    const std::string per_pair =
+        "[C] (C = " + std::to_string(pairs) + " from /contact_history/id_first)";
+    auto second = reader.int64_dataset("/contact_history/id_second");
+    expect_shape(reader, "/contact_history/id_second", second.shape, {pairs}, per_pair);
+    auto stretch = reader.float64_dataset("/contact_history/tangential_displacement");
+    expect_shape(reader, "/contact_history/tangential_displacement", stretch.shape, {pairs, 3},
+                 "[C,3] (C = " + std::to_string(pairs) + " from /contact_history/id_first)");
+    for (hsize_t c = 0; c < pairs; ++c)
+      state.contact_history.ids.push_back({first.values[c], second.values[c]});
+    state.contact_history.tangential_displacement = unflatten(stretch.values);
+  }
+  const Fail fail = [&](const std::string& object, const std::string& problem) {
     reader.fail(object, problem);
-  });
+  };
+  check_values(state, fail);
+  check_friction(state, fail);
   return state;
 }
 
@@ -218,9 +281,15 @@ void write_state(const std::string& path, const PackingState& state, const Parti
   check_fields(fields, n, [&](const std::string& object, const std::string& problem) {
     throw Error(path + ": refusing to write: " + object + ": " + problem);
   });
+  check_friction(state, [&](const std::string& object, const std::string& problem) {
+    throw Error(path + ": refusing to write: " + object + ": " + problem);
+  });
+  // Only a frictional state needs version 2: a frictionless one stays a version-1 file that
+  // every earlier reader takes.
+  const bool frictional = !particles.angular_velocity.empty();
 
   hdf5::write_file(
-      path, kFormat, kStateFormatVersion, state.provenance, [&](hdf5::FileWriter& writer) {
+      path, kFormat, frictional ? 2 : 1, state.provenance, [&](hdf5::FileWriter& writer) {
         writer.integer_attribute("/", "step", wrapped.step);
         writer.float_attribute("/", "time", wrapped.time);
         writer.string_dataset("/scene", wrapped.scene_yaml);
@@ -233,6 +302,21 @@ void write_state(const std::string& path, const PackingState& state, const Parti
         writer.float64_dataset("/particles/mass", particles.mass, {n});
         writer.float64_dataset("/particles/position", flatten(wrapped.particles.position), {n, 3});
         writer.float64_dataset("/particles/velocity", flatten(particles.velocity), {n, 3});
+        if (frictional) {
+          writer.float64_dataset("/particles/angular_velocity", flatten(particles.angular_velocity),
+                                 {n, 3});
+          const ContactHistory& history = state.contact_history;
+          std::vector<std::int64_t> first, second;
+          for (const auto& ids : history.ids) {
+            first.push_back(ids[0]);
+            second.push_back(ids[1]);
+          }
+          writer.group("/contact_history");
+          writer.int64_dataset("/contact_history/id_first", first);
+          writer.int64_dataset("/contact_history/id_second", second);
+          writer.float64_dataset("/contact_history/tangential_displacement",
+                                 flatten(history.tangential_displacement), {history.size(), 3});
+        }
         if (!fields.contacts.empty() || !fields.stress.empty()) {
           // The vertices of the particles for viewers (the XDMF sidecar's Polyvertex topology).
           std::vector<std::int64_t> vertex(n);

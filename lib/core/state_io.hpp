@@ -7,7 +7,10 @@
 
 namespace anisogran {
 
-inline constexpr int kStateFormatVersion = 1;
+// Version 2 adds a frictional state's /particles/angular_velocity and /contact_history
+// (docs/format.md); a frictionless state is written as version 1, as before, and both read.
+inline constexpr int kStateFormatVersion = 2;
+inline constexpr int kOldestStateFormatVersion = 1;
 
 // Reads and validates a packing-state file: every required dataset, its shape,
 // type and value range. Throws Error naming the file and the problem.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "engine/contact_history.hpp"
 #include "engine/force_loop.hpp"
 #include "engine/neighbor_list.hpp"
 
@@ -10,9 +11,15 @@ namespace anisogran {
 
 ContactList find_contacts(const PackingState& state, const Scene& scene) {
   ParticleArrays particles = ParticleArrays::from(state.particles);
+  if (scene.tangential) particles.enable_rotation(flat_vectors(state.particles.angular_velocity));
   NeighborList list(0.0);  // no skin: only pairs that touch now
   list.build(particles, state.box.lengths, /*reorder=*/true);
-  const ForceInput input{list, NeighborList::image_shifts(state.box.lengths), Vec3::Zero()};
+  ForceInput input{list, NeighborList::image_shifts(state.box.lengths), Vec3::Zero()};
+  std::vector<double> history;
+  if (scene.tangential) {
+    history = listed_history(state.contact_history, list, particles);
+    input.tangential_displacement = &history;
+  }
   ContactList contacts = make_force_loop(scene)->contacts(input, particles);
   require_distinct_centres(contacts, particles.id, particles.radius);
   return in_input_order(std::move(contacts), particles);

@@ -13,8 +13,11 @@
 // A body effect is a struct with `name`, `static bool listed(const Scene&)`, a constructor from
 // the Scene and `add_force(mass, velocity, force)`; adding one means writing its file and
 // naming it in the BodyEffects list of force_loop.cpp (as MercuryDPM composes
-// Species<NormalSpecies, ...> from independent parts). docs/contact_laws.md says how a law, and
-// later a tangential law with per-contact history, plugs in.
+// Species<NormalSpecies, ...> from independent parts). docs/contact_laws.md says how a normal
+// or tangential law plugs in.
+// Tangential pass: only for a scene with a tangential law, one per law (TangentialLaws of
+// force_loop.cpp), between the two: it adds the tangential forces to the pair forces and sets
+// the torques. A frictionless scene has none, and its pair and body passes are unchanged.
 #pragma once
 
 #include <array>
@@ -34,21 +37,42 @@ struct ForceInput {
   const NeighborList& list;
   std::array<double, 81> image_shift;  // NeighborList::image_shifts(current lengths)
   Vec3 strain_rate;  // current true strain rate, 1/s: affine velocity u_a(x) = -rate_a x_a
+  // With a tangential law only. The contacts' history, 3 per list pair, for contacts() (compute()
+  // uses PairArrays'); and the step over which compute() advances it: 0 evaluates the forces of
+  // the stored history without changing it (a force evaluation outside a time step), dt > 0 adds
+  // the slip of this step (engine/simulation.cpp).
+  const std::vector<double>* tangential_displacement = nullptr;
+  double history_time_step = 0;
+};
+
+// Per-pair arrays of the force loop, in the list's pair order, owned by the engine.
+struct PairArrays {
+  std::vector<double> force;  // 3 per pair: scratch, the pair's force on its particle i
+  // With a tangential law only (empty otherwise): the contact history, the tangential spring's
+  // stretch xi of i's contact point relative to the partner's, m (zero: not touching); and
+  // scratch n x f_t, from which the torques on both particles follow.
+  std::vector<double> tangential_displacement;
+  std::vector<double> torque_arm;
 };
 
 class ForceLoop {
  public:
   virtual ~ForceLoop() = default;
   // particles.force = sum of every listed effect at the current positions and the (peculiar)
-  // velocities `velocity` (3N: particles.velocity or particles.predicted_velocity). pair_force
-  // is scratch (3 per list pair). Each particle's force is summed in a fixed order, so the
-  // result is bit-identical on any number of threads.
+  // velocities `velocity` (3N: particles.velocity or particles.predicted_velocity); with a
+  // tangential law also particles.torque, and the history advanced by input.history_time_step.
+  // Each particle's force is summed in a fixed order, so the result is bit-identical on any
+  // number of threads.
   virtual void compute(const ForceInput& input, const std::vector<double>& velocity,
-                       ParticleArrays& particles, std::vector<double>& pair_force) const = 0;
+                       ParticleArrays& particles, PairArrays& pairs) const = 0;
   // Touching pairs of the list (overlap > 0), internal indices: branch l = x_i - x_j
-  // through the stored image, overlap, and the contact law's normal force.
+  // through the stored image, overlap, and the contact law's normal force; with a tangential
+  // law the tangential force and spring energy of the stored history (input's).
   virtual ContactList contacts(const ForceInput& input, const ParticleArrays& particles) const = 0;
-  // "linear_spring_dashpot + background_damping", for logs.
+  // Whether the scene has a tangential law: the engine then integrates angular velocities and
+  // keeps PairArrays' history.
+  virtual bool frictional() const = 0;
+  // "linear_spring_dashpot + linear_spring_dashpot_coulomb + background_damping", for logs.
   virtual const std::string& description() const = 0;
 };
 

@@ -6,6 +6,13 @@
 
 namespace anisogran {
 
+std::vector<double> flat_vectors(const std::vector<Vec3>& vectors) {
+  std::vector<double> flat;
+  flat.reserve(3 * vectors.size());
+  for (const Vec3& v : vectors) flat.insert(flat.end(), {v[0], v[1], v[2]});
+  return flat;
+}
+
 ParticleArrays ParticleArrays::from(const Particles& particles) {
   const std::size_t n = particles.size();
   if (particles.id.size() != n || particles.mass.size() != n || particles.position.size() != n ||
@@ -56,6 +63,25 @@ void ParticleArrays::to(Particles& particles) const {
     particles.position[i] = Vec3(position[3 * k], position[3 * k + 1], position[3 * k + 2]);
     particles.velocity[i] = Vec3(velocity[3 * k], velocity[3 * k + 1], velocity[3 * k + 2]);
   }
+  particles.angular_velocity.clear();
+  if (!rotates()) return;
+  particles.angular_velocity.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    particles.angular_velocity[static_cast<std::size_t>(input_index[k])] =
+        Vec3(angular_velocity[3 * k], angular_velocity[3 * k + 1], angular_velocity[3 * k + 2]);
+}
+
+void ParticleArrays::enable_rotation(const std::vector<double>& initial) {
+  const std::size_t n = size();
+  if (!initial.empty() && initial.size() != 3 * n)
+    throw Error("engine: " + std::to_string(initial.size() / 3) + " angular velocities for " +
+                std::to_string(n) + " particles");
+  angular_velocity = initial.empty() ? std::vector<double>(3 * n, 0.0) : initial;
+  predicted_angular_velocity = angular_velocity;
+  torque.assign(3 * n, 0.0);
+  inverse_inertia.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    inverse_inertia[i] = 1.0 / (0.4 * mass[i] * radius[i] * radius[i]);
 }
 
 namespace {
@@ -83,6 +109,11 @@ void ParticleArrays::permute(const std::vector<std::int32_t>& order) {
   permute_scalar(inverse_mass, order);
   permute_scalar(id, order);
   permute_scalar(input_index, order);
+  if (!rotates()) return;
+  permute_vector(angular_velocity, order);
+  permute_vector(predicted_angular_velocity, order);
+  permute_vector(torque, order);
+  permute_scalar(inverse_inertia, order);
 }
 
 }  // namespace anisogran

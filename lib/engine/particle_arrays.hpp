@@ -10,6 +10,9 @@
 
 namespace anisogran {
 
+// 3 values per vector, in order (empty for none).
+std::vector<double> flat_vectors(const std::vector<Vec3>& vectors);
+
 struct ParticleArrays {
   std::vector<double> position;  // 3N, m; wrapped into the box at each neighbour-list build
   std::vector<double> velocity;  // 3N, m/s, PECULIAR velocity (see engine/simulation.hpp)
@@ -22,13 +25,23 @@ struct ParticleArrays {
   std::vector<double> inverse_mass;       // N, 1/kg
   std::vector<std::int64_t> id;           // N, the file's particle ids
   std::vector<std::int32_t> input_index;  // N, index of the particle in the input state
+  // Rotation, only for a scene with a tangential law (all empty otherwise, and never touched):
+  // 3N rad/s (with its predicted full-step value, as for the velocity), 3N N m, N 1/(kg m^2)
+  // of a solid sphere, I = (2/5) m r^2.
+  std::vector<double> angular_velocity, predicted_angular_velocity, torque;
+  std::vector<double> inverse_inertia;
 
   std::size_t size() const { return radius.size(); }
+  bool rotates() const { return !inverse_inertia.empty(); }
+  // Allocates the rotation arrays, with the particles' angular velocities (3 per particle, in
+  // the current order) or zero where `angular_velocity` is empty.
+  void enable_rotation(const std::vector<double>& angular_velocity);
 
   // Copies the particles of `particles` in their order (input_index = 0, 1, ...). Throws Error
   // on inconsistent array sizes or non-positive radius or mass.
   static ParticleArrays from(const Particles& particles);
-  // Writes position/velocity (etc.) back in input order.
+  // Writes position/velocity (etc.) back in input order; the angular velocities where the
+  // particles rotate.
   void to(Particles& particles) const;
   // Reorders every array: new particle k is old particle order[k].
   void permute(const std::vector<std::int32_t>& order);

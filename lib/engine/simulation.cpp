@@ -5,6 +5,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "engine/contact_history.hpp"
 #include "engine/contacts.hpp"
 #include "engine/parallel.hpp"
 #include "measures/energy.hpp"
@@ -32,6 +33,23 @@ std::int64_t steps_for(double duration, double dt) {
 // time step resolves.
 std::size_t lightest_particle(const std::vector<double>& mass) {
   return static_cast<std::size_t>(std::min_element(mass.begin(), mass.end()) - mass.begin());
+}
+
+// The rotations' kick w += (dt/2) torque / I (a frictional scene's); with `predict`, first the
+// predicted full-step w_p = w + dt torque / I that the tangential dashpot sees, as for v.
+void kick_rotations(ParticleArrays& particles, double half_dt, bool predict) {
+  double* __restrict w = particles.angular_velocity.data();
+  double* __restrict w_predicted = particles.predicted_angular_velocity.data();
+  const double* __restrict torque = particles.torque.data();
+  const double* __restrict inverse_inertia = particles.inverse_inertia.data();
+  for_each_particle(static_cast<std::int64_t>(particles.size()), [&](std::size_t i) {
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t c = 3 * i + static_cast<std::size_t>(a);
+      const double kick = half_dt * torque[c] * inverse_inertia[i];
+      if (predict) w_predicted[c] = w[c] + 2.0 * kick;
+      w[c] += kick;
+    }
+  });
 }
 
 }  // namespace
@@ -65,7 +83,11 @@ Simulation::Simulation(const PackingState& state, const Scene& scene,
             : anisogran::time_step(scene, particles_.radius[lightest], particles_.mass[lightest]);
   if (!(dt_ > 0) || !std::isfinite(dt_))
     throw Error("simulation: time step " + std::to_string(dt_) + " s; expected > 0");
-  rebuild();
+  if (force_loop_->frictional()) {
+    // A state without angular velocities (a version-1 file, a new gas) starts at rest.
+    particles_.enable_rotation(flat_vectors(state.particles.angular_velocity));
+  }
+  rebuild(&state.contact_history);
   compute_forces();
   // Coincident centres would give 0/0 forces that the blow-up check reports only later, with
   // advice about the time step; name them now.
@@ -77,8 +99,10 @@ Simulation::~Simulation() = default;
 
 double Simulation::smallest_contact_duration() const {
   const std::size_t lightest = lightest_particle(particles_.mass);
-  return scene_.normal->contact_duration(
-      ContactPair::equal(particles_.radius[lightest], particles_.mass[lightest]));
+  const ContactPair pair =
+      ContactPair::equal(particles_.radius[lightest], particles_.mass[lightest]);
+  const double normal = scene_.normal->contact_duration(pair);
+  return scene_.tangential ? std::min(normal, scene_.tangential->contact_duration(pair)) : normal;
 }
 
 void Simulation::set_strain_path(const StrainPath& path) {
@@ -179,8 +203,11 @@ void Simulation::step_once() {
   rate_ = rate;
   ++step_;
   time_ = time_base_ + static_cast<double>(step_ - step_base_) * dt_;
+  if (particles_.rotates()) kick_rotations(particles_, half_dt, /*predict=*/true);
   if (!list_.valid(max_displacement2, box_.lengths)) rebuild();
-  force_loop_->compute(force_input(), particles_.predicted_velocity, particles_, pair_force_);
+  ForceInput input = force_input();
+  input.history_time_step = dt;  // this step's slip joins the contact history
+  force_loop_->compute(input, particles_.predicted_velocity, particles_, pairs_);
   // Second kick; arrays taken afresh, since a rebuild may have reordered them.
   double* __restrict v_new = particles_.velocity.data();
   const double* __restrict f_new = particles_.force.data();
@@ -191,22 +218,33 @@ void Simulation::step_once() {
       v_new[c] += half_dt * f_new[c] * inverse_mass_new[i];
     }
   });
+  if (particles_.rotates()) kick_rotations(particles_, half_dt, /*predict=*/false);
   if (step_ % options_.check_interval == 0) check_blow_up();
   if (observer_every_ > 0 && observer_ && step_ % observer_every_ == 0) observer_(*this);
 }
 
-void Simulation::rebuild() {
+void Simulation::rebuild(const ContactHistory* initial) {
   const bool reorder =
       options_.reorder_interval > 0 && list_.builds() % options_.reorder_interval == 0;
+  if (!force_loop_->frictional()) {
+    list_.build(particles_, box_.lengths, reorder);
+    return;
+  }
+  // The history of the old list's pairs, keyed by particle ids, carried to the new list's.
+  const ContactHistory carried =
+      initial ? *initial : keyed_history(list_, particles_, pairs_.tangential_displacement);
   list_.build(particles_, box_.lengths, reorder);
+  pairs_.tangential_displacement = listed_history(carried, list_, particles_);
 }
 
 ForceInput Simulation::force_input() const {
-  return ForceInput{list_, NeighborList::image_shifts(box_.lengths), rate_};
+  ForceInput input{list_, NeighborList::image_shifts(box_.lengths), rate_};
+  if (force_loop_->frictional()) input.tangential_displacement = &pairs_.tangential_displacement;
+  return input;
 }
 
 void Simulation::compute_forces() {
-  force_loop_->compute(force_input(), particles_.velocity, particles_, pair_force_);
+  force_loop_->compute(force_input(), particles_.velocity, particles_, pairs_);
 }
 
 std::string Simulation::describe(std::size_t i) const {
@@ -225,7 +263,9 @@ void Simulation::check_blow_up() {
     for (int a = 0; a < 3; ++a) {
       const std::size_t c = 3 * i + static_cast<std::size_t>(a);
       if (!std::isfinite(particles_.position[c]) || !std::isfinite(particles_.velocity[c]) ||
-          !std::isfinite(particles_.force[c]))
+          !std::isfinite(particles_.force[c]) ||
+          (particles_.rotates() && (!std::isfinite(particles_.angular_velocity[c]) ||
+                                    !std::isfinite(particles_.torque[c]))))
         throw Error("simulation: non-finite position, velocity or force of " + describe(i) +
                     advice.str());
     }
@@ -266,6 +306,11 @@ EngineState Simulation::engine_state() const {
   out.position = particles_.position;
   out.velocity = particles_.velocity;
   out.force = particles_.force;
+  if (particles_.rotates()) {
+    out.angular_velocity = particles_.angular_velocity;
+    out.torque = particles_.torque;
+    out.tangential_displacement = pairs_.tangential_displacement;
+  }
   out.list = list_.saved();
   out.box = box_;
   out.rate = rate_;
@@ -304,11 +349,22 @@ void Simulation::restore(const EngineState& saved) {
   if (!saved.box.lengths.allFinite() || !(saved.box.lengths.minCoeff() > 0) ||
       !(saved.time_step > 0))
     throw Error("simulation: the saved run has no valid box or time step");
+  if (particles_.rotates() &&
+      (saved.angular_velocity.size() != 3 * n || saved.torque.size() != 3 * n ||
+       saved.tangential_displacement.size() != 3 * saved.list.partner.size()))
+    throw Error(
+        "simulation: the scene has a tangential law but the saved run has no angular "
+        "velocities, torques and contact history for its particles and pairs");
   list_.restore(saved.list, n);
   particles_.permute(order);
   particles_.position = saved.position;
   particles_.velocity = saved.velocity;
   particles_.force = saved.force;
+  if (particles_.rotates()) {
+    particles_.angular_velocity = saved.angular_velocity;
+    particles_.torque = saved.torque;
+    pairs_.tangential_displacement = saved.tangential_displacement;
+  }
   box_ = saved.box;
   rate_ = saved.rate;
   dt_ = saved.time_step;
@@ -334,6 +390,8 @@ PackingState Simulation::state() const {
   out.step = step_;
   out.time = time_;
   out.provenance = provenance_;
+  if (particles_.rotates())
+    out.contact_history = keyed_history(list_, particles_, pairs_.tangential_displacement);
   return out;
 }
 
@@ -349,6 +407,13 @@ double Simulation::kinetic_energy() const {
       v2 += particles_.velocity[3 * i + a] * particles_.velocity[3 * i + a];
     twice += particles_.mass[i] * v2;
   }
+  if (particles_.rotates())
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      double w2 = 0;
+      for (int a = 0; a < 3; ++a)
+        w2 += particles_.angular_velocity[3 * i + a] * particles_.angular_velocity[3 * i + a];
+      twice += w2 / particles_.inverse_inertia[i];
+    }
   return 0.5 * twice;
 }
 
@@ -403,6 +468,7 @@ void Simulation::mix_velocities(double alpha) {
 
 void Simulation::zero_velocities() {
   std::fill(particles_.velocity.begin(), particles_.velocity.end(), 0.0);
+  std::fill(particles_.angular_velocity.begin(), particles_.angular_velocity.end(), 0.0);
 }
 
 }  // namespace anisogran

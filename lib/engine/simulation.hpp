@@ -1,6 +1,6 @@
-// A DEM run: frictionless spheres in a periodic box that deforms along a prescribed diagonal
-// true strain rate (sections 2-3 of the paper), integrated with velocity Verlet in double
-// precision, on OpenMP threads.
+// A DEM run: spheres (frictionless, or with the scene's tangential law) in a periodic box that
+// deforms along a prescribed diagonal true strain rate (sections 2-3 of the paper), integrated with
+// velocity Verlet in double precision, on OpenMP threads.
 //
 // VELOCITIES. The box deforms homogeneously: the affine (streaming) velocity field is
 // u_a(x) = -rate_a x_a (compression positive, L_a = L_a(0) exp(-eps_a)). The velocity the
@@ -18,6 +18,10 @@
 //   - background damping: the peculiar velocity only (the medium streams with the box), so a
 //     uniformly deforming packing feels no drag;
 // Kinetic energy is likewise the peculiar kinetic energy.
+// ROTATION. Only with a tangential law: angular velocities w (the affine field of a diagonal
+// deformation has no vorticity, so w is absolute) are kicked with the torques like v with the
+// forces (I = 2/5 m r^2, predicted w_p likewise), and the contact history lives per list pair
+// (engine/contact_history.hpp). A frictionless scene has none of these arrays.
 //
 // THREADS. Results are bit-identical for any number of threads: each particle's force is
 // summed over its pairs in a fixed order (engine/force_loop.hpp), the neighbour list does not
@@ -69,6 +73,9 @@ struct SimulationOptions {
 struct EngineState {
   std::vector<std::int32_t> input_index;          // N, the internal order
   std::vector<double> position, velocity, force;  // 3N, internal order
+  // With a tangential law only: 3N, internal order; and the history, 3 per list pair.
+  std::vector<double> angular_velocity, torque;
+  std::vector<double> tangential_displacement;
   NeighborList::Saved list;
   PeriodicBox box;
   Vec3 rate = Vec3::Zero();
@@ -133,8 +140,9 @@ class Simulation {
   PackingState state() const;
   // Touching pairs now (indices in input order, i < j, sorted), for lib/measures.
   ContactList contacts() const;
-  double kinetic_energy() const;        // (1/2) sum m v^2 of the peculiar velocities, J
-  double elastic_energy() const;        // sum of the law's U(delta) over contacts, J
+  // (1/2) sum m v^2 of the peculiar velocities (+ (1/2) I w^2 with a tangential law), J
+  double kinetic_energy() const;
+  double elastic_energy() const;        // sum of the laws' U over contacts (normal, tangential), J
   double max_unbalanced_force() const;  // max_i |f_i| of the total force, N
   double mean_contact_force() const;    // mean |f^n| over contacts, N (0 without contacts)
   Vec3 momentum() const;                // sum m v, kg m/s
@@ -147,7 +155,7 @@ class Simulation {
 
  private:
   void step_once();
-  void rebuild();
+  void rebuild(const ContactHistory* initial = nullptr);
   void compute_forces();
   ForceInput force_input() const;
   void check_blow_up();
@@ -159,7 +167,7 @@ class Simulation {
   std::unique_ptr<ForceLoop> force_loop_;
   ParticleArrays particles_;
   NeighborList list_;
-  std::vector<double> pair_force_;
+  PairArrays pairs_;
   PeriodicBox box_;
   Vec3 rate_ = Vec3::Zero();
   double dt_ = 0;

@@ -14,6 +14,7 @@
 #include "core/state_io.hpp"
 #include "measures/packing.hpp"
 #include "scene/laws/hertz.hpp"
+#include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 
 namespace anisogran {
 
@@ -124,9 +125,8 @@ double lammps_tsuji_argument(const HertzTsuji& law) {
   const double alpha = law.damping_ratio();
   if (alpha == 0.0) return 1.0;
   if (alpha > fit(0.0))
-    throw Error("LAMMPS commands: hertz e = " + exact_number(law.restitution) +
-                " (alpha = " + exact_number(alpha) +
-                ") is beyond LAMMPS' tsuji damping (alpha <= 1.2728)");
+    throw Error("LAMMPS commands: hertz e = " + exact_number(law.restitution) + " (alpha = " +
+                exact_number(alpha) + ") is beyond LAMMPS' tsuji damping (alpha <= 1.2728)");
   double low = 0.0, high = 1.0;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double middle = 0.5 * (low + high);
@@ -156,12 +156,36 @@ LammpsNormalModel lammps_normal_model(const NormalLaw& law) {
               law.name() + "'");
 }
 
+// LAMMPS' tangential sub-model: `linear_history k_t x_gamma_t mu` is the law's spring, dashpot
+// and Coulomb limit (|f_t| <= mu |f^n| with the total normal force, as the law), with the
+// dashpot given as a multiple x_gamma_t of the normal damping prefactor, gamma_n for `damping
+// velocity`. Without a tangential law, linear_nohistory with zero coefficients: frictionless.
+std::string lammps_tangential_model(const Scene& scene) {
+  if (!scene.tangential) return "linear_nohistory 0 0";
+  const auto* coulomb = dynamic_cast<const LinearSpringDashpotCoulomb*>(scene.tangential.get());
+  if (!coulomb)
+    throw Error(std::string("LAMMPS commands: no LAMMPS tangential model for the law '") +
+                scene.tangential->name() + "'");
+  double ratio = 0.0;
+  if (coulomb->damping > 0.0) {
+    const auto* linear = dynamic_cast<const LinearSpringDashpot*>(scene.normal.get());
+    if (!linear || !(linear->damping > 0.0))
+      throw Error(std::string("LAMMPS commands: the tangential damping gamma_t = ") +
+                  exact_number(coulomb->damping) +
+                  " kg/s has no LAMMPS form with this normal law: linear_history scales the "
+                  "normal damping prefactor, a constant only for a damped linear_spring_dashpot");
+    ratio = coulomb->damping / linear->damping;
+  }
+  return "linear_history " + exact_number(coulomb->stiffness) + " " + exact_number(ratio) + " " +
+         exact_number(coulomb->coefficient);
+}
+
 }  // namespace
 
 std::string lammps_scene_commands(const Scene& scene) {
   const LammpsNormalModel model = lammps_normal_model(*scene.normal);
-  std::string commands = "pair_style granular\npair_coeff * * " + model.normal +
-                         " tangential linear_nohistory 0 0 damping " + model.damping + "\n";
+  std::string commands = "pair_style granular\npair_coeff * * " + model.normal + " tangential " +
+                         lammps_tangential_model(scene) + " damping " + model.damping + "\n";
   if (scene.background_damping)
     commands += "fix background all viscous " + exact_number(*scene.background_damping) + "\n";
   if (scene.gravity && scene.gravity->norm() > 0)
@@ -197,7 +221,10 @@ void write_lammps_data(const std::string& path, const PackingState& state) {
   }
   text << "\nVelocities\n\n";
   for (std::size_t i = 0; i < particles.size(); ++i)
-    text << lammps_id(state, i, path) << " " << vector_text(particles.velocity[i]) << " 0 0 0\n";
+    text << lammps_id(state, i, path) << " " << vector_text(particles.velocity[i]) << " "
+         << (particles.angular_velocity.empty() ? std::string("0 0 0")
+                                                : vector_text(particles.angular_velocity[i]))
+         << "\n";
   write_text_atomically(path, text.str());
 }
 

@@ -57,7 +57,8 @@ std::string sidecar_path(const std::string& state_path) {
 
 std::string sidecar_text(const std::string& state_path, const std::string& sidecar_folder) {
   const PackingState state = read_state(state_path);  // a valid state, or an Error naming it
-  const hdf5::FileReader reader(state_path, "packing-state", kStateFormatVersion);
+  const hdf5::FileReader reader(state_path, "packing-state", kStateFormatVersion,
+                                kOldestStateFormatVersion);
   const std::size_t n = state.particles.size();
 
   std::error_code error;

@@ -14,6 +14,10 @@ struct Contact {
   Vec3 branch;                // l^c = r_i - r_j through the nearest periodic image, m
   double overlap = 0;         // delta > 0, m
   double normal_force = 0;    // f^n on i along n = branch/|branch|, N (positive: repulsive)
+  // With a tangential law only (zero otherwise): f_t on i, normal to n, N; and the tangential
+  // spring's energy, J.
+  Vec3 tangential_force = Vec3::Zero();
+  double tangential_energy = 0;
 };
 
 using ContactList = std::vector<Contact>;

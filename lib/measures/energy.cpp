@@ -13,6 +13,11 @@ double kinetic_energy(const Particles& particles) {
   double twice = 0;
   for (std::size_t p = 0; p < particles.size(); ++p)
     twice += particles.mass[p] * particles.velocity[p].squaredNorm();
+  // A frictional state's rotation, I = (2/5) m r^2 (absent in a frictionless one).
+  if (particles.angular_velocity.size() == particles.size())
+    for (std::size_t p = 0; p < particles.size(); ++p)
+      twice += 0.4 * particles.mass[p] * particles.radius[p] * particles.radius[p] *
+               particles.angular_velocity[p].squaredNorm();
   return 0.5 * twice;
 }
 
@@ -25,6 +30,7 @@ double elastic_energy(const ContactList& contacts, const std::vector<double>& ra
     sum += law.elastic_energy(contact.overlap,
                               effective_radius(radius[static_cast<std::size_t>(contact.i)],
                                                radius[static_cast<std::size_t>(contact.j)]));
+    sum += contact.tangential_energy;  // zero without a tangential law
   }
   return sum;
 }

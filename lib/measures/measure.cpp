@@ -88,6 +88,8 @@ std::vector<Column> build_columns() {
   add("stiffness_scale", "Pa", [](const Measurement& m) { return m.stiffness_scale; });
   add_tensor("stress", "Pa", &Measurement::stress);
   add_eigenvalues("stress", "Pa", &Measurement::stress_eigenvalues);
+  add("stress_antisymmetric_norm", "Pa",
+      [](const Measurement& m) { return m.stress_antisymmetric_norm; });
   add("pressure", "Pa", [](const Measurement& m) { return m.pressure; });
   add("deviatoric_stress", "Pa", [](const Measurement& m) { return m.deviatoric_stress; });
   add("scaled_pressure", "1", [](const Measurement& m) { return m.scaled_pressure; });
@@ -139,7 +141,10 @@ Measurement measure(const PackingState& state, const ContactList& contacts, cons
   m.coordination = coordination(contacts_per_particle(particles.size(), contacts));
 
   m.stiffness_scale = stiffness_scale(*scene.normal, m.mean_radius);
-  m.stress = contact_stress(contacts, m.box_volume);
+  const Mat3 full_stress = contact_stress(contacts, m.box_volume);
+  // (s + s^T)/2 is s to the bit when s is symmetric (frictionless): 2 a / 2 = a exactly.
+  m.stress = 0.5 * (full_stress + full_stress.transpose());
+  m.stress_antisymmetric_norm = (0.5 * (full_stress - full_stress.transpose())).norm();
   m.stress_eigenvalues = sorted_eigenvalues(m.stress);
   m.pressure = isotropic_part(m.stress);
   m.deviatoric_stress = deviatoric_magnitude(m.stress, reference_H0);

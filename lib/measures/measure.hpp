@@ -28,8 +28,11 @@ struct Measurement {
   std::int64_t contact_pairs = 0;  // N_c
   Coordination coordination;       // N, M, M1..M4, N4, C, C*, C*_p, phi_r
 
-  double stiffness_scale = 0;              // k*, the law's stress scale (k / (2 <r>) linear), Pa
-  Mat3 stress = Mat3::Zero();              // sigma, Pa
+  double stiffness_scale = 0;  // k*, the law's stress scale (k / (2 <r>) linear), Pa
+  Mat3 stress = Mat3::Zero();  // sigma, Pa: the symmetric part of contact_stress
+  // |skew(sigma)| = |sigma - sigma^T| / 2 (Frobenius) of contact_stress, Pa: zero without
+  // tangential forces, the unbalanced contact torques per volume with them.
+  double stress_antisymmetric_norm = 0;
   Vec3 stress_eigenvalues = Vec3::Zero();  // Pa, ascending
   double pressure = 0;                     // P = tr(sigma)/3, Pa
   double deviatoric_stress = 0;            // sigma_dev, Pa

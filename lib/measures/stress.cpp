@@ -9,13 +9,19 @@ namespace anisogran {
 
 namespace {
 
-// l^c (x) f^c = (f^n / |l|) l (x) l, N m, exactly symmetric (the upper triangle, mirrored).
+// l^c (x) f^c, N m: for a central force (f^n / |l|) l (x) l, exactly symmetric (the upper
+// triangle, mirrored); with a tangential force l (x) (f^n n + f_t), not symmetric.
 Mat3 contact_dyad(const Contact& contact, std::size_t index) {
-  if (!std::isfinite(contact.normal_force))
+  if (!std::isfinite(contact.normal_force) || !contact.tangential_force.allFinite())
     throw Error("stress: contact " + std::to_string(index) + " has normal force " +
-                std::to_string(contact.normal_force) + " N; expected a finite value");
+                std::to_string(contact.normal_force) + " N and tangential force (" +
+                std::to_string(contact.tangential_force.x()) + ", " +
+                std::to_string(contact.tangential_force.y()) + ", " +
+                std::to_string(contact.tangential_force.z()) + ") N; expected finite values");
   const Vec3 scaled = (contact.normal_force / branch_length(contact, index)) * contact.branch;
   const Vec3& l = contact.branch;
+  if (contact.tangential_force != Vec3::Zero())
+    return l * (scaled + contact.tangential_force).transpose();
   const double xy = scaled.x() * l.y(), yz = scaled.y() * l.z(), zx = scaled.z() * l.x();
   Mat3 dyad;
   dyad << scaled.x() * l.x(), xy, zx, xy, scaled.y() * l.y(), yz, zx, yz, scaled.z() * l.z();

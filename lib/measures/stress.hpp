@@ -9,9 +9,12 @@
 
 namespace anisogran {
 
-// sigma = (1/V) sum_c l^c (x) f^c, Pa, with f^c = f^n n^c the force on i: compression positive,
-// kinetic part excluded. Exactly symmetric for these central forces. Throws Error if volume is
-// not positive or a contact has a degenerate branch vector or a non-finite force.
+// sigma = (1/V) sum_c l^c (x) f^c, Pa, with f^c = f^n n^c + f_t^c the force on i: compression
+// positive, kinetic part excluded; sigma_ab = (1/V) sum l_a f_b. Exactly symmetric for central
+// forces (frictionless); with tangential forces its antisymmetric part is the contacts' net
+// torque density, zero at equilibrium and reported by measure (stress_antisymmetric_norm). Throws
+// Error if volume is not positive or a contact has a degenerate branch vector or a non-finite
+// force.
 Mat3 contact_stress(const ContactList& contacts, double volume);
 
 // Per-particle stress, Pa: sigma_i = (1 / (2 V_i)) sum_{c at i} l^c (x) f^c with V_i = 4/3 pi

@@ -402,4 +402,15 @@ LinearResponse linear_response(const PackingState& state, const ContactList& con
   return response;
 }
 
+LinearResponse linear_response(const PackingState& state, const ContactList& contacts,
+                               const Scene& scene, const LinearResponseOptions& options) {
+  if (scene.tangential)
+    throw Error("linear response: the scene '" + scene.name + "' has the tangential law '" +
+                scene.tangential->name() +
+                "', and the linear response has the normal contact stiffness only (no sticking "
+                "tangential stiffness, no rotations): it is not computed for a frictional scene; "
+                "use the DEM strain probes (probe --no-linear-response)");
+  return linear_response(state, contacts, *scene.normal, options);
+}
+
 }  // namespace anisogran

@@ -5,9 +5,9 @@
 // measured stress per unit strain gives the tangent stiffness, and from it the moduli of
 // Eq. (eqnarray:moduli). docs/linear_response.md derives every formula used here.
 //
-// Conventions (docs/architecture.md): strain and stress are compression positive. A compression strain E is
-// the negative of the usual (extension positive) infinitesimal strain e: positions map as
-// x -> (I - E) x. Voigt order is (xx, yy, zz, yz, xz, xy); stresses enter with their tensor
+// Conventions (docs/architecture.md): strain and stress are compression positive. A compression
+// strain E is the negative of the usual (extension positive) infinitesimal strain e: positions map
+// as x -> (I - E) x. Voigt order is (xx, yy, zz, yz, xz, xy); stresses enter with their tensor
 // components, strains with engineering shears (2 E_yz, 2 E_xz, 2 E_xy), so that
 // delta sigma_voigt = C delta E_voigt.
 #pragma once
@@ -19,6 +19,7 @@
 #include "core/state.hpp"
 #include "measures/contact.hpp"
 #include "scene/contact_law.hpp"
+#include "scene/scene.hpp"
 
 namespace anisogran {
 
@@ -134,5 +135,10 @@ struct LinearResponse {
 // packing.
 LinearResponse linear_response(const PackingState& state, const ContactList& contacts,
                                const NormalLaw& law, const LinearResponseOptions& options = {});
+// The same for the scene's laws. A scene with a tangential law is refused (Error): the
+// sticking contacts' tangential stiffness and the rotations are not in this Hessian, and the
+// frictionless moduli of a frictional packing would be wrong, not approximate.
+LinearResponse linear_response(const PackingState& state, const ContactList& contacts,
+                               const Scene& scene, const LinearResponseOptions& options = {});
 
 }  // namespace anisogran

@@ -101,6 +101,11 @@ void write_checkpoint(const std::string& path, const std::string& identity, cons
     doubles("position", engine.position);
     doubles("velocity", engine.velocity);
     doubles("force", engine.force);
+    if (!engine.angular_velocity.empty()) {  // a scene with a tangential law
+      doubles("angular_velocity", engine.angular_velocity);
+      doubles("torque", engine.torque);
+      doubles("tangential_displacement", engine.tangential_displacement);
+    }
     doubles("box_lengths", flat(engine.box.lengths));
     doubles("box_strain", flat(engine.box.strain));
     doubles("rate", flat(engine.rate));
@@ -152,6 +157,11 @@ SavedRun read_checkpoint(const std::string& path, const std::string& identity) {
   engine.position = read.doubles("position", 3 * n);
   engine.velocity = read.doubles("velocity", 3 * n);
   engine.force = read.doubles("force", 3 * n);
+  if (reader.exists(std::string(kEngine) + "/angular_velocity")) {
+    engine.angular_velocity = read.doubles("angular_velocity", 3 * n);
+    engine.torque = read.doubles("torque", 3 * n);
+    engine.tangential_displacement = read.doubles("tangential_displacement");
+  }
   engine.box.lengths = read.vec3("box_lengths");
   engine.box.strain = read.vec3("box_strain");
   engine.rate = read.vec3("rate");

@@ -1,38 +1,51 @@
 #include "scene/scene.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "scene/laws/hertz.hpp"
+#include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 #include "scene/scene_reader.hpp"
 
 namespace anisogran {
 
 namespace {
 
-// The normal laws a scene can name (contact.normal.law), each reading its own keys; the engine's
-// force loop lists the same classes (engine/force_loop.cpp).
-struct NormalLawEntry {
+// A law a scene can name: its YAML name and the function that reads its keys.
+template <class Interface>
+struct LawEntry {
   const char* name;
-  std::shared_ptr<const NormalLaw> (*parse)(const SceneReader&, const YAML::Node&,
+  std::shared_ptr<const Interface> (*parse)(const SceneReader&, const YAML::Node&,
                                             const std::string&);
 };
-constexpr NormalLawEntry kNormalLaws[] = {
+
+// The normal laws a scene can name (contact.normal.law), each reading its own keys; the engine's
+// force loop lists the same classes (engine/force_loop.cpp).
+constexpr LawEntry<NormalLaw> kNormalLaws[] = {
     {LinearSpringDashpot::kName, &LinearSpringDashpot::parse},
     {HertzTsuji::kName, &HertzTsuji::parse},
 };
 
-std::shared_ptr<const NormalLaw> parse_normal_law(const SceneReader& reader,
-                                                  const YAML::Node& normal) {
-  const std::string key = "contact.normal";
+// The tangential laws a scene can name (contact.tangential.law); the engine's force loop lists
+// the same classes (TangentialLaws in engine/force_loop.cpp).
+constexpr LawEntry<TangentialLaw> kTangentialLaws[] = {
+    {LinearSpringDashpotCoulomb::kName, &LinearSpringDashpotCoulomb::parse},
+};
+
+// The law of `node` (contact.normal or contact.tangential) from a registry of entries with a
+// name and a parse function.
+template <class Entry, std::size_t Count>
+auto parse_law(const SceneReader& reader, const YAML::Node& node, const std::string& key,
+               const Entry (&registry)[Count]) {
   std::string names;
-  for (const NormalLawEntry& entry : kNormalLaws)
+  for (const Entry& entry : registry)
     names += (names.empty() ? "" : ", ") + std::string(entry.name);
-  if (!normal.IsMap()) reader.fail("'" + key + "' must be a mapping of keys to values");
-  const YAML::Node law = reader.require(normal, key, "law", "one of: " + names);
+  if (!node.IsMap()) reader.fail("'" + key + "' must be a mapping of keys to values");
+  const YAML::Node law = reader.require(node, key, "law", "one of: " + names);
   const std::string name = law.IsScalar() ? law.Scalar() : std::string("?");
-  for (const NormalLawEntry& entry : kNormalLaws)
-    if (name == entry.name) return entry.parse(reader, normal, key);
+  for (const Entry& entry : registry)
+    if (name == entry.name) return entry.parse(reader, node, key);
   reader.fail(key + ".law = " + name + ": unknown contact law (expected one of: " + names + ")");
 }
 
@@ -56,9 +69,11 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source) {
   scene.name = name.Scalar();
 
   const YAML::Node contact = reader.require(root, "", "contact", "the contact law");
-  reader.expect_mapping(contact, "contact", {"normal"});
+  reader.expect_mapping(contact, "contact", {"normal", "tangential"});
   const YAML::Node normal = reader.require(contact, "contact", "normal", "the normal contact law");
-  scene.normal = parse_normal_law(reader, normal);
+  scene.normal = parse_law(reader, normal, "contact.normal", kNormalLaws);
+  if (const YAML::Node tangential = contact["tangential"])
+    scene.tangential = parse_law(reader, tangential, "contact.tangential", kTangentialLaws);
 
   if (const YAML::Node damping = root["background_damping"])
     scene.background_damping = reader.number_in(
@@ -95,8 +110,10 @@ Scene load_scene(const std::string& path) {
 }
 
 double time_step(const Scene& scene, double smallest_radius, double smallest_mass) {
-  return scene.time_step_fraction *
-         scene.normal->contact_duration(ContactPair::equal(smallest_radius, smallest_mass));
+  const ContactPair pair = ContactPair::equal(smallest_radius, smallest_mass);
+  double duration = scene.normal->contact_duration(pair);
+  if (scene.tangential) duration = std::min(duration, scene.tangential->contact_duration(pair));
+  return scene.time_step_fraction * duration;
 }
 
 }  // namespace anisogran

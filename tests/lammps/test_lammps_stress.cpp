@@ -88,7 +88,8 @@ TEST(LammpsStress, RunZeroFindsTheStressMeasureReports) {
 
   // stress/atom is -(V_i sigma_i) for LAMMPS' sign: the state's /particles/stress.
   const PackingState state = read_state(state_path);
-  const hdf5::FileReader reader(state_path, "packing-state", kStateFormatVersion);
+  const hdf5::FileReader reader(state_path, "packing-state", kStateFormatVersion,
+                                kOldestStateFormatVersion);
   const auto stress = reader.float64_dataset("/particles/stress");
   ASSERT_EQ(run.stress.size(), state.particles.size());
   double largest_particle = 0;

@@ -41,7 +41,8 @@ TEST_F(Sidecars, EveryToolWritesTheSidecarOfItsStates) {
 // the contact counts to measure's M.
 TEST_F(Sidecars, ParticleFieldsAddUpToTheMeasuredStress) {
   const auto m = measure_file(dense());
-  const hdf5::FileReader reader(dense(), "packing-state", kStateFormatVersion);
+  const hdf5::FileReader reader(dense(), "packing-state", kStateFormatVersion,
+                                kOldestStateFormatVersion);
   const auto stress = reader.float64_dataset("/particles/stress");
   const auto counts = reader.int64_dataset("/particles/contacts");
   const PackingState state = read_state(dense());

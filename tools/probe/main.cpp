@@ -150,9 +150,8 @@ int main(int argc, char** argv) {
         table = moduli_table(probe, dem, nullptr);
       } else {
         const auto linear_start = std::chrono::steady_clock::now();
-        const LinearResponse linear = named([&] {
-          return linear_response(probe.reference(), probe.reference_contacts(), *scene.normal);
-        });
+        const LinearResponse linear = named(
+            [&] { return linear_response(probe.reference(), probe.reference_contacts(), scene); });
         // The readings of the table's (and the DEM line's) moduli: delta sigma_dev projected
         // onto the shear path (the magnitude reading is in the table's magnitude_ columns).
         const ElasticModuli& projected = linear.path_projected;

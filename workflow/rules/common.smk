@@ -71,6 +71,21 @@ BIN = cfg("bin", default="build/bin")
 LOGS = f"{RES}/logs"
 BENCH = f"{RES}/benchmarks"
 SCENE = cfg("scene")
+
+
+def scene_is_frictional():
+    """Whether the run's scene names a tangential law (contact.tangential): the linear response
+    refuses such a scene (docs/contact_laws.md), so probe --moduli runs without it."""
+    if not SCENE:
+        return False
+    import yaml
+
+    with open(SCENE) as f:
+        scene = yaml.safe_load(f) or {}
+    return bool((scene.get("contact") or {}).get("tangential"))
+
+
+NO_LINEAR_RESPONSE = "--no-linear-response" if scene_is_frictional() else ""
 THREADS_SIM = int(cfg("threads", "simulation", default=1))
 THREADS_PROBE = int(cfg("threads", "probe", default=1))
 

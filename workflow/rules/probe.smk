@@ -12,7 +12,7 @@ rule probe_moduli:
     params:
         bin=BIN,
         amplitude=cfg("moduli", "amplitude", default=1e-6),
-        extra=options(("moduli", "options")),
+        extra=" ".join(filter(None, (options(("moduli", "options")), NO_LINEAR_RESPONSE))),
     conda:
         "../envs/tools.yaml"
     log:

@@ -158,6 +158,60 @@ TEST_F(StateFile, RoundTripIsBitExact) {
   }
 }
 
+// A frictional state (format version 2): angular velocities and the contact history read back
+// bit for bit; a frictionless one is still written as version 1, with neither.
+TEST_F(StateFile, FrictionalStateRoundTripsAsVersionTwo) {
+  PackingState original = random_state(4);
+  std::mt19937_64 random(5);
+  std::normal_distribution<double> spin(0.0, 100.0), stretch(0.0, 1e-6);
+  for (std::size_t i = 0; i < kParticles; ++i)
+    original.particles.angular_velocity.push_back(Vec3(spin(random), spin(random), spin(random)));
+  for (std::size_t i = 0; i + 1 < kParticles; i += 3) {
+    original.contact_history.ids.push_back(
+        {original.particles.id[i], original.particles.id[i + 1]});
+    original.contact_history.tangential_displacement.push_back(
+        Vec3(stretch(random), stretch(random), stretch(random)));
+  }
+  const std::string file = dir.file("frictional.h5");
+  write_state(file, original);
+  {
+    const hdf5::FileReader reader(file, "packing-state", kStateFormatVersion,
+                                  kOldestStateFormatVersion);
+    EXPECT_EQ(reader.version(), 2);
+  }
+  const PackingState back = read_state(file);
+  ASSERT_EQ(back.particles.angular_velocity.size(), kParticles);
+  EXPECT_EQ(std::memcmp(flat(back.particles.angular_velocity).data(),
+                        flat(original.particles.angular_velocity).data(),
+                        3 * kParticles * sizeof(double)),
+            0);
+  EXPECT_EQ(back.contact_history.ids, original.contact_history.ids);
+  ASSERT_EQ(back.contact_history.size(), original.contact_history.size());
+  EXPECT_EQ(std::memcmp(flat(back.contact_history.tangential_displacement).data(),
+                        flat(original.contact_history.tangential_displacement).data(),
+                        3 * original.contact_history.size() * sizeof(double)),
+            0);
+
+  const hdf5::FileReader frictionless(path, "packing-state", kStateFormatVersion,
+                                      kOldestStateFormatVersion);
+  EXPECT_EQ(frictionless.version(), 1);
+  EXPECT_FALSE(frictionless.exists("/particles/angular_velocity"));
+  EXPECT_FALSE(frictionless.exists("/contact_history"));
+  EXPECT_TRUE(read_state(path).particles.angular_velocity.empty());
+}
+
+TEST_F(StateFile, ContactHistoryOfUnknownOrUnsortedPairsIsRefused) {
+  PackingState frictional = state;
+  frictional.particles.angular_velocity.assign(frictional.particles.size(), Vec3::Zero());
+  frictional.contact_history.ids = {{frictional.particles.id[1], frictional.particles.id[0]}};
+  frictional.contact_history.tangential_displacement = {Vec3::Zero()};
+  const std::string out = dir.file("history.h5");
+  expect_message(write_error(out, frictional), out, "expected first id < second id");
+  frictional.contact_history.ids = {{-5, frictional.particles.id[0]}};
+  expect_message(write_error(out, frictional), out, "expected ids of particles of the state");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(StateFile, ParentHashesRoundTrip) {
   const std::string input = dir.file("input with spaces;=.h5");
   fs::copy_file(path, input);
@@ -302,12 +356,12 @@ TEST_F(StateFile, OtherFormatIsRejected) {
 }
 
 TEST_F(StateFile, NewerFormatVersionIsRejected) {
-  const std::int64_t version = 2;
+  const std::int64_t version = 3;
   edit(path, [&](hid_t file) {
     replace_root_attribute(file, "format_version", H5T_STD_I64LE, &version, H5T_NATIVE_INT64);
   });
   expect_message(read_error(path), path,
-                 "attribute 'format_version' of /: 2 is newer than this build reads (1)");
+                 "attribute 'format_version' of /: 3 is newer than this build reads (2)");
 }
 
 TEST_F(StateFile, StepAsTextIsRejected) {
@@ -502,7 +556,8 @@ TEST_F(StateWrite, ParticleFieldsAreWrittenBesideTheState) {
   }
   const std::string out = dir.file("out.h5");
   write_state(out, state, fields);
-  const hdf5::FileReader reader(out, "packing-state", kStateFormatVersion);
+  const hdf5::FileReader reader(out, "packing-state", kStateFormatVersion,
+                                kOldestStateFormatVersion);
   const auto contacts = reader.int64_dataset("/particles/contacts");
   EXPECT_EQ(contacts.values, fields.contacts);
   const auto stress = reader.float64_dataset("/particles/stress");
