@@ -168,7 +168,11 @@ class TangentialPass {
 template <class Law>
 class TangentialPassOf final : public TangentialPass {
  public:
-  explicit TangentialPassOf(const Law& law) : law_(law) {}
+  // The scene's background damping gamma_b also damps the spins, with the torque
+  // -gamma_b (I/m) w = -(2/5) gamma_b r^2 w: a spin decays at the rate of a velocity,
+  // exp(-gamma_b t / m), so that a rattler's spin does not outlive every relaxation.
+  TangentialPassOf(const Law& law, double background_damping)
+      : law_(law), spin_damping_(0.4 * background_damping) {}
 
   // Within a time step (history_time_step = dt) the forces see the predicted velocities, as the
   // normal dashpot does, and the stretch grows by the slip of the step, dt times the
@@ -249,7 +253,9 @@ class TangentialPassOf final : public TangentialPass {
     for_each_particle(n, [&](std::size_t j) {
       double sum[3];
       sum_over_partner_pairs(partner_first, partner_pairs, j, arm, sum);
-      for (int a = 0; a < 3; ++a) torque[3 * j + a] -= radius[j] * sum[a];
+      const double spin_damping = spin_damping_ * radius[j] * radius[j];
+      for (int a = 0; a < 3; ++a)
+        torque[3 * j + a] -= radius[j] * sum[a] + spin_damping * w[3 * j + a];
     });
   }
 
@@ -290,6 +296,7 @@ class TangentialPassOf final : public TangentialPass {
 
  private:
   Law law_;
+  double spin_damping_;  // (2/5) gamma_b, kg/s
 };
 
 template <class Law>
@@ -443,16 +450,18 @@ class ComposedForceLoop final : public ForceLoop {
 
 // The pass of the scene's law (a PairPassOf a normal law, a TangentialPassOf a tangential
 // one): the first class of the list that it is.
-template <template <class> class PassOf, class Pass, class Interface>
-std::unique_ptr<Pass> select_law(const Interface& law, LawList<>) {
+template <template <class> class PassOf, class Pass, class Interface, class... Arguments>
+std::unique_ptr<Pass> select_law(const Interface& law, LawList<>, const Arguments&...) {
   throw Error(std::string("force loop: the engine has no pass for the contact law '") + law.name() +
               "' (add its class to NormalLaws or TangentialLaws in " + "engine/force_loop.cpp)");
 }
-template <template <class> class PassOf, class Pass, class Interface, class Next, class... Rest>
-std::unique_ptr<Pass> select_law(const Interface& law, LawList<Next, Rest...>) {
+template <template <class> class PassOf, class Pass, class Interface, class Next, class... Rest,
+          class... Arguments>
+std::unique_ptr<Pass> select_law(const Interface& law, LawList<Next, Rest...>,
+                                 const Arguments&... arguments) {
   if (const auto* concrete = dynamic_cast<const Next*>(&law))
-    return std::make_unique<PassOf<Next>>(*concrete);
-  return select_law<PassOf, Pass>(law, LawList<Rest...>{});
+    return std::make_unique<PassOf<Next>>(*concrete, arguments...);
+  return select_law<PassOf, Pass>(law, LawList<Rest...>{}, arguments...);
 }
 
 // Walks the optional effects, keeping those the scene lists, and instantiates the body pass for
@@ -474,7 +483,8 @@ std::unique_ptr<ForceLoop> make_force_loop(const Scene& scene) {
   return std::make_unique<ComposedForceLoop>(
       select_law<PairPassOf, PairPass>(*scene.normal, NormalLaws{}),
       scene.tangential
-          ? select_law<TangentialPassOf, TangentialPass>(*scene.tangential, TangentialLaws{})
+          ? select_law<TangentialPassOf, TangentialPass>(*scene.tangential, TangentialLaws{},
+                                                         scene.background_damping.value_or(0.0))
           : nullptr,
       select_body<>(scene, BodyEffects{}));
 }

@@ -105,6 +105,11 @@ int main(int argc, char** argv) {
     plan.check();  // before anything is read, relaxed or probed
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
+    if (moduli && !skip_linear_response && scene.tangential)  // refused before any probe runs
+      throw Error(common.in + ": probe --moduli: the scene '" + scene.name +
+                  "' has a tangential law, whose linear response is not computed (no sticking "
+                  "tangential stiffness or rotations in it, docs/contact_laws.md); give "
+                  "--no-linear-response for the DEM moduli alone");
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
     const Provenance provenance = make_provenance("probe", argc, argv, inputs);

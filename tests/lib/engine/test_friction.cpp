@@ -371,6 +371,26 @@ TEST(Friction, VersionOneStateStartsAFrictionalRun) {
   EXPECT_GT(simulation.state().contact_history.size(), 0u);
 }
 
+// Background damping slows a free sphere's spin at the rate of its velocity, exp(-gamma_b t/m)
+// (torque -gamma_b (I/m) w), so a rattler's spin decays like its motion.
+TEST(Friction, BackgroundDampingSlowsASpinLikeAVelocity) {
+  Scene scene = frictional_scene(2.0 / 7.0 * kNormalStiffness, 0.5);
+  scene.background_damping = 0.1;
+  PackingState state;
+  state.box.lengths = Vec3::Constant(12e-3);
+  add_particle(state, kRadius, Vec3::Constant(6e-3), Vec3(0.1, 0, 0));
+  state.particles.angular_velocity = {Vec3(0, 0, 100.0)};
+  SimulationOptions options;
+  options.time_step = 1e-8;  // gamma_b dt / m = 1.2e-4, the order of the scene's
+  Simulation simulation(state, scene, options);
+  simulation.advance(20000);
+  const double decay = std::exp(-0.1 * simulation.time() / sphere_mass(kRadius));
+  const PackingState after = simulation.state();
+  EXPECT_NEAR(after.particles.angular_velocity[0].z() / (100.0 * decay), 1.0, 1e-6);
+  EXPECT_NEAR(after.particles.angular_velocity[0].z() / 100.0,
+              after.particles.velocity[0].x() / 0.1, 1e-12);
+}
+
 // mu = 0 clips every tangential force to zero: the frictional engine then follows the
 // frictionless trajectory bit for bit (the tangential pass adds exact zeros), and a frictionless
 // scene's state has neither angular velocities nor history.
