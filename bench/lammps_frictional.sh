@@ -14,8 +14,8 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/anisogran-lammps-bench.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1
 ANISOGRAN_BENCH_STATE="$work/state.data" "$build/bin/bench_engine" \
-  --benchmark_filter='BM_(FrictionalShear|PaperShear)/1$' --benchmark_min_time=3 \
-  --benchmark_counters_tabular=true 2>&1 | grep -E "^BM_|particle" || true
+  --benchmark_filter='BM_(FrictionalShear|PaperShear)/1/' \
+  2>&1 | grep -E '^BM_' || true
 for variant in frictional frictionless; do
   if [ "$variant" = frictional ]; then
     cp "$work/state.data.scene" "$work/scene.in"

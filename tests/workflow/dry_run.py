@@ -94,6 +94,18 @@ def main():
                             + "\n".join(fit or [output[-3000:]]))
         else:
             print("dry_run: fit is given the run's scene", file=sys.stderr)
+        # A frictional scene's linear response is refused (docs/contact_laws.md): probe --moduli
+        # runs without it.
+        frictional = os.path.join(CONFIG, "scenes", "frictional.yaml")
+        code, output = dry_run(work, [os.path.join(CONFIG, "tiny.yaml")], [f"scene={frictional}"],
+                               ("--printshellcmds",))
+        moduli = [line for line in output.splitlines() if "/probe " in line and "--moduli" in line]
+        if code != 0 or not moduli or any("--no-linear-response" not in line for line in moduli):
+            failures.append(f"probe --moduli of a frictional scene lacks --no-linear-response: "
+                            f"exit {code}\n" + "\n".join(moduli or [output[-3000:]]))
+        else:
+            print("dry_run: a frictional scene's moduli run without linear response",
+                  file=sys.stderr)
     for failure in failures:
         print("dry_run: FAILED", failure, file=sys.stderr)
     print(f"dry_run: {len(SHIPPED)} shipped configs, {len(BROKEN)} broken ones, "
