@@ -6,6 +6,7 @@
 // survives list rebuilds, reorders, engine checkpoints and state files; mu = 0 is the
 // frictionless trajectory bit for bit.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cstring>
 
@@ -323,6 +324,26 @@ TEST(Friction, RestoredEngineStateContinuesBitForBit) {
   EXPECT_EQ(a.velocity, b.velocity);
   EXPECT_EQ(a.angular_velocity, b.angular_velocity);
   EXPECT_EQ(a.tangential_displacement, b.tangential_displacement);
+}
+
+// The tangential pass and the torques are summed in a fixed order: 1 and 2 threads give the
+// same bits (N = 700, above the serial threshold of 512 particles).
+TEST(Friction, ResultsDoNotDependOnTheThreadCount) {
+  PackingState start = dense_packing(700, 3.0, 0.66, 13, 6000);
+  randomise_velocities(start, 0.05, 14);
+  const Scene scene = frictional_scene(2.0 / 7.0 * kNormalStiffness, 0.5, 1.0, 0.5);
+  const auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    Simulation simulation(start, scene);
+    simulation.set_strain_path(StrainPath::undrained_shear(100.0, 600 * simulation.time_step()));
+    simulation.advance_path();
+    return simulation.engine_state();
+  };
+  const EngineState one = run(1), two = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(one.position, two.position);
+  EXPECT_EQ(one.angular_velocity, two.angular_velocity);
+  EXPECT_EQ(one.tangential_displacement, two.tangential_displacement);
 }
 
 // A state file (format version 2) carries everything of friction a new run needs: a run from
