@@ -10,7 +10,7 @@
 // steps), so that the contact network and the neighbour-list rebuild rate are those of a dense
 // packing. Reported counter: particle_steps_per_s (compare with LAMMPS gran/hooke on the same
 // machine, in the same run: these machines are noisy). BM_FrictionalShear: the same packing and
-// shear in config/scenes/frictional.yaml's scene (tangential spring-dashpot with history, mu = 0.5,
+// shear in config/scenes/frictional.yaml's scene (tangential spring-dashpot with history, mu = 0.3,
 // rotations), beside LAMMPS pair granular `tangential linear_history` by
 // bench/lammps_frictional.sh, which takes the dense state this program writes when
 // ANISOGRAN_BENCH_STATE names a file (a LAMMPS data file, convert's format).
@@ -45,11 +45,11 @@ Scene paper_scene(bool background, bool gravity) {
   return scene;
 }
 
-// config/scenes/frictional.yaml: k_t = (2/7) k, gamma_t = (2/7) gamma, mu = 0.5.
+// config/scenes/frictional.yaml: k_t = (2/7) k, gamma_t = (2/7) gamma, mu = 0.3.
 Scene frictional_scene() {
   Scene scene = paper_scene(true, false);
   scene.name = "frictional";
-  scene.tangential = std::make_shared<LinearSpringDashpotCoulomb>(2.0 / 7.0 * 1e8, 2.0 / 7.0, 0.5);
+  scene.tangential = std::make_shared<LinearSpringDashpotCoulomb>(2.0 / 7.0 * 1e8, 2.0 / 7.0, 0.3);
   return scene;
 }
 

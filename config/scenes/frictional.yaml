@@ -1,5 +1,5 @@
 # The paper's scene with Coulomb friction: spheres with the linear spring-dashpot normal law and
-# a linear tangential spring-dashpot with history and a Coulomb limit (mu = 0.5), background
+# a linear tangential spring-dashpot with history and a Coulomb limit (mu = 0.3), background
 # damping, no gravity (docs/contact_laws.md, "Tangential law"). Units are SI. Keys are checked:
 # an unknown key or a non-physical value is an error. The engine then integrates angular
 # velocities, and states are written in format version 2 with their contact history
@@ -17,7 +17,11 @@ contact:
     # (fraction * the shorter of the two) stays the paper scene's.
     stiffness: 2.857142857142857e7      # k_t [kg/s^2]
     damping: 0.2857142857142857         # gamma_t [kg/s] = (2/7) gamma: the same damping ratio
-    friction_coefficient: 0.5           # mu
+    # mu. 0.3 rather than 0.5: with mu = 0.5, config/tiny.yaml's fast compression leaves the
+    # nu = 0.812 state with overlaps of 0.48 of the smaller radius, and its shear (and the
+    # frictionless scene's, from those states) stops at the engine's limit of 0.5 (nu = 0.75 and
+    # 0.812); with 0.3 the whole tiny workflow runs (109 jobs, 3 minutes on 2 cores).
+    friction_coefficient: 0.3
 background_damping: 0.1          # gamma_b [kg/s]: f_b = -gamma_b v on every particle; omit to switch off
 time_step:
   fraction_of_contact_duration: 0.02   # dt = t_c,min / 50
