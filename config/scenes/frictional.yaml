@@ -13,8 +13,9 @@ contact:
   tangential:
     law: linear_spring_dashpot_coulomb   # f_t = -k_t xi - gamma_t v_t, |f_t| <= mu |f^n|
     # k_t = (2/7) k: the sticking tangential oscillation of a pair (spring against the tangential
-    # mass m_t = 2/7 m', rotation included) has the normal one's period, so the time step
-    # (fraction * the shorter of the two) stays the paper scene's.
+    # mass m_t = 2/7 m', rotation included) has the undamped normal one's period, so the time
+    # step (fraction * the shorter of the two) is the paper scene's, 0.25 % shorter (the normal
+    # dashpot lengthens t_c a little).
     stiffness: 2.857142857142857e7      # k_t [kg/s^2]
     damping: 0.2857142857142857         # gamma_t [kg/s] = (2/7) gamma: the same damping ratio
     # mu. 0.3 rather than 0.5: with mu = 0.5, config/tiny.yaml's fast compression leaves the

@@ -9,6 +9,7 @@
 
 #include "scene/head_on_collision.hpp"
 #include "scene/laws/hertz.hpp"
+#include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 #include "scene/scene.hpp"
 #include "support/linear_law.hpp"
 #include "support/test_support.hpp"
@@ -146,8 +147,8 @@ TEST(SceneFile, UnknownKeysAreNamed) {
   expect_rejected(std::string(kValid) + "friction: 0.5\n", "unknown key 'friction'");
   expect_rejected(replaced(kValid, "    damping: 1.0\n", "    damping: 1.0\n    dampng: 2\n"),
                   "unknown key 'contact.normal.dampng' (expected one of: law, stiffness, damping)");
-  expect_rejected(replaced(kValid, "  normal:\n", "  tangential: {}\n  normal:\n"),
-                  "unknown key 'contact.tangential'");
+  expect_rejected(replaced(kValid, "  normal:\n", "  rolling: {}\n  normal:\n"),
+                  "unknown key 'contact.rolling' (expected one of: normal, tangential)");
   expect_rejected(replaced(kValid, "  fraction_of_contact_duration: 0.02\n",
                            "  fraction_of_contact_duration: 0.02\n  fixed: 1e-9\n"),
                   "unknown key 'time_step.fixed'");
@@ -246,6 +247,52 @@ TEST(HertzSceneFile, KeysAndValuesAreChecked) {
                   "contact.normal.impact_speed = 0: expected v > 0 m/s");
   expect_rejected(replaced(kValidHertz, "impact_speed: 1.0", "impact_speed: fast"),
                   "contact.normal.impact_speed = fast: expected a number");
+}
+
+// ---- the tangential law (contact.tangential)
+
+const std::string kTangential = R"(  tangential:
+    law: linear_spring_dashpot_coulomb
+    stiffness: 2.0e7
+    damping: 0.25
+    friction_coefficient: 0.5
+)";
+const std::string kValidFrictional =
+    replaced(kValid, "background_damping:", kTangential + "background_damping:");
+
+TEST(FrictionalSceneFile, ValidTextParses) {
+  const Scene scene = parse_scene(kValidFrictional, "good.yaml");
+  ASSERT_TRUE(scene.tangential);
+  const auto& law = dynamic_cast<const LinearSpringDashpotCoulomb&>(*scene.tangential);
+  EXPECT_EQ(law.stiffness, 2e7);
+  EXPECT_EQ(law.damping, 0.25);
+  EXPECT_EQ(law.friction_coefficient(), 0.5);
+  EXPECT_FALSE(parse_scene(kValid, "good.yaml").tangential);  // absent: frictionless
+  // The shipped scene: k_t = (2/7) k gives the undamped normal period to the tangential
+  // oscillation, so its step is the paper scene's but for the normal dashpot's lengthening of
+  // t_c (0.25 % for this pair): the shorter, tangential, half period sets it.
+  const Scene shipped = load_scene(testing::source_path("config/scenes/frictional.yaml"));
+  ASSERT_TRUE(shipped.tangential);
+  const double ratio = time_step(shipped, 0.5e-3, 1e-6) / time_step(paper(), 0.5e-3, 1e-6);
+  EXPECT_LT(ratio, 1.0);
+  EXPECT_GT(ratio, 0.995);
+}
+
+TEST(FrictionalSceneFile, KeysAndValuesAreChecked) {
+  expect_rejected(replaced(kValidFrictional, "    friction_coefficient: 0.5\n",
+                           "    friction_coefficient: 0.5\n    rolling: 1\n"),
+                  "unknown key 'contact.tangential.rolling' (expected one of: law, stiffness, "
+                  "damping, friction_coefficient)");
+  expect_rejected(replaced(kValidFrictional, "    friction_coefficient: 0.5\n", ""),
+                  "missing required key 'contact.tangential.friction_coefficient'");
+  expect_rejected(
+      replaced(kValidFrictional, "friction_coefficient: 0.5", "friction_coefficient: -1"),
+      "contact.tangential.friction_coefficient = -1: expected mu >= 0");
+  expect_rejected(replaced(kValidFrictional, "stiffness: 2.0e7", "stiffness: 0"),
+                  "contact.tangential.stiffness = 0: expected k_t > 0 kg/s^2");
+  expect_rejected(replaced(kValidFrictional, "law: linear_spring_dashpot_coulomb", "law: mindlin"),
+                  "contact.tangential.law = mindlin: unknown contact law (expected one of: "
+                  "linear_spring_dashpot_coulomb)");
 }
 
 }  // namespace
