@@ -19,9 +19,9 @@ contact:
     stiffness: 2.857142857142857e7      # k_t [kg/s^2]
     damping: 0.2857142857142857         # gamma_t [kg/s] = (2/7) gamma: the same damping ratio
     # mu. 0.3 rather than 0.5: with mu = 0.5, config/tiny.yaml's fast compression leaves the
-    # nu = 0.812 state with overlaps of 0.48 of the smaller radius, and its shear (and the
-    # frictionless scene's, from those states) stops at the engine's limit of 0.5 (nu = 0.75 and
-    # 0.812); with 0.3 the whole tiny workflow runs (109 jobs, 3 minutes on 2 cores).
+    # nu = 0.812 state with overlaps of 0.48 of the smaller radius, and the shear of the
+    # nu = 0.75 and 0.812 states (and the frictionless scene's from the 0.812 one) stops at the
+    # engine's limit of 0.5; with 0.3 the whole tiny workflow runs (109 jobs, 3 minutes on 2 cores).
     friction_coefficient: 0.3
 background_damping: 0.1          # gamma_b [kg/s]: f_b = -gamma_b v on every particle; omit to switch off
 time_step:
