@@ -37,7 +37,7 @@ anisogran_module(measures anisogran_scene)
 anisogran_module(engine anisogran_measures)
 anisogran_module(interchange anisogran_engine)
 anisogran_module(protocols anisogran_interchange)
-anisogran_module(probes anisogran_protocols)
+anisogran_module(probes anisogran_protocols CHOLMOD::CHOLMOD)
 anisogran_module(packing anisogran_measures)
 anisogran_module(model anisogran_core)
 # The paper's stated values are compiled in from config/paper_values.yaml (one source of truth,

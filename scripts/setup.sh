@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake g++ pkg-config
   libeigen3-dev libhdf5-dev libcli11-dev libyaml-cpp-dev
+  libsuitesparse-dev  # CHOLMOD: linear response's sparse Cholesky (lib/probes)
   libgtest-dev libgmock-dev libbenchmark-dev
   snakemake python3-h5py python3-numpy python3-matplotlib python3-yaml hdf5-tools
   lammps  # tests/tools/test_convert.cpp (label lammps): LAMMPS reads exported states, run 0

@@ -1,7 +1,7 @@
 #include "probes/linear_response.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCholesky>
+#include <cholmod.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -80,27 +80,46 @@ double contact_effective_radius(const Contact& contact, const std::vector<double
                           radius[static_cast<std::size_t>(contact.j)]);
 }
 
-// Triplets of the Hessian of the contacts with positive overlap. Particles below `first_free`
-// are pinned: their rows and columns are left out and the others shift down.
-Eigen::SparseMatrix<double> assemble_hessian(const std::vector<double>& radius,
-                                             const ContactList& contacts, const NormalLaw& law,
-                                             std::size_t first_free) {
-  const std::size_t particle_count = radius.size();
+// K of every contact (contact_stiffness), zero for those without overlap; checks the indices.
+std::vector<Mat3> contact_stiffnesses(const std::vector<double>& radius,
+                                      const ContactList& contacts, const NormalLaw& law) {
+  std::vector<Mat3> stiffness(contacts.size(), Mat3::Zero());
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const Contact& contact = contacts[c];
+    check_contact_particles(contact, c, radius.size());
+    if (contact.overlap > 0.0)
+      stiffness[c] = contact_stiffness(contact.branch, contact.overlap,
+                                       contact_effective_radius(contact, radius), law);
+  }
+  return stiffness;
+}
+
+enum class Triangles { both, lower };
+
+// The Hessian of `particle_count` particles from the contacts' stiffnesses K (contact_stiffnesses),
+// both triangles or the lower one only. Particles below `first_free` are pinned: their rows and
+// columns are left out and the others shift down.
+Eigen::SparseMatrix<double> assemble_hessian(std::size_t particle_count,
+                                             const ContactList& contacts,
+                                             const std::vector<Mat3>& stiffness,
+                                             std::size_t first_free, Triangles triangles) {
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(36 * contacts.size());
+  triplets.reserve((triangles == Triangles::both ? 36 : 21) * contacts.size());
+  const bool lower_only = triangles == Triangles::lower;
   const auto add_block = [&](std::size_t row_particle, std::size_t col_particle, const Mat3& k) {
     if (row_particle < first_free || col_particle < first_free) return;
+    if (lower_only && row_particle < col_particle) return;
     const auto row = static_cast<int>(3 * (row_particle - first_free));
     const auto col = static_cast<int>(3 * (col_particle - first_free));
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) triplets.emplace_back(row + a, col + b, k(a, b));
+      for (int b = 0; b < 3; ++b)
+        if (!lower_only || row_particle != col_particle || a >= b)
+          triplets.emplace_back(row + a, col + b, k(a, b));
   };
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const Contact& contact = contacts[c];
-    check_contact_particles(contact, c, particle_count);
     if (!(contact.overlap > 0.0)) continue;
-    const Mat3 k = contact_stiffness(contact.branch, contact.overlap,
-                                     contact_effective_radius(contact, radius), law);
+    const Mat3& k = stiffness[c];
     const auto i = static_cast<std::size_t>(contact.i), j = static_cast<std::size_t>(contact.j);
     // l = r_i - r_j, so d l / d r_i = I and d l / d r_j = -I.
     add_block(i, i, k);
@@ -112,6 +131,23 @@ Eigen::SparseMatrix<double> assemble_hessian(const std::vector<double>& radius,
   Eigen::SparseMatrix<double> hessian(size, size);
   hessian.setFromTriplets(triplets.begin(), triplets.end());  // sums duplicate entries
   return hessian;
+}
+
+// Xi of the contacts with positive overlap (affine_forces) from their stiffnesses K.
+Eigen::MatrixXd affine_forces_of(std::size_t particle_count, const ContactList& contacts,
+                                 const std::vector<Mat3>& stiffness) {
+  Eigen::MatrixXd force = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(3 * particle_count), 6);
+  for (int m = 0; m < 6; ++m) {
+    const Mat3 extension = -voigt_strain(m);
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      const Contact& contact = contacts[c];
+      if (!(contact.overlap > 0.0)) continue;
+      const Vec3 change = stiffness[c] * (extension * contact.branch);
+      force.block<3, 1>(3 * contact.i, m) += change;
+      force.block<3, 1>(3 * contact.j, m) -= change;
+    }
+  }
+  return force;
 }
 
 // The four probes of Eq. (eqnarray:moduli) on the tangent stiffness, with the change of
@@ -137,70 +173,126 @@ ElasticModuli moduli_of_probes(const Mat6& stiffness, double stiffness_scale,
   return moduli;
 }
 
-// Non-affine displacements u (one column per strain mode) solving H u = -Xi, by LDL^T of H with
-// particle 0 pinned (Xi sums to zero, so the translation removed by pinning changes no u_i - u_j).
-Eigen::MatrixXd solve_direct(const std::vector<double>& radius, const ContactList& contacts,
-                             const NormalLaw& law, const Eigen::MatrixXd& affine_force) {
-  const std::size_t n = radius.size();
-  Eigen::MatrixXd displacement = Eigen::MatrixXd::Zero(affine_force.rows(), affine_force.cols());
-  if (n < 2) return displacement;
-  const Eigen::SparseMatrix<double> pinned = assemble_hessian(radius, contacts, law, 1);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(pinned);
-  const Eigen::VectorXd& pivots = factor.vectorD();
-  double mean_stiffness = 0;
-  for (const Contact& contact : contacts)
-    mean_stiffness +=
-        law.elastic_stiffness(contact.overlap, contact_effective_radius(contact, radius));
-  const double threshold = kFloppyPivot * mean_stiffness /
-                           static_cast<double>(std::max<std::size_t>(contacts.size(), 1));
-  const auto soft = (pivots.array() <= threshold).count();
-  if (factor.info() != Eigen::Success || soft > 0) {
-    std::ostringstream message;
-    message << "linear response: the stiffness matrix of the rigid network (" << n << " particles, "
-            << contacts.size() << " contacts) has " << soft << " pivot(s) below " << threshold
-            << " N/m (smallest " << pivots.minCoeff()
-            << "): beyond the 3 translations the network has floppy or unstable modes, "
-               "so the state is not a relaxed, jammed packing";
-    throw Error(message.str());
+// CHOLMOD's workspace, and a factor in it; freed on every path out.
+class Cholmod {
+ public:
+  Cholmod() {
+    cholmod_start(&common_);
+    common_.print = 0;  // failures become exceptions with their own message
+    common_.supernodal = CHOLMOD_SUPERNODAL;
   }
-  const auto free = static_cast<Eigen::Index>(3 * n - 3);
-  displacement.bottomRows(free) = factor.solve(-affine_force.bottomRows(free));
-  return displacement;
-}
+  ~Cholmod() {
+    if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
+    cholmod_finish(&common_);
+  }
+  Cholmod(const Cholmod&) = delete;
+  Cholmod& operator=(const Cholmod&) = delete;
 
-// The same by conjugate gradients on the full, singular H: the right side is orthogonal to the
-// translations, so the iterates stay in H's range (up to round-off, which only adds a harmless
-// translation). A floppy mode in Xi's way leaves the system inconsistent and CG unconverged.
-Eigen::MatrixXd solve_iterative(const std::vector<double>& radius, const ContactList& contacts,
-                                const NormalLaw& law, const Eigen::MatrixXd& affine_force,
-                                double tolerance, std::int64_t& iterations) {
-  const std::size_t n = radius.size();
-  const Eigen::SparseMatrix<double> hessian = assemble_hessian(radius, contacts, law, 0);
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-  solver.setTolerance(tolerance);
-  solver.compute(hessian);
-  Eigen::MatrixXd displacement(affine_force.rows(), affine_force.cols());
-  iterations = 0;
-  for (Eigen::Index m = 0; m < affine_force.cols(); ++m) {
-    // Xi sums to zero only up to round-off; when Xi itself is round-off (a lattice whose every
-    // particle is a centre of symmetry) that remainder would make the system inconsistent.
-    Eigen::VectorXd rhs = -affine_force.col(m);
-    auto components = rhs.reshaped(3, static_cast<Eigen::Index>(n));
-    components.colwise() -= components.rowwise().mean();
-    displacement.col(m) = solver.solve(rhs);
-    iterations = std::max<std::int64_t>(iterations, solver.iterations());
-    if (solver.info() != Eigen::Success) {
-      std::ostringstream message;
-      message << "linear response: conjugate gradients on the stiffness matrix of the rigid "
-                 "network ("
-              << n << " particles, " << contacts.size() << " contacts) stopped after "
-              << solver.iterations() << " iterations at relative residual " << solver.error()
-              << " (tolerance " << tolerance
-              << "): the network has floppy or unstable modes, so the state is not a relaxed, "
-                 "jammed packing (LinearSolver::direct names the pivots)";
-      throw Error(message.str());
+  cholmod_common& common() { return common_; }
+  cholmod_factor*& factor() { return factor_; }
+
+ private:
+  cholmod_common common_{};
+  cholmod_factor* factor_ = nullptr;
+};
+
+// The pivots of the supernodal LL^T factor, the squares of L's diagonal, in its (fill-reducing)
+// order. Each supernode stores its columns as one dense column-major block of its rows, the
+// diagonal block on top.
+Eigen::VectorXd supernodal_pivots(const cholmod_factor& factor) {
+  Eigen::VectorXd pivots(static_cast<Eigen::Index>(factor.n));
+  const auto* super = static_cast<const int*>(factor.super);
+  const auto* rows = static_cast<const int*>(factor.pi);
+  const auto* start = static_cast<const int*>(factor.px);
+  const auto* values = static_cast<const double*>(factor.x);
+  for (std::size_t s = 0; s < factor.nsuper; ++s) {
+    const int height = rows[s + 1] - rows[s];
+    for (int k = super[s]; k < super[s + 1]; ++k) {
+      const int local = k - super[s];
+      const double diagonal = values[start[s] + local * (height + 1)];
+      pivots(k) = diagonal * diagonal;
     }
   }
+  return pivots;
+}
+
+// Non-affine displacements u (one column per strain mode) solving H u = -Xi, by one supernodal
+// Cholesky factorisation LL^T of H with particle 0 pinned (CHOLMOD), reused for every mode (Xi
+// sums to zero, so the translation removed by pinning changes no u_i - u_j). A pivot below
+// kFloppyPivot of the mean contact stiffness, or a non-positive one, is a zero or unstable mode
+// beyond the translations: Error.
+Eigen::MatrixXd solve_pinned(std::size_t n, const ContactList& contacts,
+                             const std::vector<Mat3>& stiffness, double mean_stiffness,
+                             const Eigen::MatrixXd& affine_force) {
+  Eigen::MatrixXd displacement = Eigen::MatrixXd::Zero(affine_force.rows(), affine_force.cols());
+  if (n < 2) return displacement;
+  Eigen::SparseMatrix<double> pinned =
+      assemble_hessian(n, contacts, stiffness, 1, Triangles::lower);
+  pinned.makeCompressed();
+  cholmod_sparse matrix{};
+  matrix.nrow = matrix.ncol = static_cast<std::size_t>(pinned.rows());
+  matrix.nzmax = static_cast<std::size_t>(pinned.nonZeros());
+  matrix.p = pinned.outerIndexPtr();
+  matrix.i = pinned.innerIndexPtr();
+  matrix.x = pinned.valuePtr();
+  matrix.stype = -1;  // symmetric, lower triangle stored
+  matrix.itype = CHOLMOD_INT;
+  matrix.xtype = CHOLMOD_REAL;
+  matrix.dtype = CHOLMOD_DOUBLE;
+  matrix.sorted = 1;
+  matrix.packed = 1;
+
+  Cholmod cholmod;
+  cholmod_common& common = cholmod.common();
+  cholmod.factor() = cholmod_analyze(&matrix, &common);
+  if (cholmod.factor() != nullptr) cholmod_factorize(&matrix, cholmod.factor(), &common);
+  const double threshold = kFloppyPivot * mean_stiffness;
+  const auto describe = [&] {
+    std::ostringstream network;
+    network << "linear response: the stiffness matrix of the rigid network (" << n << " particles, "
+            << contacts.size() << " contacts)";
+    return network.str();
+  };
+  if (cholmod.factor() == nullptr || (common.status < 0))
+    throw Error(describe() + ": CHOLMOD failed (status " + std::to_string(common.status) + ")");
+  const cholmod_factor& factor = *cholmod.factor();
+  const Eigen::VectorXd pivots = supernodal_pivots(factor);
+  // A non-positive pivot stops the factorisation at column `minor`; the pivots from there on
+  // are not computed.
+  const bool indefinite = common.status == CHOLMOD_NOT_POSDEF || factor.minor < factor.n;
+  const Eigen::Index computed =
+      indefinite ? static_cast<Eigen::Index>(factor.minor) : pivots.size();
+  const auto soft = (pivots.head(computed).array() <= threshold).count();
+  if (indefinite || soft > 0) {
+    std::ostringstream message;
+    message << describe() << " has ";
+    if (indefinite)
+      message << "a non-positive pivot at column " << factor.minor << " of the factorisation";
+    else
+      message << soft << " pivot(s) below " << threshold << " N/m (smallest " << pivots.minCoeff()
+              << ")";
+    message << ": beyond the 3 translations the network has floppy or unstable modes, so the "
+               "state is not a relaxed, jammed packing";
+    throw Error(message.str());
+  }
+
+  const auto free = static_cast<Eigen::Index>(3 * n - 3);
+  Eigen::MatrixXd rhs = -affine_force.bottomRows(free);
+  cholmod_dense right{};
+  right.nrow = static_cast<std::size_t>(free);
+  right.ncol = static_cast<std::size_t>(rhs.cols());
+  right.nzmax = right.nrow * right.ncol;
+  right.d = right.nrow;
+  right.x = rhs.data();
+  right.xtype = CHOLMOD_REAL;
+  right.dtype = CHOLMOD_DOUBLE;
+  cholmod_dense* solution = cholmod_solve(CHOLMOD_A, cholmod.factor(), &right, &common);
+  if (solution == nullptr)
+    throw Error(describe() + ": CHOLMOD's solve failed (status " + std::to_string(common.status) +
+                ")");
+  displacement.bottomRows(free) =
+      Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(solution->x), free, rhs.cols());
+  cholmod_free_dense(&solution, &common);
   return displacement;
 }
 }  // namespace
@@ -284,9 +376,15 @@ RigidNetwork rigid_network(std::size_t particle_count, const ContactList& contac
   return network;
 }
 
+Eigen::MatrixXd affine_forces(const std::vector<double>& radius, const ContactList& contacts,
+                              const NormalLaw& law) {
+  return affine_forces_of(radius.size(), contacts, contact_stiffnesses(radius, contacts, law));
+}
+
 Eigen::SparseMatrix<double> stiffness_matrix(const std::vector<double>& radius,
                                              const ContactList& contacts, const NormalLaw& law) {
-  return assemble_hessian(radius, contacts, law, 0);
+  return assemble_hessian(radius.size(), contacts, contact_stiffnesses(radius, contacts, law), 0,
+                          Triangles::both);
 }
 
 ElasticModuli elastic_moduli(const Mat6& stiffness, const Mat3& stress, double stiffness_scale) {
@@ -303,16 +401,12 @@ ElasticModuli path_projected_moduli(const Mat6& stiffness, double stiffness_scal
 }
 
 LinearResponse linear_response(const PackingState& state, const ContactList& contacts,
-                               const NormalLaw& law, const LinearResponseOptions& options) {
+                               const NormalLaw& law) {
   const std::size_t particle_count = state.particles.size();
   const double volume = state.box.volume();
   if (!(volume > 0.0) || !std::isfinite(volume))
     throw Error("linear response: box volume " + std::to_string(volume) +
                 " m^3; expected finite and > 0");
-  if (options.solver == LinearSolver::conjugate_gradient &&
-      !(options.tolerance > 0.0 && options.tolerance < 1.0))
-    throw Error("linear response: conjugate-gradient tolerance " +
-                std::to_string(options.tolerance) + "; expected a value in (0, 1)");
 
   LinearResponse response;
   response.stiffness_scale = stiffness_scale(law, mean_radius(state.particles));
@@ -337,32 +431,20 @@ LinearResponse linear_response(const PackingState& state, const ContactList& con
         law.elastic_force(contact.overlap, contact_effective_radius(contact, radius));
   response.stress = contact_stress(network.contacts, volume);
 
-  std::vector<Mat3> stiffness(network.contacts.size());
-  for (std::size_t c = 0; c < network.contacts.size(); ++c) {
-    const Contact& contact = network.contacts[c];
-    stiffness[c] = contact_stiffness(contact.branch, contact.overlap,
-                                     contact_effective_radius(contact, radius), law);
-  }
+  // Every kept contact has a positive overlap.
+  const std::vector<Mat3> stiffness = contact_stiffnesses(radius, network.contacts, law);
+  double mean_stiffness = 0;
+  for (const Contact& contact : network.contacts)
+    mean_stiffness +=
+        law.elastic_stiffness(contact.overlap, contact_effective_radius(contact, radius));
+  mean_stiffness /= static_cast<double>(std::max<std::size_t>(network.contacts.size(), 1));
 
-  // Xi_i = d F_i / d(-e): the force on i per unit (extension positive) strain e of the six
-  // compression modes E = -e, from the affine change of branch e l of each contact.
-  Eigen::MatrixXd affine_force = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(3 * n), 6);
+  const Eigen::MatrixXd affine_force = affine_forces_of(n, network.contacts, stiffness);
   std::array<Mat3, 6> extension;
   for (int m = 0; m < 6; ++m) extension[static_cast<std::size_t>(m)] = -voigt_strain(m);
-  for (std::size_t c = 0; c < network.contacts.size(); ++c) {
-    const Contact& contact = network.contacts[c];
-    for (int m = 0; m < 6; ++m) {
-      const Vec3 change = stiffness[c] * (extension[static_cast<std::size_t>(m)] * contact.branch);
-      affine_force.block<3, 1>(3 * contact.i, m) += change;
-      affine_force.block<3, 1>(3 * contact.j, m) -= change;
-    }
-  }
   // Non-affine displacements: the forces stay balanced, H u + Xi = 0.
   const Eigen::MatrixXd displacement =
-      options.solver == LinearSolver::direct
-          ? solve_direct(radius, network.contacts, law, affine_force)
-          : solve_iterative(radius, network.contacts, law, affine_force, options.tolerance,
-                            response.solver_iterations);
+      solve_pinned(n, network.contacts, stiffness, mean_stiffness, affine_force);
 
   // delta sigma = -tr(e) sigma + (1/V) sum_c [dl (x) f n - l (x) K dl], the change of
   // (1/V) sum_c l (x) f(l) n(l) under dl with d(f n)/dl = -K and dV/V = tr e.

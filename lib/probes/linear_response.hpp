@@ -5,9 +5,9 @@
 // measured stress per unit strain gives the tangent stiffness, and from it the moduli of
 // Eq. (eqnarray:moduli). docs/linear_response.md derives every formula used here.
 //
-// Conventions (docs/architecture.md): strain and stress are compression positive. A compression strain E is
-// the negative of the usual (extension positive) infinitesimal strain e: positions map as
-// x -> (I - E) x. Voigt order is (xx, yy, zz, yz, xz, xy); stresses enter with their tensor
+// Conventions (docs/architecture.md): strain and stress are compression positive. A compression
+// strain E is the negative of the usual (extension positive) infinitesimal strain e: positions map
+// as x -> (I - E) x. Voigt order is (xx, yy, zz, yz, xz, xy); stresses enter with their tensor
 // components, strains with engineering shears (2 E_yz, 2 E_xz, 2 E_xy), so that
 // delta sigma_voigt = C delta E_voigt.
 #pragma once
@@ -59,6 +59,13 @@ RigidNetwork rigid_network(std::size_t particle_count, const ContactList& contac
 Eigen::SparseMatrix<double> stiffness_matrix(const std::vector<double>& radius,
                                              const ContactList& contacts, const NormalLaw& law);
 
+// Xi, the right side of the relaxation H u = -Xi: column m holds the forces on the particles
+// (3 per particle, as the rows of stiffness_matrix) per unit affine extension e = -E of the Voigt
+// compression unit mode m (engineering shears), Xi_i = sum of +-K e l over the contacts of i with
+// positive overlap (+ where i is the contact's first particle). radius: one per particle.
+Eigen::MatrixXd affine_forces(const std::vector<double>& radius, const ContactList& contacts,
+                              const NormalLaw& law);
+
 // The four non-dimensional moduli of Eq. (eqnarray:moduli).
 struct ElasticModuli {
   double bulk_modulus = 0;               // B = delta P* / (3 delta eps_v)
@@ -85,22 +92,6 @@ ElasticModuli elastic_moduli(const Mat6& stiffness, const Mat3& stress, double s
 // meaningful shear modulus of a nearly isotropic state.
 ElasticModuli path_projected_moduli(const Mat6& stiffness, double stiffness_scale);
 
-enum class LinearSolver {
-  // Conjugate gradients (Jacobi preconditioned) on the singular system H u = -Xi, whose right
-  // side is orthogonal to the translations; fast (about 2 s for all six modes at N = 9261), but it
-  // only detects a floppy network by failing to converge.
-  conjugate_gradient,
-  // Sparse LDL^T with one particle pinned; every pivot is checked, which certifies that the
-  // network is stable (positive definite up to the translations). Cost grows like the fill-in
-  // of a 3D factorisation (about 30 s of one core at N = 9261).
-  direct,
-};
-
-struct LinearResponseOptions {
-  LinearSolver solver = LinearSolver::conjugate_gradient;
-  double tolerance = 1e-12;  // conjugate gradients: |H u + Xi| / |Xi| at convergence
-};
-
 struct LinearResponse {
   // Relaxed moduli (non-affine relaxation included), what the paper's probes measure.
   double bulk_modulus = 0;
@@ -119,20 +110,20 @@ struct LinearResponse {
   std::int64_t rattlers_removed = 0;
   std::int64_t contacts_kept = 0;
   std::int64_t contacts_removed = 0;
-  std::int64_t solver_iterations = 0;  // conjugate gradients: most over the six modes; direct: 0
 };
 
 // Linear response of a relaxed packing: contacts of `contacts` (found by the engine on `state`)
 // with the elastic part of `law`, any central normal law. Forces are taken as its elastic force
 // f(delta) (the static limit: a dashpot carries nothing at rest, so Contact::normal_force is not
 // used), stiffnesses as df/d(delta) at each contact's overlap and R'. Non-affine displacements
-// solve H u = -Xi on the rigid network; the three translations, H's only zero modes in a stable
-// periodic network, leave u_i - u_j and hence the stress unchanged. Throws Error if the state
+// solve H u = -Xi on the rigid network, by one supernodal sparse Cholesky factorisation (CHOLMOD)
+// of H with one particle pinned, reused for the six strain modes; the three translations, H's
+// only zero modes in a stable periodic network, leave u_i - u_j and hence the stress unchanged.
+// Every pivot is checked, which certifies that the network is stable. Throws Error if the state
 // has no particles or no positive volume, a contact is inconsistent with it, no rigid network
-// remains, or the network is floppy or unstable (direct: a pivot <= 1e-10 of the mean contact
-// stiffness; conjugate gradients: no convergence), i.e. the state is not a relaxed, jammed
-// packing.
+// remains, or the network is floppy or unstable (a pivot <= 1e-10 of the mean contact
+// stiffness), i.e. the state is not a relaxed, jammed packing.
 LinearResponse linear_response(const PackingState& state, const ContactList& contacts,
-                               const NormalLaw& law, const LinearResponseOptions& options = {});
+                               const NormalLaw& law);
 
 }  // namespace anisogran

@@ -4,6 +4,7 @@
 // affine bounds, and finite strains applied and relaxed to equilibrium.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -189,9 +190,6 @@ TEST(LinearResponse, FccCrystalMatchesClosedForms) {
   const ContactList contacts = find_contacts(state, fcc.law);
   ASSERT_EQ(contacts.size(), 6 * state.particles.size());
   const LinearResponse r = linear_response(state, contacts, fcc.law);
-  const LinearResponse direct = linear_response(state, contacts, fcc.law, {LinearSolver::direct});
-  EXPECT_LT((r.relaxed_stiffness - direct.relaxed_stiffness).norm(),
-            1e-12 * r.relaxed_stiffness.norm());
   EXPECT_EQ(r.particles_kept, 256);
   EXPECT_EQ(r.rattlers_removed, 0);
   EXPECT_EQ(r.contacts_kept, 6 * 256);
@@ -258,10 +256,8 @@ TEST(LinearResponse, RejectsUnjammedAndUnstableNetworks) {
   const PackingState cubic = cubic_lattice(4, fcc.distance, fcc.radius, false);
   const ContactList contacts = find_contacts(cubic, fcc.law);
   ASSERT_EQ(contacts.size(), 3 * cubic.particles.size());
-  EXPECT_THROW(linear_response(cubic, contacts, fcc.law, {LinearSolver::direct}), Error);
+  EXPECT_THROW(linear_response(cubic, contacts, fcc.law), Error);
   EXPECT_THROW(elastic_moduli(Mat6::Identity(), Mat3::Identity(), 0.0), Error);
-  EXPECT_THROW(linear_response(cubic, contacts, fcc.law, {LinearSolver::conjugate_gradient, 0.0}),
-               Error);
 }
 
 // A fixed contact network under the homogeneous deformation x -> (I + e) x (e extension
@@ -478,12 +474,6 @@ TEST(LinearResponse, RelaxationSoftensTheAffineResponse) {
   const JammedPacking& packing = jammed_packing();
   const LinearSpringDashpot law{1.0, 0.0};
   const LinearResponse r = linear_response(packing.state, packing.contacts, law);
-  const LinearResponse direct =
-      linear_response(packing.state, packing.contacts, law, {LinearSolver::direct});
-  EXPECT_LT((r.relaxed_stiffness - direct.relaxed_stiffness).norm(),
-            1e-8 * r.relaxed_stiffness.norm());
-  EXPECT_GT(r.solver_iterations, 0);
-  EXPECT_EQ(direct.solver_iterations, 0);
   EXPECT_EQ(static_cast<std::size_t>(r.particles_kept), packing.network.particles);
   EXPECT_GT(r.rattlers_removed, 0);
   EXPECT_GT(r.bulk_modulus, 0.0);
@@ -496,6 +486,37 @@ TEST(LinearResponse, RelaxationSoftensTheAffineResponse) {
   const Eigen::Matrix<double, 6, 1> eigenvalues =
       Eigen::SelfAdjointEigenSolver<Mat6>(0.5 * (softening + softening.transpose())).eigenvalues();
   EXPECT_GT(eigenvalues.minCoeff(), -1e-10 * softening.norm());
+}
+
+// The sparse supernodal Cholesky against a dense solve of the same equations:
+// C_affine - C_relaxed = Xi^T H^+ Xi / V (docs/linear_response.md, "Stress response"), with H^+ Xi
+// from a dense LDL^T of the stiffness_matrix with particle 0 pinned (the former direct solver,
+// written densely). Tangent and moduli agree to round-off.
+TEST(LinearResponse, MatchesADenseSolveOfTheSameEquations) {
+  const JammedPacking& packing = jammed_packing();
+  const LinearSpringDashpot law{1.0, 0.0};
+  const LinearResponse r = linear_response(packing.state, packing.contacts, law);
+  const RigidNetwork rigid = rigid_network(packing.state.particles.size(), packing.contacts);
+  std::vector<double> radius;
+  for (const std::int32_t p : rigid.particles) radius.push_back(packing.state.particles.radius[p]);
+  const Eigen::MatrixXd xi = affine_forces(radius, rigid.contacts, law);
+  const auto size = static_cast<Eigen::Index>(3 * radius.size());
+  const Eigen::MatrixXd h = Eigen::MatrixXd(stiffness_matrix(radius, rigid.contacts, law));
+  const Eigen::Index free = size - 3;  // particle 0 pinned
+  const Eigen::MatrixXd u = h.bottomRightCorner(free, free).ldlt().solve(xi.bottomRows(free));
+  const Mat6 softening = xi.bottomRows(free).transpose() * u / packing.state.box.volume();
+  const Mat6 dense = r.affine_stiffness - softening;
+  EXPECT_LT((dense - r.relaxed_stiffness).norm(), 1e-10 * softening.norm());
+  const ElasticModuli moduli = elastic_moduli(dense, r.stress, r.stiffness_scale);
+  const ElasticModuli path = path_projected_moduli(dense, r.stiffness_scale);
+  const double tolerance = 1e-10 * r.bulk_modulus;
+  EXPECT_NEAR(r.bulk_modulus, moduli.bulk_modulus, tolerance);
+  EXPECT_NEAR(r.first_anisotropy_modulus, moduli.first_anisotropy_modulus, tolerance);
+  EXPECT_NEAR(r.second_anisotropy_modulus, moduli.second_anisotropy_modulus, tolerance);
+  EXPECT_NEAR(r.octahedral_shear_modulus, moduli.octahedral_shear_modulus, tolerance);
+  EXPECT_NEAR(r.path_projected.second_anisotropy_modulus, path.second_anisotropy_modulus,
+              tolerance);
+  EXPECT_NEAR(r.path_projected.octahedral_shear_modulus, path.octahedral_shear_modulus, tolerance);
 }
 
 // The stiffness against finite strains: apply E = +-h E_m (compression) to the box and the
