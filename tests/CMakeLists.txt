@@ -72,9 +72,10 @@ foreach(source ${lammps_tests})
 endforeach()
 
 # --- ParaView (label "viewer") -------------------------------------------------------------------
-# A state's XDMF sidecar opened headless by pvpython (Debian package python3-paraview, not
-# installed by scripts/setup.sh: about 0.5 GB); exit 77 (skipped) where pvpython is absent. The
-# sidecar's XML and datasets are checked everywhere by ConvertTool.* (check_xdmf.py).
+# A jammed state's XDMF sidecar opened headless by pvpython (Debian package python3-paraview,
+# about 0.5 GB: installed by `scripts/setup.sh --viewer` only); exit 77 (skipped) where pvpython
+# is absent. The sidecar's XML and datasets are checked everywhere by ConvertTool.*
+# (check_xdmf.py).
 add_test(NAME xdmf_paraview
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/paraview_open.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(xdmf_paraview PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS viewer)
@@ -92,6 +93,16 @@ add_test(NAME workflow_ensemble
          COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR} --ensemble)
 set_tests_properties(workflow_ensemble PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
                      RUN_SERIAL TRUE LABELS workflow)
+# SLURM (label "slurm"; opt-in): a one-node SLURM cluster started for the test (munged,
+# slurmctld, slurmd from a temporary folder, stopped on exit) runs config/tiny.yaml through
+# workflow/profiles/slurm, and the results must equal a local-profile run's (compare_runs.py).
+# Exit 77 (skipped, "SKIPPED: ..." on stderr) without the Debian packages slurm-wlm and munge
+# (`scripts/setup.sh --slurm`) or without root. About 14 minutes on 2 cores (822 s beside a
+# build, 2026-12-16); `ctest -L slurm` runs it alone, `ctest -LE slurm` leaves it out.
+add_test(NAME workflow_slurm
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/slurm.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(workflow_slurm PROPERTIES TIMEOUT 3600 SKIP_RETURN_CODE 77
+                     RUN_SERIAL TRUE LABELS slurm)
 # Dry runs only (no tool is run; seconds): every shipped config plans its jobs, a misspelt key or a
 # value out of range stops the workflow naming it (workflow/schemas/config.schema.yaml).
 add_test(NAME workflow_config COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/dry_run.py)
