@@ -6,17 +6,21 @@
 // linear response's supernodal Cholesky, on the same pinned Hessian and right-hand sides:
 // conjugate gradients with an incomplete-Cholesky preconditioner, and with Jacobi (the solver
 // linear response used before).
-//   OMP_NUM_THREADS=1 bench_moduli --state relaxed.h5 [--benchmark_repetitions=3 ...]
+//   OMP_NUM_THREADS=1 bench_moduli --state relaxed.h5 [--amplitude 1e-6] [--benchmark_repetitions=3
+//   ...]
 #include <benchmark/benchmark.h>
+#include <cholmod.h>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/state_io.hpp"
@@ -28,7 +32,7 @@ namespace {
 
 using namespace anisogran;
 
-constexpr double kAmplitude = 1e-6;  // probe --moduli's amplitude in the paper's workflow
+double amplitude = 1e-6;  // --amplitude; 1e-6 is probe --moduli's in the paper's workflow
 
 struct Workload {
   Scene scene;
@@ -38,7 +42,8 @@ struct Workload {
   Eigen::SparseMatrix<double> hessian;  // of the rigid network, both triangles
   Eigen::MatrixXd affine_force;         // Xi, with its mean removed (exactly balanced)
   double volume = 0;
-  ProbeModuli dem;  // of the last DEM run
+  ProbeModuli dem;                              // of the last DEM run
+  std::vector<LinearResponseProfile> profiles;  // of every timed linear response
 };
 
 Workload& workload() {
@@ -66,22 +71,29 @@ ElasticModuli moduli_of_displacement(const Eigen::MatrixXd& u) {
 
 void BM_DemProbes(benchmark::State& state) {
   Workload& w = workload();
-  for (auto _ : state) w.dem = probe_moduli(*w.probe, kAmplitude);
+  for (auto _ : state) w.dem = probe_moduli(*w.probe, amplitude);
   std::int64_t steps = 0;
   for (const ProbeResult& p : w.dem.probes)
     steps += p.loading.strain_steps + p.loading.relaxation.steps;
   state.counters["steps"] = static_cast<double>(steps);
-  state.counters["contacts_changed"] = w.dem.contacts_changed() ? 1 : 0;
+  std::int64_t changed = 0;
+  for (const ProbeResult& p : w.dem.probes)
+    changed += p.loading.response.contacts_opened + p.loading.response.contacts_closed;
+  state.counters["contacts_changed"] = static_cast<double>(changed);
   state.counters["vs_linear"] = moduli_difference(w.dem.central, w.linear);
 }
 
 void BM_LinearResponse(benchmark::State& state) {
   Workload& w = workload();
-  for (auto _ : state)
-    benchmark::DoNotOptimize(
-        linear_response(w.probe->reference(), w.probe->reference_contacts(), *w.scene.normal));
+  for (auto _ : state) {
+    const LinearResponse r =
+        linear_response(w.probe->reference(), w.probe->reference_contacts(), *w.scene.normal);
+    w.profiles.push_back(r.profile);
+  }
   state.counters["particles"] = static_cast<double>(w.linear.particles_kept);
   state.counters["contacts"] = static_cast<double>(w.linear.contacts_kept);
+  state.counters["L_nonzeros"] = w.linear.profile.factor_nonzeros;
+  state.counters["GFLOP"] = w.linear.profile.factor_flops * 1e-9;
 }
 
 // Conjugate gradients (Solver) on the six modes to the relative residual 10^-range(0), from
@@ -114,6 +126,141 @@ void BM_IncompleteCholeskyCG(benchmark::State& state) {
   solve_iteratively<Solver>(state, pinned, -w.affine_force.bottomRows(free));
 }
 
+// A CHOLMOD view of a compressed lower triangle (no copy).
+cholmod_sparse cholmod_lower(Eigen::SparseMatrix<double>& lower, int xtype) {
+  cholmod_sparse m{};
+  m.nrow = m.ncol = static_cast<std::size_t>(lower.rows());
+  m.nzmax = static_cast<std::size_t>(lower.nonZeros());
+  m.p = lower.outerIndexPtr();
+  m.i = lower.innerIndexPtr();
+  m.x = lower.valuePtr();
+  m.stype = -1;
+  m.itype = CHOLMOD_INT;
+  m.xtype = xtype;
+  m.dtype = CHOLMOD_DOUBLE;
+  m.sorted = 1;
+  m.packed = 1;
+  return m;
+}
+
+// Supernodal Cholesky factorisation of the pinned Hessian with a chosen fill-reducing ordering,
+// analysis and factorisation timed (no solve): range(0) is CHOLMOD's ordering (2 AMD, 3 METIS,
+// 4 NESDIS) of the 3n-3 unknowns, or 10 + that ordering of the particles' graph (n-1 nodes),
+// each particle's three unknowns then numbered together.
+void BM_CholmodOrdering(benchmark::State& state) {
+  const Workload& w = workload();
+  const Eigen::Index free = w.hessian.rows() - 3;
+  Eigen::SparseMatrix<double> lower =
+      Eigen::SparseMatrix<double>(w.hessian.bottomRightCorner(free, free))
+          .triangularView<Eigen::Lower>();
+  lower.makeCompressed();
+  cholmod_sparse matrix = cholmod_lower(lower, CHOLMOD_REAL);
+  const int method = static_cast<int>(state.range(0));
+  // The particles' graph: block (i, j) of H non-zero.
+  std::vector<Eigen::Triplet<double>> pairs;
+  for (Eigen::Index col = 0; col < lower.outerSize(); col += 3)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(lower, col); it; ++it)
+      pairs.emplace_back(static_cast<int>(it.row() / 3), static_cast<int>(col / 3), 1.0);
+  Eigen::SparseMatrix<double> graph(free / 3, free / 3);
+  graph.setFromTriplets(pairs.begin(), pairs.end());
+  graph.makeCompressed();
+  cholmod_sparse pattern = cholmod_lower(graph, CHOLMOD_PATTERN);
+  double analysis = 0, factorization = 0, flops = 0, nonzeros = 0;
+  for (auto _ : state) {
+    cholmod_common common;
+    cholmod_start(&common);
+    common.print = 0;
+    common.supernodal = CHOLMOD_SUPERNODAL;
+    const auto start = std::chrono::steady_clock::now();
+    cholmod_factor* factor = nullptr;
+    if (method < 10) {
+      common.nmethods = 1;
+      common.method[0].ordering = method;
+      factor = cholmod_analyze(&matrix, &common);
+    } else {
+      std::vector<int> block(static_cast<std::size_t>(free / 3)),
+          perm(static_cast<std::size_t>(free));
+      if (method == 10 + CHOLMOD_AMD)
+        cholmod_amd(&pattern, nullptr, 0, block.data(), &common);
+      else if (method == 10 + CHOLMOD_METIS)
+        cholmod_metis(&pattern, nullptr, 0, 1, block.data(), &common);
+      else {
+        std::vector<int> cparent(block.size()), cmember(block.size());
+        cholmod_nested_dissection(&pattern, nullptr, 0, block.data(), cparent.data(),
+                                  cmember.data(), &common);
+      }
+      for (std::size_t k = 0; k < block.size(); ++k)
+        for (int a = 0; a < 3; ++a) perm[3 * k + static_cast<std::size_t>(a)] = 3 * block[k] + a;
+      common.nmethods = 1;
+      common.method[0].ordering = CHOLMOD_GIVEN;
+      factor = cholmod_analyze_p(&matrix, perm.data(), nullptr, 0, &common);
+    }
+    const auto analysed = std::chrono::steady_clock::now();
+    cholmod_factorize(&matrix, factor, &common);
+    const auto factorized = std::chrono::steady_clock::now();
+    analysis += std::chrono::duration<double>(analysed - start).count();
+    factorization += std::chrono::duration<double>(factorized - analysed).count();
+    flops = common.fl;
+    nonzeros = common.lnz;
+    if (common.status != CHOLMOD_OK) state.SkipWithError("CHOLMOD failed");
+    cholmod_free_factor(&factor, &common);
+    cholmod_finish(&common);
+  }
+  const auto iterations = static_cast<double>(state.iterations());
+  state.counters["analysis_s"] = analysis / iterations;
+  state.counters["factorize_s"] = factorization / iterations;
+  state.counters["GFLOP"] = flops * 1e-9;
+  state.counters["L_nonzeros"] = nonzeros;
+}
+
+// The inverses of the 3x3 diagonal blocks (one per particle) of a symmetric matrix, as a
+// preconditioner of Eigen's ConjugateGradient.
+class BlockJacobi {
+ public:
+  template <typename Matrix>
+  BlockJacobi& analyzePattern(const Matrix&) {
+    return *this;
+  }
+  template <typename Matrix>
+  BlockJacobi& factorize(const Matrix& matrix) {
+    const Eigen::Index blocks = matrix.rows() / 3;
+    inverse_.assign(static_cast<std::size_t>(blocks), Mat3::Zero());
+    std::vector<Mat3> diagonal(static_cast<std::size_t>(blocks), Mat3::Zero());
+    for (Eigen::Index col = 0; col < matrix.outerSize(); ++col)
+      for (typename Matrix::InnerIterator it(matrix, col); it; ++it)
+        if (it.row() / 3 == col / 3)
+          diagonal[static_cast<std::size_t>(col / 3)](it.row() % 3, col % 3) = it.value();
+    for (std::size_t b = 0; b < diagonal.size(); ++b) inverse_[b] = diagonal[b].inverse();
+    return *this;
+  }
+  template <typename Matrix>
+  BlockJacobi& compute(const Matrix& matrix) {
+    return factorize(matrix);
+  }
+  template <typename Rhs>
+  Eigen::VectorXd solve(const Rhs& b) const {
+    Eigen::VectorXd x(b.size());
+    for (std::size_t k = 0; k < inverse_.size(); ++k) {
+      const auto r = static_cast<Eigen::Index>(3 * k);
+      x.segment<3>(r) = inverse_[k] * b.template segment<3>(r);
+    }
+    return x;
+  }
+  Eigen::ComputationInfo info() const { return Eigen::Success; }
+
+ private:
+  std::vector<Mat3> inverse_;
+};
+
+void BM_BlockJacobiCG(benchmark::State& state) {
+  const Workload& w = workload();
+  const Eigen::Index free = w.hessian.rows() - 3;
+  const Eigen::SparseMatrix<double> pinned = w.hessian.bottomRightCorner(free, free);
+  using Solver = Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                                          BlockJacobi>;
+  solve_iteratively<Solver>(state, pinned, -w.affine_force.bottomRows(free));
+}
+
 void BM_JacobiCG(benchmark::State& state) {
   const Workload& w = workload();
   using Solver = Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper>;
@@ -124,47 +271,116 @@ BENCHMARK(BM_DemProbes)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LinearResponse)->Unit(benchmark::kMillisecond)->UseRealTime();
 // Argument: -log10 of the relative residual.
 BENCHMARK(BM_IncompleteCholeskyCG)
+    ->Arg(4)
+    ->Arg(5)
     ->Arg(6)
     ->Arg(8)
     ->Arg(10)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BM_CholmodOrdering)
+    ->Arg(CHOLMOD_AMD)
+    ->Arg(CHOLMOD_METIS)
+    ->Arg(CHOLMOD_NESDIS)
+    ->Arg(10 + CHOLMOD_AMD)
+    ->Arg(10 + CHOLMOD_METIS)
+    ->Arg(10 + CHOLMOD_NESDIS)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_BlockJacobiCG)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_JacobiCG)->Arg(12)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The console table, then the median time of each benchmark and its ratio to linear response's.
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+// The console table, then the median wall-clock and CPU time of each benchmark and its ratio to
+// linear response's (on a shared machine the CPU time is the steadier of the two).
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
-      if (run.run_type == Run::RT_Iteration && !run.error_occurred)
-        seconds_[run.benchmark_name()].push_back(run.real_accumulated_time /
-                                                 static_cast<double>(run.iterations));
+      if (run.run_type == Run::RT_Iteration && !run.error_occurred) {
+        const auto iterations = static_cast<double>(run.iterations);
+        seconds_[run.benchmark_name()].push_back(run.real_accumulated_time / iterations);
+        cpu_seconds_[run.benchmark_name()].push_back(run.cpu_accumulated_time / iterations);
+      }
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    const auto median = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      const std::size_t h = v.size() / 2;
-      return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-    };
-    const auto linear = seconds_.find("BM_LinearResponse/real_time");
+    const std::string linear = "BM_LinearResponse/real_time";
+    const bool has_linear = seconds_.count(linear) > 0;
+    std::printf("%-38s %10s %10s %5s", "median over the repetitions", "wall [s]", "CPU [s]",
+                "runs");
+    if (has_linear) std::printf(" %12s %12s", "wall / LR", "CPU / LR");
+    std::printf("\n");
     for (const auto& [name, times] : seconds_) {
-      std::printf("%-36s median %9.4f s over %zu", name.c_str(), median(times), times.size());
-      if (linear != seconds_.end())
-        std::printf("   %8.2f x linear response", median(times) / median(linear->second));
+      const double cpu = median(cpu_seconds_[name]);
+      std::printf("%-38s %10.4f %10.4f %5zu", name.c_str(), median(times), cpu, times.size());
+      if (has_linear)
+        std::printf(" %12.2f %12.2f", median(times) / median(seconds_[linear]),
+                    cpu / median(cpu_seconds_[linear]));
       std::printf("\n");
     }
     const Workload& w = workload();
+    if (!w.profiles.empty()) {
+      // Median of each stage over the timed linear responses.
+      const auto stage = [&](double LinearResponseProfile::*field) {
+        std::vector<double> v;
+        for (const LinearResponseProfile& p : w.profiles) v.push_back(p.*field);
+        return median(v);
+      };
+      const std::vector<std::pair<const char*, double LinearResponseProfile::*>> stages{
+          {"rigid network", &LinearResponseProfile::network_s},
+          {"contact forces, K, Xi", &LinearResponseProfile::contacts_s},
+          {"assembly (lower triangle)", &LinearResponseProfile::assembly_s},
+          {"symbolic analysis (ordering)", &LinearResponseProfile::analysis_s},
+          {"numeric factorisation", &LinearResponseProfile::factorization_s},
+          {"six solves", &LinearResponseProfile::solve_s},
+          {"stress responses, moduli", &LinearResponseProfile::response_s}};
+      double total = 0;
+      for (const auto& [name, field] : stages) total += stage(field);
+      std::printf("linear response by stage (median of %zu, wall clock):\n", w.profiles.size());
+      for (const auto& [name, field] : stages)
+        std::printf("  %-30s %9.4f s  %5.1f %%\n", name, stage(field),
+                    100.0 * stage(field) / total);
+      const LinearResponseProfile& p = w.linear.profile;
+      std::printf(
+          "  pinned Hessian: %.0f unknowns, %.4g non-zeros (lower); L: %.4g non-zeros, "
+          "%.3g GFLOP\n",
+          static_cast<double>(3 * w.linear.particles_kept - 3), p.matrix_nonzeros,
+          p.factor_nonzeros, p.factor_flops * 1e-9);
+    }
+    if (w.dem.central.bulk_modulus != 0) {
+      const ElasticModuli& d = w.dem.central;
+      const ElasticModuli& l = w.linear.path_projected;
+      const double b = l.bulk_modulus;
+      std::printf("moduli        %14s %14s %12s\n", "DEM (central)", "linear resp.", "diff / B");
+      const auto row = [&](const char* name, double dem, double lr) {
+        std::printf("  %-11s %14.7g %14.7g %12.3g\n", name, dem, lr, (dem - lr) / b);
+      };
+      row("B", d.bulk_modulus, l.bulk_modulus);
+      row("A1", d.first_anisotropy_modulus, l.first_anisotropy_modulus);
+      row("A2", d.second_anisotropy_modulus, l.second_anisotropy_modulus);
+      row("G^oct", d.octahedral_shear_modulus, l.octahedral_shear_modulus);
+      for (const ProbeResult& p : w.dem.probes)
+        std::printf("  probe %-10s %+g: %lld contacts opened, %lld closed\n",
+                    to_string(p.mode).c_str(), p.applied_strain,
+                    static_cast<long long>(p.loading.response.contacts_opened),
+                    static_cast<long long>(p.loading.response.contacts_closed));
+    }
     if (w.dem.central.bulk_modulus != 0)
       std::printf(
           "DEM (a = %g) vs linear response: largest moduli difference %.3g B, contacts %s\n",
-          kAmplitude, moduli_difference(w.dem.central, w.linear),
+          amplitude, moduli_difference(w.dem.central, w.linear),
           w.dem.contacts_changed() ? "changed" : "unchanged");
   }
 
  private:
-  std::map<std::string, std::vector<double>> seconds_;
+  std::map<std::string, std::vector<double>> seconds_, cpu_seconds_;
 };
 
 }  // namespace
@@ -172,10 +388,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   std::string path;
-  for (int a = 1; a + 1 < argc; ++a)
+  for (int a = 1; a + 1 < argc; ++a) {
     if (std::string(argv[a]) == "--state") path = argv[a + 1];
+    if (std::string(argv[a]) == "--amplitude") amplitude = std::stod(argv[a + 1]);
+  }
   if (path.empty()) {
-    std::cerr << "usage: bench_moduli --state relaxed.h5 [benchmark options]\n";
+    std::cerr << "usage: bench_moduli --state relaxed.h5 [--amplitude 1e-6] [benchmark options]\n";
     return 2;
   }
   try {

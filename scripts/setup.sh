@@ -23,6 +23,10 @@ packages=(
   build-essential cmake g++ pkg-config
   libeigen3-dev libhdf5-dev libcli11-dev libyaml-cpp-dev
   libsuitesparse-dev  # CHOLMOD: linear response's sparse Cholesky (lib/probes)
+  # An optimised BLAS for CHOLMOD's dense supernodal blocks: with Debian's default reference BLAS
+  # linear response at N = 9261 takes 7 times the CPU time (docs/performance.md). The serial build,
+  # so that it starts no threads of its own beside the engine's OpenMP threads.
+  libopenblas0-serial
   libgtest-dev libgmock-dev libbenchmark-dev
   snakemake python3-h5py python3-numpy python3-matplotlib python3-yaml hdf5-tools
   lammps  # tests/tools/test_convert.cpp (label lammps): LAMMPS reads exported states, run 0

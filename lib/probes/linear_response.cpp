@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -15,6 +16,14 @@
 namespace anisogran {
 
 namespace {
+
+// Seconds since `start`, and `start` moved to now.
+double lap(std::chrono::steady_clock::time_point& start) {
+  const auto now = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(now - start).count();
+  start = now;
+  return seconds;
+}
 
 // Frictionless spheres in 3D need at least 4 contacts to be held in place (section 2.1).
 constexpr int kMinimumContacts = 4;
@@ -223,12 +232,15 @@ Eigen::VectorXd supernodal_pivots(const cholmod_factor& factor) {
 // beyond the translations: Error.
 Eigen::MatrixXd solve_pinned(std::size_t n, const ContactList& contacts,
                              const std::vector<Mat3>& stiffness, double mean_stiffness,
-                             const Eigen::MatrixXd& affine_force) {
+                             const Eigen::MatrixXd& affine_force, LinearResponseProfile& profile) {
   Eigen::MatrixXd displacement = Eigen::MatrixXd::Zero(affine_force.rows(), affine_force.cols());
   if (n < 2) return displacement;
+  auto clock = std::chrono::steady_clock::now();
   Eigen::SparseMatrix<double> pinned =
       assemble_hessian(n, contacts, stiffness, 1, Triangles::lower);
   pinned.makeCompressed();
+  profile.assembly_s = lap(clock);
+  profile.matrix_nonzeros = static_cast<double>(pinned.nonZeros());
   cholmod_sparse matrix{};
   matrix.nrow = matrix.ncol = static_cast<std::size_t>(pinned.rows());
   matrix.nzmax = static_cast<std::size_t>(pinned.nonZeros());
@@ -244,7 +256,20 @@ Eigen::MatrixXd solve_pinned(std::size_t n, const ContactList& contacts,
 
   Cholmod cholmod;
   cholmod_common& common = cholmod.common();
+  // METIS nested dissection alone: CHOLMOD's default tries AMD first and keeps the better, but on
+  // a 3D contact network AMD's factor costs 2.6 times METIS's flops (docs/performance.md), so the
+  // trial is wasted. Where CHOLMOD was built without METIS, its default.
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_METIS;
   cholmod.factor() = cholmod_analyze(&matrix, &common);
+  if (cholmod.factor() == nullptr && common.status == CHOLMOD_NOT_INSTALLED) {
+    common.nmethods = 0;
+    common.status = CHOLMOD_OK;
+    cholmod.factor() = cholmod_analyze(&matrix, &common);
+  }
+  profile.analysis_s = lap(clock);
+  profile.factor_flops = common.fl;
+  profile.factor_nonzeros = common.lnz;
   if (cholmod.factor() != nullptr) cholmod_factorize(&matrix, cholmod.factor(), &common);
   const double threshold = kFloppyPivot * mean_stiffness;
   const auto describe = [&] {
@@ -275,6 +300,7 @@ Eigen::MatrixXd solve_pinned(std::size_t n, const ContactList& contacts,
                "state is not a relaxed, jammed packing";
     throw Error(message.str());
   }
+  profile.factorization_s = lap(clock);
 
   const auto free = static_cast<Eigen::Index>(3 * n - 3);
   Eigen::MatrixXd rhs = -affine_force.bottomRows(free);
@@ -293,6 +319,7 @@ Eigen::MatrixXd solve_pinned(std::size_t n, const ContactList& contacts,
   displacement.bottomRows(free) =
       Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(solution->x), free, rhs.cols());
   cholmod_free_dense(&solution, &common);
+  profile.solve_s = lap(clock);
   return displacement;
 }
 }  // namespace
@@ -409,8 +436,11 @@ LinearResponse linear_response(const PackingState& state, const ContactList& con
                 " m^3; expected finite and > 0");
 
   LinearResponse response;
+  LinearResponseProfile& profile = response.profile;
+  auto clock = std::chrono::steady_clock::now();
   response.stiffness_scale = stiffness_scale(law, mean_radius(state.particles));
   RigidNetwork network = rigid_network(particle_count, contacts);
+  profile.network_s = lap(clock);
   const std::size_t n = network.particles.size();
   if (n == 0)
     throw Error("linear response: no rigid contact network: all " + std::to_string(particle_count) +
@@ -442,9 +472,11 @@ LinearResponse linear_response(const PackingState& state, const ContactList& con
   const Eigen::MatrixXd affine_force = affine_forces_of(n, network.contacts, stiffness);
   std::array<Mat3, 6> extension;
   for (int m = 0; m < 6; ++m) extension[static_cast<std::size_t>(m)] = -voigt_strain(m);
+  profile.contacts_s = lap(clock);
   // Non-affine displacements: the forces stay balanced, H u + Xi = 0.
   const Eigen::MatrixXd displacement =
-      solve_pinned(n, network.contacts, stiffness, mean_stiffness, affine_force);
+      solve_pinned(n, network.contacts, stiffness, mean_stiffness, affine_force, profile);
+  clock = std::chrono::steady_clock::now();
 
   // delta sigma = -tr(e) sigma + (1/V) sum_c [dl (x) f n - l (x) K dl], the change of
   // (1/V) sum_c l (x) f(l) n(l) under dl with d(f n)/dl = -K and dV/V = tr e.
@@ -481,6 +513,7 @@ LinearResponse linear_response(const PackingState& state, const ContactList& con
   response.octahedral_shear_modulus = relaxed.octahedral_shear_modulus;
   response.path_projected =
       path_projected_moduli(response.relaxed_stiffness, response.stiffness_scale);
+  profile.response_s = lap(clock);
   return response;
 }
 

@@ -92,6 +92,21 @@ ElasticModuli elastic_moduli(const Mat6& stiffness, const Mat3& stress, double s
 // meaningful shear modulus of a nearly isotropic state.
 ElasticModuli path_projected_moduli(const Mat6& stiffness, double stiffness_scale);
 
+// Where one linear_response call spends its time (wall-clock seconds per stage) and the size of
+// its factorisation, for profiling (docs/performance.md, "Linear-response moduli").
+struct LinearResponseProfile {
+  double network_s = 0;        // rigid_network: overlap filter and rattler removal
+  double contacts_s = 0;       // static forces, stress, contact stiffnesses K and Xi
+  double assembly_s = 0;       // the lower triangle of the pinned Hessian (triplets, sort)
+  double analysis_s = 0;       // fill-reducing ordering and symbolic factorisation
+  double factorization_s = 0;  // numeric supernodal factorisation and the pivot check
+  double solve_s = 0;          // the six forward and back substitutions
+  double response_s = 0;       // the six stress responses and the moduli
+  double factor_flops = 0;     // floating-point operations of the numeric factorisation
+  double factor_nonzeros = 0;  // non-zeros of the factor L
+  double matrix_nonzeros = 0;  // non-zeros of the lower triangle of the pinned Hessian
+};
+
 struct LinearResponse {
   // Relaxed moduli (non-affine relaxation included), what the paper's probes measure.
   double bulk_modulus = 0;
@@ -110,6 +125,8 @@ struct LinearResponse {
   std::int64_t rattlers_removed = 0;
   std::int64_t contacts_kept = 0;
   std::int64_t contacts_removed = 0;
+
+  LinearResponseProfile profile;
 };
 
 // Linear response of a relaxed packing: contacts of `contacts` (found by the engine on `state`)
