@@ -27,6 +27,18 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 add_library(CHOLMOD::CHOLMOD UNKNOWN IMPORTED)
 set_target_properties(CHOLMOD::CHOLMOD PROPERTIES IMPORTED_LOCATION ${CHOLMOD_LIBRARY}
                                                   INTERFACE_INCLUDE_DIRECTORIES ${CHOLMOD_INCLUDE_DIR})
+# CHOLMOD's dense blocks run in the BLAS that libblas.so.3 names at run time. Debian's reference
+# (netlib) BLAS makes linear response at N = 9261 about 7 times slower than OpenBLAS
+# (docs/performance.md): say so where that is the one installed.
+set(ANISOGRAN_RUNTIME_BLAS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libblas.so.3)
+if(CMAKE_LIBRARY_ARCHITECTURE AND EXISTS ${ANISOGRAN_RUNTIME_BLAS})
+  file(REAL_PATH ${ANISOGRAN_RUNTIME_BLAS} ANISOGRAN_RUNTIME_BLAS_FILE)
+  if(ANISOGRAN_RUNTIME_BLAS_FILE MATCHES "/blas/libblas\\.so")
+    message(WARNING "libblas.so.3 is the reference BLAS (${ANISOGRAN_RUNTIME_BLAS_FILE}): "
+                    "linear response's factorisation will be about 7 times slower than with "
+                    "OpenBLAS; scripts/setup.sh installs libopenblas0-serial")
+  endif()
+endif()
 
 set(ANISOGRAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ANISOGRAN_NATIVE)
