@@ -1,13 +1,15 @@
 // Elastic moduli of one relaxed, jammed state by the four DEM strain probes of `probe --moduli`
-// (amplitude 1e-6, reference already relaxed) and by linear response on the same reference and
-// contacts, timed in the same run; after the runs it prints the median times, their ratio and the
-// largest difference of the four moduli (docs/performance.md, "Linear-response moduli", gives the
-// commands that make the paper-sized state). Beside them, the iterative solvers measured against
-// linear response's supernodal Cholesky, on the same pinned Hessian and right-hand sides:
-// conjugate gradients with an incomplete-Cholesky preconditioner, and with Jacobi (the solver
-// linear response used before).
-//   OMP_NUM_THREADS=1 bench_moduli --state relaxed.h5 [--amplitude 1e-6] [--benchmark_repetitions=3
-//   ...]
+// (amplitude --amplitude, 1e-6 by default; reference already relaxed) and by linear response on
+// the same reference and contacts, timed in the same run; after the runs it prints the median
+// wall-clock and CPU times and their ratios to linear response's, linear response's time by stage
+// (LinearResponse::profile), and the four moduli of both with the contacts each probe opened and
+// closed (docs/performance.md, "Linear-response moduli", gives the commands that make the
+// paper-sized state). Beside them, on the same pinned Hessian and right-hand sides: CHOLMOD's
+// factorisation with other fill-reducing orderings (BM_CholmodOrdering), and the iterative
+// solvers measured against linear response's supernodal Cholesky, conjugate gradients with an
+// incomplete-Cholesky, a 3x3 block-Jacobi and a Jacobi preconditioner (the last the solver linear
+// response used before).
+//   OMP_NUM_THREADS=1 bench_moduli --state relaxed.h5 [--amplitude 1e-6] [benchmark options]
 #include <benchmark/benchmark.h>
 #include <cholmod.h>
 
