@@ -249,6 +249,7 @@ class BlockJacobi {
     return x;
   }
   Eigen::ComputationInfo info() const { return Eigen::Success; }
+  const std::vector<Mat3>& inverses() const { return inverse_; }
 
  private:
   std::vector<Mat3> inverse_;
@@ -261,6 +262,68 @@ void BM_BlockJacobiCG(benchmark::State& state) {
   using Solver = Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                                           BlockJacobi>;
   solve_iteratively<Solver>(state, pinned, -w.affine_force.bottomRows(free));
+}
+
+// The same block-Jacobi conjugate gradients with the six modes in lockstep: one pass over the
+// matrix per iteration serves all six (each non-zero read once for six products), rows of the six
+// vectors stored together. Every mode iterates until all six reach the relative residual
+// 10^-range(0).
+void BM_LockstepBlockJacobiCG(benchmark::State& state) {
+  const Workload& w = workload();
+  const Eigen::Index free = w.hessian.rows() - 3;
+  Eigen::SparseMatrix<double> pinned = w.hessian.bottomRightCorner(free, free);
+  pinned.makeCompressed();
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>;
+  using Six = Eigen::Matrix<double, 1, 6>;
+  const Block rhs = -w.affine_force.bottomRows(free);
+  const double tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
+  const Six rhs_norm = rhs.colwise().norm();
+  // H p: the matrix is symmetric, so its column j holds row j.
+  const int* start = pinned.outerIndexPtr();
+  const int* row = pinned.innerIndexPtr();
+  const double* value = pinned.valuePtr();
+  const auto product = [&](const Block& p, Block& q) {
+    for (Eigen::Index j = 0; j < free; ++j) {
+      Six sum = Six::Zero();
+      for (int k = start[j]; k < start[j + 1]; ++k) sum += value[k] * p.row(row[k]);
+      q.row(j) = sum;
+    }
+  };
+  Block x(free, 6);
+  std::int64_t iterations = 0;
+  for (auto _ : state) {
+    BlockJacobi preconditioner;
+    preconditioner.compute(pinned);
+    const std::vector<Mat3>& inverse = preconditioner.inverses();
+    const auto precondition = [&](const Block& r, Block& z) {
+      for (std::size_t b = 0; b < inverse.size(); ++b) {
+        const auto at = static_cast<Eigen::Index>(3 * b);
+        z.middleRows<3>(at) = inverse[b] * r.middleRows<3>(at);
+      }
+    };
+    x.setZero();
+    Block r = rhs, z(free, 6), p(free, 6), q(free, 6);
+    precondition(r, z);
+    p = z;
+    Six rz = r.cwiseProduct(z).colwise().sum();
+    iterations = 0;
+    while (iterations < 10 * free) {
+      ++iterations;
+      product(p, q);
+      const Six alpha = rz.cwiseQuotient(p.cwiseProduct(q).colwise().sum());
+      x += p * alpha.asDiagonal();
+      r -= q * alpha.asDiagonal();
+      if ((r.colwise().norm().array() <= tolerance * rhs_norm.array()).all()) break;
+      precondition(r, z);
+      const Six rz_next = r.cwiseProduct(z).colwise().sum();
+      p = z + p * rz_next.cwiseQuotient(rz).asDiagonal();
+      rz = rz_next;
+    }
+  }
+  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(w.affine_force.rows(), 6);
+  u.bottomRows(free) = x;
+  state.counters["iterations"] = static_cast<double>(iterations);
+  state.counters["vs_cholesky"] = moduli_difference(moduli_of_displacement(u), w.linear);
 }
 
 void BM_JacobiCG(benchmark::State& state) {
@@ -290,6 +353,7 @@ BENCHMARK(BM_CholmodOrdering)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_BlockJacobiCG)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LockstepBlockJacobiCG)->Arg(4)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_JacobiCG)->Arg(12)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 double median(std::vector<double> v) {
