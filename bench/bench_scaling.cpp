@@ -7,12 +7,13 @@
 // 1000 particles (dense_packing(10): a gas on a cubic lattice compressed isotropically to
 // nu = 0.70 in 8000 steps and settled by FIRE to a loose equilibrium, as bench_engine prepares its
 // N = 9261 state), i.e. a periodic packing with the base's density and contact network at every
-// size, for the cost of preparing 1000 particles (compressing N = 1e6 would take hours). Its
-// particles are numbered copy by copy; the engine reorders them into cell order at its first list
-// build anyway. `--direct SIDE` adds a state compressed directly from a gas of SIDE^3 particles,
-// to see whether the tiling changes the cost per particle; a --tiles entry AxBxC, an elongated
-// box (e.g. 250x2x2: N = 1e6 with the cross-section of N = 4000), to separate the cost of the
-// total size from that of the size of a slab of cells (the engine numbers cells x slowest).
+// size, for the cost of preparing 1000 particles (compressing N = 1e6 the same way: 1.3e10
+// particle-steps, half an hour). Its particles are numbered copy by copy; the engine reorders
+// them into cell order at its first list build anyway. `--direct SIDE` adds a state compressed
+// directly from a gas of SIDE^3 particles, to see whether the tiling changes the cost per particle;
+// a --tiles entry AxBxC, an elongated box (e.g. 250x2x2: N = 1e6 with the cross-section of N =
+// 4000), to separate the cost of the total size from that of the size of a slab of cells (the
+// engine numbers cells x slowest).
 //
 // Every size runs the same strain window: --steps steps of shear (after --warmup untimed ones)
 // from a fresh simulation of the state, repeated until about --particle-steps particle-steps are
