@@ -39,6 +39,8 @@ study:
     fire: {options: {relax-method: fire}}
     fire_k1e-12: {options: {relax-method: fire, kinetic-tolerance: 1.0e-12, force-tolerance: 1.0e-9}}
     # the scene's dynamics until E_kin/E_el < switch, then FIRE to the default criteria
+    hybrid_s1e-2: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-2}}
+    hybrid_s3e-3: {options: {relax-method: hybrid, switch-kinetic-ratio: 3.0e-3}}
     hybrid_s1e-3: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-3}}
     hybrid_s1e-4: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-4}}
     hybrid_s1e-5: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-5}}
@@ -51,7 +53,8 @@ study:
     compression_rate: {values: [300, 100], most_accurate: 100}
     relaxation:
       values: [damped_k1e-6, damped_k1e-7, damped, damped_k1e-10, damped_gb1, damped_gb0.01, fire,
-               fire_k1e-12, hybrid_s1e-3, hybrid_s1e-4, hybrid_s1e-5]
+               fire_k1e-12, hybrid_s1e-2, hybrid_s3e-3, hybrid_s1e-3, hybrid_s1e-4,
+               hybrid_s1e-5]
       most_accurate: damped_k1e-10
     amplitude: {values: [1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3], most_accurate: 1.0e-7}
     probe_steps: {values: [100, 1000, 10000], most_accurate: 10000}
