@@ -26,6 +26,13 @@ endfunction()
 
 anisogran_module(core Eigen3::Eigen hdf5::hdf5 CLI11::CLI11 yaml-cpp OpenMP::OpenMP_CXX)
 target_include_directories(anisogran_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+# The column names and units of the tools' series: lib/core/columns.yaml (one source of truth, also
+# read by the workflow's scripts) becomes the header anisogran/columns.hpp.
+include(core/columns.cmake)
+anisogran_generate_columns(${CMAKE_CURRENT_SOURCE_DIR}/core/columns.yaml
+                           ${CMAKE_CURRENT_SOURCE_DIR}/core/columns.hpp.in
+                           ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(anisogran_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 anisogran_module(scene anisogran_core)
 # The paper's scene text is compiled in from config/scenes/paper.yaml (one source of truth).
 file(READ ${PROJECT_SOURCE_DIR}/config/scenes/paper.yaml ANISOGRAN_PAPER_SCENE)
