@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "anisogran/columns.hpp"
 #include "core/state.hpp"
 
 namespace anisogran {
@@ -22,6 +23,8 @@ struct Series {
   // Throws Error if the name is empty, taken, contains '/', ',' or a control
   // character (it names an HDF5 dataset and a CSV header field), or if rows exist.
   void add_column(const std::string& name, const std::string& unit);
+  // A column of the registry (lib/core/columns.yaml), in its unit.
+  void add_column(const Column& column) { add_column(column.name, column.unit); }
   // Appends one row; values in column order. Throws Error on size mismatch or non-finite values.
   void append_row(const std::vector<double>& row);
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }

@@ -1,10 +1,12 @@
 #include "measures/measure.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <sstream>
+#include <string_view>
 
 #include "measures/energy.hpp"
 #include "measures/fabric.hpp"
@@ -15,107 +17,120 @@ namespace anisogran {
 
 namespace {
 
-struct Column {
-  std::string name;
-  std::string unit;
+// A column of the registry (lib/core/columns.yaml) and its value in a measurement.
+struct Field {
+  Column column;
   std::function<double(const Measurement&)> value;
 };
 
 // The one table behind measurement_columns, measurement_row and format_measurement, so that
 // names, units and values cannot drift apart.
-std::vector<Column> build_columns() {
-  std::vector<Column> table;
-  const auto add = [&table](std::string name, std::string unit,
-                            std::function<double(const Measurement&)> value) {
-    table.push_back({std::move(name), std::move(unit), std::move(value)});
+std::vector<Field> build_fields() {
+  std::vector<Field> table;
+  const auto add = [&table](const Column& c, std::function<double(const Measurement&)> value) {
+    table.push_back({c, std::move(value)});
   };
   const auto count = [](std::int64_t n) { return static_cast<double>(n); };
-  const char* const axes[3] = {"x", "y", "z"};
   // Components of a symmetric tensor in the order xx, yy, zz, xy, yz, zx.
-  const auto add_tensor = [&add](const std::string& prefix, const std::string& unit,
+  const auto add_tensor = [&add](const std::array<Column, 6>& components,
                                  Mat3 Measurement::*tensor) {
-    const char* const names[6] = {"xx", "yy", "zz", "xy", "yz", "zx"};
     const int rows[6] = {0, 1, 2, 0, 1, 2}, cols[6] = {0, 1, 2, 1, 2, 0};
     for (int k = 0; k < 6; ++k)
-      add(prefix + "_" + names[k], unit,
+      add(components[k],
           [tensor, r = rows[k], c = cols[k]](const Measurement& m) { return (m.*tensor)(r, c); });
   };
-  const auto add_eigenvalues = [&add](const std::string& prefix, const std::string& unit,
-                                      Vec3 Measurement::*eigenvalues) {
+  const auto add_eigenvalues = [&add](const std::array<Column, 3>& eigenvalues,
+                                      Vec3 Measurement::*values) {
     for (int k = 0; k < 3; ++k)
-      add(prefix + "_eigenvalue_" + std::to_string(k + 1), unit,
-          [eigenvalues, k](const Measurement& m) { return (m.*eigenvalues)[k]; });
+      add(eigenvalues[k], [values, k](const Measurement& m) { return (m.*values)[k]; });
+  };
+  const auto add_axes = [&add](const std::array<Column, 3>& axes, Vec3 Measurement::*values) {
+    for (int a = 0; a < 3; ++a)
+      add(axes[a], [values, a](const Measurement& m) { return (m.*values)[a]; });
   };
 
-  add("time", "s", [](const Measurement& m) { return m.time; });
-  add("step", "1", [count](const Measurement& m) { return count(m.step); });
-  for (int a = 0; a < 3; ++a)
-    add(std::string("box_length_") + axes[a], "m",
-        [a](const Measurement& m) { return m.box_lengths[a]; });
-  add("box_volume", "m^3", [](const Measurement& m) { return m.box_volume; });
-  for (int a = 0; a < 3; ++a)
-    add(std::string("box_strain_") + axes[a], "1",
-        [a](const Measurement& m) { return m.box_strain[a]; });
-  add("volumetric_strain", "1", [](const Measurement& m) { return m.volumetric_strain; });
-  add("deviatoric_strain", "1", [](const Measurement& m) { return m.deviatoric_strain; });
-  add("mean_radius", "m", [](const Measurement& m) { return m.mean_radius; });
-  add("volume_fraction", "1", [](const Measurement& m) { return m.volume_fraction; });
+  add(column::time, [](const Measurement& m) { return m.time; });
+  add(column::step, [count](const Measurement& m) { return count(m.step); });
+  add_axes({column::box_length_x, column::box_length_y, column::box_length_z},
+           &Measurement::box_lengths);
+  add(column::box_volume, [](const Measurement& m) { return m.box_volume; });
+  add_axes({column::box_strain_x, column::box_strain_y, column::box_strain_z},
+           &Measurement::box_strain);
+  add(column::volumetric_strain, [](const Measurement& m) { return m.volumetric_strain; });
+  add(column::deviatoric_strain, [](const Measurement& m) { return m.deviatoric_strain; });
+  add(column::mean_radius, [](const Measurement& m) { return m.mean_radius; });
+  add(column::volume_fraction, [](const Measurement& m) { return m.volume_fraction; });
 
-  add("particles", "1", [count](const Measurement& m) { return count(m.coordination.particles); });
-  add("contacts", "1", [count](const Measurement& m) { return count(m.coordination.contacts); });
-  add("contact_pairs", "1", [count](const Measurement& m) { return count(m.contact_pairs); });
-  add("contacts_m1", "1",
+  add(column::particles, [count](const Measurement& m) { return count(m.coordination.particles); });
+  add(column::contacts, [count](const Measurement& m) { return count(m.coordination.contacts); });
+  add(column::contact_pairs, [count](const Measurement& m) { return count(m.contact_pairs); });
+  add(column::contacts_m1,
       [count](const Measurement& m) { return count(m.coordination.contacts_of_one); });
-  add("contacts_m2", "1",
+  add(column::contacts_m2,
       [count](const Measurement& m) { return count(m.coordination.contacts_of_two); });
-  add("contacts_m3", "1",
+  add(column::contacts_m3,
       [count](const Measurement& m) { return count(m.coordination.contacts_of_three); });
-  add("particles_n4", "1",
+  add(column::particles_n4,
       [count](const Measurement& m) { return count(m.coordination.non_rattlers); });
-  add("contacts_m4", "1",
+  add(column::contacts_m4,
       [count](const Measurement& m) { return count(m.coordination.contacts_of_non_rattlers); });
-  add("contacts_m4p", "1",
+  add(column::contacts_m4p,
       [count](const Measurement& m) { return count(m.coordination.reduced_contacts); });
-  add("coordination_number", "1",
+  add(column::coordination_number,
       [](const Measurement& m) { return m.coordination.coordination_number; });
-  add("corrected_coordination_number", "1",
+  add(column::corrected_coordination_number,
       [](const Measurement& m) { return m.coordination.corrected_coordination_number; });
-  add("reduced_coordination_number", "1",
+  add(column::reduced_coordination_number,
       [](const Measurement& m) { return m.coordination.reduced_coordination_number; });
-  add("rattler_fraction", "1",
+  add(column::rattler_fraction,
       [](const Measurement& m) { return m.coordination.rattler_fraction; });
 
-  add("stiffness_scale", "Pa", [](const Measurement& m) { return m.stiffness_scale; });
-  add_tensor("stress", "Pa", &Measurement::stress);
-  add_eigenvalues("stress", "Pa", &Measurement::stress_eigenvalues);
-  add("pressure", "Pa", [](const Measurement& m) { return m.pressure; });
-  add("deviatoric_stress", "Pa", [](const Measurement& m) { return m.deviatoric_stress; });
-  add("scaled_pressure", "1", [](const Measurement& m) { return m.scaled_pressure; });
-  add("scaled_deviatoric_stress", "1",
+  add(column::stiffness_scale, [](const Measurement& m) { return m.stiffness_scale; });
+  add_tensor({column::stress_xx, column::stress_yy, column::stress_zz, column::stress_xy,
+              column::stress_yz, column::stress_zx},
+             &Measurement::stress);
+  add_eigenvalues(
+      {column::stress_eigenvalue_1, column::stress_eigenvalue_2, column::stress_eigenvalue_3},
+      &Measurement::stress_eigenvalues);
+  add(column::pressure, [](const Measurement& m) { return m.pressure; });
+  add(column::deviatoric_stress, [](const Measurement& m) { return m.deviatoric_stress; });
+  add(column::scaled_pressure, [](const Measurement& m) { return m.scaled_pressure; });
+  add(column::scaled_deviatoric_stress,
       [](const Measurement& m) { return m.scaled_deviatoric_stress; });
-  add("stress_ratio", "1", [](const Measurement& m) { return m.stress_ratio; });
+  add(column::stress_ratio, [](const Measurement& m) { return m.stress_ratio; });
 
-  add_tensor("fabric", "1", &Measurement::fabric);
-  add_eigenvalues("fabric", "1", &Measurement::fabric_eigenvalues);
-  add("isotropic_fabric", "1", [](const Measurement& m) { return m.isotropic_fabric; });
-  add("deviatoric_fabric", "1", [](const Measurement& m) { return m.deviatoric_fabric; });
-  add_tensor("orientation_fabric", "1", &Measurement::orientation_fabric);
-  add_eigenvalues("orientation_fabric", "1", &Measurement::orientation_fabric_eigenvalues);
-  add("deviatoric_orientation_fabric", "1",
+  add_tensor({column::fabric_xx, column::fabric_yy, column::fabric_zz, column::fabric_xy,
+              column::fabric_yz, column::fabric_zx},
+             &Measurement::fabric);
+  add_eigenvalues(
+      {column::fabric_eigenvalue_1, column::fabric_eigenvalue_2, column::fabric_eigenvalue_3},
+      &Measurement::fabric_eigenvalues);
+  add(column::isotropic_fabric, [](const Measurement& m) { return m.isotropic_fabric; });
+  add(column::deviatoric_fabric, [](const Measurement& m) { return m.deviatoric_fabric; });
+  add_tensor(
+      {column::orientation_fabric_xx, column::orientation_fabric_yy, column::orientation_fabric_zz,
+       column::orientation_fabric_xy, column::orientation_fabric_yz, column::orientation_fabric_zx},
+      &Measurement::orientation_fabric);
+  add_eigenvalues({column::orientation_fabric_eigenvalue_1, column::orientation_fabric_eigenvalue_2,
+                   column::orientation_fabric_eigenvalue_3},
+                  &Measurement::orientation_fabric_eigenvalues);
+  add(column::deviatoric_orientation_fabric,
       [](const Measurement& m) { return m.deviatoric_orientation_fabric; });
-  add_eigenvalues("normalized_fabric", "1", &Measurement::normalized_fabric_eigenvalues);
-  add("g3", "1", [](const Measurement& m) { return m.g3; });
+  add_eigenvalues({column::normalized_fabric_eigenvalue_1, column::normalized_fabric_eigenvalue_2,
+                   column::normalized_fabric_eigenvalue_3},
+                  &Measurement::normalized_fabric_eigenvalues);
+  add(column::g3, [](const Measurement& m) { return m.g3; });
 
-  add("kinetic_energy", "J", [](const Measurement& m) { return m.kinetic_energy; });
-  add("elastic_energy", "J", [](const Measurement& m) { return m.elastic_energy; });
-  add("mean_overlap", "m", [](const Measurement& m) { return m.mean_overlap; });
-  add("max_overlap", "m", [](const Measurement& m) { return m.max_overlap; });
-  add("max_relative_overlap", "1", [](const Measurement& m) { return m.max_relative_overlap; });
+  add(column::kinetic_energy, [](const Measurement& m) { return m.kinetic_energy; });
+  add(column::elastic_energy, [](const Measurement& m) { return m.elastic_energy; });
+  add(column::mean_overlap, [](const Measurement& m) { return m.mean_overlap; });
+  add(column::max_overlap, [](const Measurement& m) { return m.max_overlap; });
+  add(column::max_relative_overlap, [](const Measurement& m) { return m.max_relative_overlap; });
   return table;
 }
 
-const std::vector<Column>& columns() {
-  static const std::vector<Column> table = build_columns();
+const std::vector<Field>& fields() {
+  static const std::vector<Field> table = build_fields();
   return table;
 }
 
@@ -164,39 +179,42 @@ Measurement measure(const PackingState& state, const ContactList& contacts, cons
   m.max_overlap = overlaps.max_overlap;
   m.max_relative_overlap = overlaps.max_relative_overlap;
 
-  for (const Column& column : columns()) {
-    const double value = column.value(m);
+  for (const Field& field : fields()) {
+    const double value = field.value(m);
     if (!std::isfinite(value))
-      throw Error("measure: " + column.name + " = " + std::to_string(value) + " at step " +
-                  std::to_string(state.step) + "; expected a finite value (check radii, masses " +
+      throw Error("measure: " + std::string(field.column.name) + " = " + std::to_string(value) +
+                  " at step " + std::to_string(state.step) +
+                  "; expected a finite value (check radii, masses " +
                   "and velocities of the state)");
   }
   return m;
 }
 
-std::vector<std::pair<std::string, std::string>> measurement_columns() {
-  std::vector<std::pair<std::string, std::string>> result;
-  result.reserve(columns().size());
-  for (const Column& column : columns()) result.emplace_back(column.name, column.unit);
+std::vector<Column> measurement_columns() {
+  std::vector<Column> result;
+  result.reserve(fields().size());
+  for (const Field& field : fields()) result.push_back(field.column);
   return result;
 }
 
 std::vector<double> measurement_row(const Measurement& measurement) {
   std::vector<double> row;
-  row.reserve(columns().size());
-  for (const Column& column : columns()) row.push_back(column.value(measurement));
+  row.reserve(fields().size());
+  for (const Field& field : fields()) row.push_back(field.value(measurement));
   return row;
 }
 
 std::string format_measurement(const Measurement& measurement) {
   std::size_t width = 0;
-  for (const Column& column : columns()) width = std::max(width, column.name.size());
+  for (const Field& field : fields())
+    width = std::max(width, std::string_view(field.column.name).size());
   std::ostringstream text;
-  for (const Column& column : columns()) {
+  for (const Field& field : fields()) {
     char value[32];
-    std::snprintf(value, sizeof value, "%.10g", column.value(measurement));
-    text << column.name << std::string(width - column.name.size(), ' ') << " = " << value << " ["
-         << column.unit << "]\n";
+    std::snprintf(value, sizeof value, "%.10g", field.value(measurement));
+    const std::string_view name = field.column.name;
+    text << name << std::string(width - name.size(), ' ') << " = " << value << " ["
+         << field.column.unit << "]\n";
   }
   return text.str();
 }

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "anisogran/columns.hpp"
 #include "core/state.hpp"
 #include "measures/contact.hpp"
 #include "measures/coordination.hpp"
@@ -60,8 +61,8 @@ struct Measurement {
 Measurement measure(const PackingState& state, const ContactList& contacts, const Scene& scene,
                     const Mat3& reference_H0 = undrained_shear_reference());
 
-// (name, unit) of each column, in the order of measurement_row; unit "1" when non-dimensional.
-std::vector<std::pair<std::string, std::string>> measurement_columns();
+// The columns (lib/core/columns.yaml: name, unit), in the order of measurement_row.
+std::vector<Column> measurement_columns();
 std::vector<double> measurement_row(const Measurement& measurement);
 
 // "name = value [unit]" lines, names aligned, one per column.

@@ -114,11 +114,11 @@ struct CompressionData {
 };
 
 CompressionData read_compression(const SourcedSeries& s) {
-  const auto nu = checked_column(s, "volume_fraction");
-  const auto pressure = checked_column(s, "scaled_pressure");
-  const auto coordination = checked_column(s, "corrected_coordination_number");
-  const auto rattlers = checked_column(s, "rattler_fraction");
-  const auto fabric = checked_column(s, "isotropic_fabric");
+  const auto nu = checked_column(s, column::volume_fraction);
+  const auto pressure = checked_column(s, column::scaled_pressure);
+  const auto coordination = checked_column(s, column::corrected_coordination_number);
+  const auto rattlers = checked_column(s, column::rattler_fraction);
+  const auto fabric = checked_column(s, column::isotropic_fabric);
   std::string description;
   std::vector<std::size_t> rows;
   // Only jammed states carry the relations: P* > 0 and a load-bearing network.
@@ -332,21 +332,21 @@ ModuliData read_moduli(const std::vector<SourcedSeries>& tables) {
       const auto values = checked_column(table, name);
       to.insert(to.end(), values.begin(), values.end());
     };
-    append(strain, "deviatoric_strain");
-    append(nu, "volume_fraction");
-    append(fabric, "isotropic_fabric");
-    append(deviatoric_fabric, "deviatoric_fabric");
-    append(deviatoric_stress, "scaled_deviatoric_stress");
-    append(bulk, "bulk_modulus");
-    append(first, "first_anisotropy_modulus");
-    append(second, "second_anisotropy_modulus");
-    append(shear, "octahedral_shear_modulus");
+    append(strain, column::deviatoric_strain);
+    append(nu, column::volume_fraction);
+    append(fabric, column::isotropic_fabric);
+    append(deviatoric_fabric, column::deviatoric_fabric);
+    append(deviatoric_stress, column::scaled_deviatoric_stress);
+    append(bulk, column::bulk_modulus);
+    append(first, column::first_anisotropy_modulus);
+    append(second, column::second_anisotropy_modulus);
+    append(shear, column::octahedral_shear_modulus);
     description += (description.empty() ? "" : ", ") + table.source;
   }
   for (std::size_t i = 0; i < bulk.size(); ++i)
     if (!(bulk[i] > 0))
-      throw Error("moduli tables (" + description + "): row " + std::to_string(i) +
-                  " has bulk_modulus " + format_number(bulk[i]) +
+      throw Error("moduli tables (" + description + "): row " + std::to_string(i) + " has " +
+                  column::bulk_modulus.name + " " + format_number(bulk[i]) +
                   ", expected > 0 (a jammed state); the ratios A/B, G/B need it");
   const auto v = [](std::vector<double>& values) {
     return VectorXd(Eigen::Map<VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
@@ -405,7 +405,7 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
           return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
                            linear.rss};
         });
-    NamedFit fit{"bulk_modulus",
+    NamedFit fit{column::bulk_modulus,
                  "Eq. (B)",
                  d.description,
                  fit_nonlinear({what + ": B vs F_v, nu (Eq. (B))",
@@ -419,14 +419,15 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
     calibration.fits.push_back(fit);
   } else {
     calibration.notes.push_back(
-        "bulk_modulus (Eq. (B)) not fitted: it needs d ln F_v / d(-eps_v) from the compression "
-        "branch (--compression)");
+        std::string(column::bulk_modulus.name) +
+        " (Eq. (B)) not fitted: it needs d ln F_v / d(-eps_v) from the compression branch "
+        "(--compression)");
   }
 
   const VectorXd bulk_times_fabric = d.bulk.array() * d.deviatoric_fabric.array();
   {
     NamedFit fit{
-        "first_anisotropy_modulus",
+        column::first_anisotropy_modulus,
         "Eq. (A_1)",
         d.description,
         fit_proportional(what + ": A_1 vs B F_dev (Eq. (A_1))", "a_I", bulk_times_fabric, d.first),
@@ -435,7 +436,7 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
     calibration.fits.push_back(fit);
   }
   {
-    NamedFit fit{"second_anisotropy_modulus",
+    NamedFit fit{column::second_anisotropy_modulus,
                  "Eq. (A_2)",
                  d.description,
                  fit_proportional(what + ": A_2 vs B F_dev (Eq. (A_2))", "a_II", bulk_times_fabric,
@@ -497,7 +498,7 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
                                 "; reduced Eq. (G) fit: F_v^min = " + format_number(fabric_min) +
                                 " and F_v^alpha = " + format_number(fabric_scale) +
                                 " held at the grid-search values, only (G/B)_max and g_I fitted");
-    NamedFit fit{"octahedral_shear_modulus",
+    NamedFit fit{column::octahedral_shear_modulus,
                  "Eq. (G) with (G/B)_ini from Eq. (iso_GB); F_v^min, F_v^alpha held (see notes)",
                  d.description,
                  fit_nonlinear({what + ": G/B vs sigma*_dev F_dev, F_v^min and F_v^alpha held",
@@ -522,7 +523,7 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
   VectorXd start(4);
   start << iso.value, g_I.value;
   NamedFit fit{
-      "octahedral_shear_modulus",
+      column::octahedral_shear_modulus,
       "Eq. (G) with (G/B)_ini from Eq. (iso_GB)",
       d.description,
       fit_nonlinear({what + ": G/B vs F_v and sigma*_dev F_dev (Eqs. (iso_GB), (G))",
@@ -562,21 +563,21 @@ void fit_shear(const std::vector<SourcedSeries>& series, const CalibrationOption
                Calibration& calibration) {
   ModelParameters& model = calibration.model;
   for (const auto& s : series) {
-    const auto strain = checked_column(s, "deviatoric_strain");
-    const auto nu = checked_column(s, "volume_fraction");
-    const auto ratio = checked_column(s, "stress_ratio");
-    const auto fabric = checked_column(s, "deviatoric_fabric");
+    const auto strain = checked_column(s, column::deviatoric_strain);
+    const auto nu = checked_column(s, column::volume_fraction);
+    const auto ratio = checked_column(s, column::stress_ratio);
+    const auto fabric = checked_column(s, column::deviatoric_fabric);
     for (std::size_t i = 1; i < strain.size(); ++i)
       if (!(strain[i] > strain[i - 1]))
-        throw Error(s.source +
-                    ": column 'deviatoric_strain' must increase strictly along a "
-                    "monotonic shear series, but row " +
+        throw Error(s.source + ": column '" + column::deviatoric_strain.name +
+                    "' must increase strictly along a monotonic shear series, but row " +
                     std::to_string(i) + " has " + format_number(strain[i]) + " after " +
                     format_number(strain[i - 1]));
     const auto [low, high] = std::minmax_element(nu.begin(), nu.end());
     if (nu.empty() || *high - *low > 1e-6 * *high)
-      throw Error(s.source + ": column 'volume_fraction' varies from " + format_number(*low) +
-                  " to " + format_number(*high) + "; expected one isochoric shear series");
+      throw Error(s.source + ": column '" + column::volume_fraction.name + "' varies from " +
+                  format_number(*low) + " to " + format_number(*high) +
+                  "; expected one isochoric shear series");
     const double volume_fraction = nu.front();
     const std::string description = s.source + " (" + std::to_string(strain.size()) + " rows)";
     const auto v = [](const std::vector<double>& values) {

@@ -309,12 +309,19 @@ std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState&
 
 Series path_series(const std::vector<PathPoint>& points) {
   Series series;
-  const char* names[] = {
-      "deviatoric_strain",        "volumetric_strain",         "volume_fraction",
-      "scaled_pressure",          "scaled_deviatoric_stress",  "stress_ratio",
-      "isotropic_fabric",         "deviatoric_fabric",         "bulk_modulus",
-      "first_anisotropy_modulus", "second_anisotropy_modulus", "octahedral_shear_modulus"};
-  for (const char* name : names) series.add_column(name, "1");
+  const Column names[] = {column::deviatoric_strain,
+                          column::volumetric_strain,
+                          column::volume_fraction,
+                          column::scaled_pressure,
+                          column::scaled_deviatoric_stress,
+                          column::stress_ratio,
+                          column::isotropic_fabric,
+                          column::deviatoric_fabric,
+                          column::bulk_modulus,
+                          column::first_anisotropy_modulus,
+                          column::second_anisotropy_modulus,
+                          column::octahedral_shear_modulus};
+  for (const Column& name : names) series.add_column(name);
   for (const PathPoint& point : points) {
     const ModelState& s = point.state;
     series.append_row({point.deviatoric_strain, point.volumetric_strain, s.volume_fraction,

@@ -24,11 +24,12 @@ ModelParameters paper_table_parameters() {
 
 namespace {
 
-// One output column: its name, the input columns it needs, whether the
-// parameters have what it needs, and its value at a row of those inputs.
+// One output column: its name, the input columns it needs, the parameters it needs and whether
+// they are there, and its value at a row of those inputs.
 struct Relation {
-  const char* name;
-  std::vector<const char*> needs;
+  Column name;
+  std::vector<Column> needs;
+  const char* parameters;
   bool available;
   std::function<double(const std::vector<double>&)> value;
 };
@@ -40,24 +41,29 @@ Series moduli_at_states(const ModelParameters& p, const SourcedSeries& states) {
   const BulkParameters b = p.bulk.value_or(BulkParameters{});
   const double a_I = p.a_I.value_or(0.0), a_II = p.a_II.value_or(0.0);
   const std::vector<Relation> relations{
-      {"model_bulk_modulus",
-       {"volume_fraction", "isotropic_fabric", "isotropic_fabric_log_slope"},
+      {column::model_bulk_modulus,
+       {column::volume_fraction, column::isotropic_fabric, column::isotropic_fabric_log_slope},
+       "Eq. (B) fitted",
        p.bulk.has_value(),
        [b](const std::vector<double>& in) { return bulk_modulus(b, in[1], in[0], in[2]); }},
-      {"model_first_anisotropy_ratio",
-       {"deviatoric_fabric"},
+      {column::model_first_anisotropy_ratio,
+       {column::deviatoric_fabric},
+       "a_I",
        p.a_I.has_value(),
        [a_I](const std::vector<double>& in) { return anisotropy_modulus(a_I, 1.0, in[0]); }},
-      {"model_second_anisotropy_ratio",
-       {"deviatoric_fabric"},
+      {column::model_second_anisotropy_ratio,
+       {column::deviatoric_fabric},
+       "a_II",
        p.a_II.has_value(),
        [a_II](const std::vector<double>& in) { return anisotropy_modulus(a_II, 1.0, in[0]); }},
-      {"model_initial_shear_to_bulk_ratio",
-       {"isotropic_fabric"},
+      {column::model_initial_shear_to_bulk_ratio,
+       {column::isotropic_fabric},
+       "Eq. (iso_GB)",
        p.shear_modulus.has_value(),
        [g](const std::vector<double>& in) { return initial_shear_to_bulk_ratio(g, in[0]); }},
-      {"model_shear_to_bulk_ratio",
-       {"isotropic_fabric", "scaled_deviatoric_stress", "deviatoric_fabric"},
+      {column::model_shear_to_bulk_ratio,
+       {column::isotropic_fabric, column::scaled_deviatoric_stress, column::deviatoric_fabric},
+       "Eq. (iso_GB), Eq. (G)",
        p.shear_modulus.has_value(),
        [g](const std::vector<double>& in) {
          return octahedral_shear_modulus(g, 1.0, in[0], in[1], in[2]);
@@ -67,40 +73,45 @@ Series moduli_at_states(const ModelParameters& p, const SourcedSeries& states) {
   std::vector<const Relation*> chosen;
   for (const Relation& r : relations) {
     bool present = r.available;
-    for (const char* need : r.needs) present = present && states.series.has_column(need);
+    for (const Column& need : r.needs) present = present && states.series.has_column(need);
     if (present) chosen.push_back(&r);
   }
   // Each input column checked once (present, unit "1", finite; nu and F_v positive), whichever
   // relations share it.
   std::map<std::string, std::vector<double>> columns;
   for (const Relation* r : chosen)
-    for (const char* need : r->needs) {
+    for (const Column& need : r->needs) {
       const std::string name = need;
       if (columns.count(name)) continue;
       const std::vector<double>& values = columns[name] = checked_column(states, name);
-      if (name == "volume_fraction" || name == "isotropic_fabric")
+      if (name == column::volume_fraction || name == column::isotropic_fabric)
         for (std::size_t row = 0; row < values.size(); ++row)
           if (!(values[row] > 0))
             throw Error(states.source + ": column '" + name + "' row " + std::to_string(row) +
                         " is " + format_number(values[row]) + " (expected > 0)");
     }
-  if (chosen.empty())
+  if (chosen.empty()) {
+    std::string needs;
+    for (const Relation& r : relations) {
+      needs += std::string(needs.empty() ? "" : ", ") + r.name.name + " (";
+      for (const Column& need : r.needs) needs += std::string(need.name) + ", ";
+      needs += std::string(r.parameters) + ")";
+    }
     throw Error(states.source +
                 ": no relation can be evaluated: the columns and the parameters together must "
-                "give one of bulk_modulus (volume_fraction, isotropic_fabric, "
-                "isotropic_fabric_log_slope; Eq. (B) fitted), the anisotropy ratios "
-                "(deviatoric_fabric; a_I, a_II), the shear ratios (isotropic_fabric [, "
-                "scaled_deviatoric_stress, deviatoric_fabric]; Eq. (iso_GB), Eq. (G))");
+                "give one of " +
+                needs);
+  }
   Series out;
   for (std::size_t c = 0; c < states.series.names.size(); ++c)
     out.add_column(states.series.names[c], states.series.units[c]);
-  for (const Relation* r : chosen) out.add_column(r->name, "1");
+  for (const Relation* r : chosen) out.add_column(r->name);
   for (std::size_t row = 0; row < states.series.rows(); ++row) {
     std::vector<double> values;
     for (const auto& column : states.series.columns) values.push_back(column[row]);
     for (const Relation* r : chosen) {
       std::vector<double> in;
-      for (const char* need : r->needs) in.push_back(columns.at(need)[row]);
+      for (const Column& need : r->needs) in.push_back(columns.at(need)[row]);
       values.push_back(r->value(in));
     }
     out.append_row(values);  // throws on a non-finite value

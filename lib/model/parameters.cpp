@@ -202,9 +202,10 @@ ModelParameters read_parameters_yaml(const std::string& path) {
 
 Series calibration_series(const Calibration& calibration, const std::string& yaml) {
   Series series;
-  for (const char* name : {"value", "standard_error", "n_points", "dof", "reduced_chi2",
-                           "r_squared", "condition_number", "flag", "volume_fraction"})
-    series.add_column(name, "1");
+  for (const Column& c :
+       {column::value, column::standard_error, column::n_points, column::dof, column::reduced_chi2,
+        column::r_squared, column::condition_number, column::flag, column::volume_fraction})
+    series.add_column(c);
   std::string rows;
   for (const NamedFit& fit : calibration.fits) {
     const FitResult& r = fit.result;
@@ -276,21 +277,22 @@ std::vector<ComparisonRow> paper_comparison(const Calibration& calibration) {
   }
   const auto paper = [](const char* name) { return shown(paper_value(name)); };
   return {
-      {"p0 (Eq. (B))", value("bulk_modulus", "p0"), paper("p0"), ""},
-      {"gamma_p (Eq. (B))", value("bulk_modulus", "gamma_p"), paper("gamma_p"), ""},
-      {"nu_c (Eq. (B))", value("bulk_modulus", "nu_c"), paper("nu_c"), ""},
+      {"p0 (Eq. (B))", value(column::bulk_modulus, "p0"), paper("p0"), ""},
+      {"gamma_p (Eq. (B))", value(column::bulk_modulus, "gamma_p"), paper("gamma_p"), ""},
+      {"nu_c (Eq. (B))", value(column::bulk_modulus, "nu_c"), paper("nu_c"), ""},
       {"nu_c (compression branch)", value("compression_branch", "nu_c"), "",
        paper("jamming_volume_fraction_branch_low") + "-" +
            paper("jamming_volume_fraction_branch_high")},
-      {"a_I (Eq. (A_1))", value("first_anisotropy_modulus", "a_I"), paper("a_I"),
+      {"a_I (Eq. (A_1))", value(column::first_anisotropy_modulus, "a_I"), paper("a_I"),
        paper("a_I_text")},
-      {"a_II (Eq. (A_2))", value("second_anisotropy_modulus", "a_II"), paper("a_II"), ""},
-      {"g_I (Eq. (G))", value("octahedral_shear_modulus", "g_I"), paper("g_I"), paper("g_I_text")},
-      {"(G/B)_max (Eq. (iso_GB))", value("octahedral_shear_modulus", "ratio_max"), "",
+      {"a_II (Eq. (A_2))", value(column::second_anisotropy_modulus, "a_II"), paper("a_II"), ""},
+      {"g_I (Eq. (G))", value(column::octahedral_shear_modulus, "g_I"), paper("g_I"),
+       paper("g_I_text")},
+      {"(G/B)_max (Eq. (iso_GB))", value(column::octahedral_shear_modulus, "ratio_max"), "",
        paper("shear_to_bulk_ratio_max")},
-      {"F_v^min (Eq. (iso_GB))", value("octahedral_shear_modulus", "fabric_min"), "",
+      {"F_v^min (Eq. (iso_GB))", value(column::octahedral_shear_modulus, "fabric_min"), "",
        paper("isotropic_fabric_min")},
-      {"F_v^alpha (Eq. (iso_GB))", value("octahedral_shear_modulus", "fabric_scale"), "",
+      {"F_v^alpha (Eq. (iso_GB))", value(column::octahedral_shear_modulus, "fabric_scale"), "",
        paper("isotropic_fabric_scale")},
       {"F_v at jamming", jamming_fabric, "",
        paper("isotropic_fabric_at_jamming") + " (C* = " + paper("coordination_at_jamming") +

@@ -93,7 +93,7 @@ ProbeResponse probe_response(const Measurement& reference, const ContactList& re
 
 SeriesRecorder probe_path_recorder() {
   return SeriesRecorder(
-      {{"probe_strain", "1"}, {"half", "1"}, {"applied_strain", "1"}, {"relaxed", "1"}});
+      {column::probe_strain, column::half, column::applied_strain, column::relaxed});
 }
 
 StrainProbe::StrainProbe(const PackingState& state, const Scene& scene, const ProbeOptions& options)

@@ -54,8 +54,7 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
                                     : std::max<std::int64_t>(1, total_steps / 200);
 
   CompressionResult result;
-  SeriesRecorder recorder({std::pair<std::string, std::string>{
-      "relaxed", "1"}});  // 1 on rows taken right after a relaxation
+  SeriesRecorder recorder({column::relaxed});  // 1 on rows taken right after a relaxation
   recorder.series().attributes["branch"] = loading ? "loading" : "unloading";
   recorder.series().attributes["volumetric_strain_rate"] =
       std::to_string(options.volumetric_strain_rate);

@@ -6,10 +6,10 @@
 
 namespace anisogran {
 
-SeriesRecorder::SeriesRecorder(std::vector<std::pair<std::string, std::string>> extra_columns)
+SeriesRecorder::SeriesRecorder(std::vector<Column> extra_columns)
     : extra_count_(extra_columns.size()) {
-  for (const auto& [name, unit] : measurement_columns()) series_.add_column(name, unit);
-  for (const auto& [name, unit] : extra_columns) series_.add_column(name, unit);
+  for (const Column& column : measurement_columns()) series_.add_column(column);
+  for (const Column& column : extra_columns) series_.add_column(column);
 }
 
 Measurement measure_simulation(const Simulation& simulation) {
@@ -27,7 +27,8 @@ Measurement SeriesRecorder::record(const Simulation& simulation,
   const Measurement measurement = measure_simulation(simulation);
   // A state is recorded once: an observer row and a row at the end of a path segment can fall
   // on the same step, and downstream fits need a strictly increasing strain.
-  if (series_.rows() > 0 && series_.column("step").back() == static_cast<double>(simulation.step()))
+  if (series_.rows() > 0 &&
+      series_.column(column::step).back() == static_cast<double>(simulation.step()))
     return measurement;
   std::vector<double> row = measurement_row(measurement);
   row.insert(row.end(), extra_values.begin(), extra_values.end());
@@ -38,11 +39,11 @@ Measurement SeriesRecorder::record(const Simulation& simulation,
 std::map<std::string, double> path_run_record(const Series& series) {
   std::map<std::string, double> record;
   if (series.rows() == 0) return record;
-  const std::vector<double>& overlap = series.column("max_relative_overlap");
-  const std::vector<double>& volume = series.column("box_volume");
+  const std::vector<double>& overlap = series.column(column::max_relative_overlap);
+  const std::vector<double>& volume = series.column(column::box_volume);
   double drift = 0;
   for (double v : volume) drift = std::max(drift, std::abs(v / volume.front() - 1.0));
-  record["max_relative_overlap"] = *std::max_element(overlap.begin(), overlap.end());
+  record[column::max_relative_overlap] = *std::max_element(overlap.begin(), overlap.end());
   record["volume_drift"] = drift;
   return record;
 }

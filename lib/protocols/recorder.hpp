@@ -15,9 +15,9 @@ namespace anisogran {
 
 class SeriesRecorder {
  public:
-  // extra_columns: (name, unit) of columns the caller appends to each row, after the
-  // measurement's columns.
-  explicit SeriesRecorder(std::vector<std::pair<std::string, std::string>> extra_columns = {});
+  // extra_columns: registry columns (lib/core/columns.yaml) the caller appends to each row, after
+  // the measurement's columns.
+  explicit SeriesRecorder(std::vector<Column> extra_columns = {});
 
   // Measures the simulation now and appends a row (none if the last row is of the same step);
   // returns the measurement.

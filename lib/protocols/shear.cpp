@@ -132,7 +132,7 @@ ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
                                     ? options.series_interval
                                     : std::max<std::int64_t>(1, total_steps / 400);
 
-  SeriesRecorder recorder({std::pair<std::string, std::string>{"leg", "1"}});
+  SeriesRecorder recorder({column::leg});
   recorder.series().attributes["strain_rate"] = exact_number(options.strain_rate);
   recorder.series().attributes["path"] = "undrained pure shear, E_dot = rate diag(-1,+1,0)";
   int leg = 0;

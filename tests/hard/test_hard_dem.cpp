@@ -54,12 +54,12 @@ TEST(HardJamming, UnjammingDuringDecompression) {
   const Series s = read_series_hdf5(dir.file("series.h5"));
   ASSERT_NO_FATAL_FAILURE(expect_all_finite(s));
   EXPECT_EQ(s.attributes.at("branch"), "unloading");
-  EXPECT_GT(s.column("scaled_pressure").front(), 1e-4);
+  EXPECT_GT(s.column(column::scaled_pressure).front(), 1e-4);
   const auto m = measure_file(dir.file("loose.h5"));
-  EXPECT_NEAR(m.at("volume_fraction"), 0.60, 1e-9);
-  EXPECT_LT(m.at("scaled_pressure"), 1e-3 * s.column("scaled_pressure").front());
-  EXPECT_EQ(m.at("corrected_coordination_number"), 0.0);
-  EXPECT_EQ(m.at("rattler_fraction"), 1.0);
+  EXPECT_NEAR(m.at(column::volume_fraction), 0.60, 1e-9);
+  EXPECT_LT(m.at(column::scaled_pressure), 1e-3 * s.column(column::scaled_pressure).front());
+  EXPECT_EQ(m.at(column::corrected_coordination_number), 0.0);
+  EXPECT_EQ(m.at(column::rattler_fraction), 1.0);
 }
 
 // Below jamming there are no moduli: probe --moduli refuses with one line naming the file,
@@ -73,8 +73,8 @@ TEST(HardJamming, ModuliBelowJammingAreRefused) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("m.h5")));
   const auto m = measure_file(input("gas.h5"));  // and the state itself measures finite
-  EXPECT_EQ(m.at("scaled_pressure"), 0.0);
-  EXPECT_EQ(m.at("corrected_coordination_number"), 0.0);
+  EXPECT_EQ(m.at(column::scaled_pressure), 0.0);
+  EXPECT_EQ(m.at(column::corrected_coordination_number), 0.0);
 }
 
 // Just above jamming (0.70 -> 0.655, unrelaxed, then relax --require-equilibrium): the
@@ -90,8 +90,8 @@ TEST(HardJamming, RelaxationJustAboveJamming) {
                 "--max-relax-steps", "100000", "--out", dir.file("relaxed.h5")});
   if (r.exit_code == 0) {
     const auto m = measure_file(dir.file("relaxed.h5"));
-    EXPECT_GE(m.at("scaled_pressure"), 0.0);
-    EXPECT_LT(m.at("max_relative_overlap"), 0.05);
+    EXPECT_GE(m.at(column::scaled_pressure), 0.0);
+    EXPECT_LT(m.at(column::max_relative_overlap), 0.05);
   } else {
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_TRUE(contains(r.err, "--max-relax-steps")) << r.err;
@@ -112,13 +112,13 @@ void compress_to_082(double w) {
   const Series s = read_series_hdf5(dir.file("s.h5"));
   ASSERT_NO_FATAL_FAILURE(expect_all_finite(s));
   const auto m = measure_file(dir.file("dense.h5"));
-  EXPECT_NEAR(m.at("volume_fraction"), 0.82, 1e-9);
+  EXPECT_NEAR(m.at(column::volume_fraction), 0.82, 1e-9);
   // Overlaps bounded: at nu = 0.82 (P* ~ 0.1) the mean overlap is ~10 % of <r> and the largest
   // (relative to the smaller radius; 0.34-0.36 found) stays below the engine's blow-up limit
   // of half the smaller radius, which the run checks every step interval.
-  EXPECT_LT(m.at("max_relative_overlap"), 0.5);
-  EXPECT_LT(m.at("mean_overlap") / m.at("mean_radius"), 0.15);
-  EXPECT_GT(m.at("scaled_pressure"), 0.0);
+  EXPECT_LT(m.at(column::max_relative_overlap), 0.5);
+  EXPECT_LT(m.at(column::mean_overlap) / m.at(column::mean_radius), 0.15);
+  EXPECT_GT(m.at(column::scaled_pressure), 0.0);
 }
 
 TEST(HardCompression, To082WithW3) { compress_to_082(3.0); }
@@ -148,10 +148,10 @@ TEST(HardCompression, LargestTimeStepFractionIsStableAndBeyondIsRefused) {
   ASSERT_EQ(coarse.exit_code, 0) << coarse.err;
   const auto fine = measure_file(dir.file("out-0.02.h5"));
   const auto big = measure_file(dir.file("out-0.2.h5"));
-  EXPECT_NEAR(big.at("scaled_pressure"), fine.at("scaled_pressure"),
-              0.05 * fine.at("scaled_pressure"));
-  EXPECT_NEAR(big.at("max_relative_overlap"), fine.at("max_relative_overlap"),
-              0.05 * fine.at("max_relative_overlap"));
+  EXPECT_NEAR(big.at(column::scaled_pressure), fine.at(column::scaled_pressure),
+              0.05 * fine.at(column::scaled_pressure));
+  EXPECT_NEAR(big.at(column::max_relative_overlap), fine.at(column::max_relative_overlap),
+              0.05 * fine.at(column::max_relative_overlap));
   const ToolResult refused = run("0.25");
   EXPECT_EQ(refused.exit_code, 1) << refused.err;
   EXPECT_TRUE(contains(refused.err, "fraction_of_contact_duration")) << refused.err;
@@ -174,15 +174,15 @@ TEST(HardProbe, TinyAmplitudeGivesTheSameModuli) {
     rows[a] = read_series_hdf5(dir.file(a));
     ASSERT_NO_FATAL_FAILURE(expect_all_finite(rows[a]));
   }
-  const double bulk = rows["1e-6"].column("linear_response_bulk_modulus")[0];
+  const double bulk = rows["1e-6"].column(column::linear_response_bulk_modulus)[0];
   ASSERT_GT(bulk, 0.0);
-  for (const std::string name : {"bulk_modulus", "first_anisotropy_modulus",
-                                 "second_anisotropy_modulus", "octahedral_shear_modulus"}) {
-    const double linear = rows["1e-9"].column("linear_response_" + name)[0];
+  for (std::size_t k = 0; k < column::set::modulus.size(); ++k) {
+    const Column name = column::set::modulus[k];
+    const double linear = rows["1e-9"].column(column::family::linear_response_modulus[k])[0];
     EXPECT_NEAR(rows["1e-9"].column(name)[0], linear, 1e-3 * bulk) << name;
     EXPECT_NEAR(rows["1e-9"].column(name)[0], rows["1e-6"].column(name)[0], 1e-3 * bulk) << name;
     for (const char* a : {"1e-5", "1e-4"}) {
-      if (rows[a].column("contacts_changed")[0] == 0.0) {
+      if (rows[a].column(column::contacts_changed)[0] == 0.0) {
         EXPECT_NEAR(rows[a].column(name)[0], linear, 1e-2 * bulk) << name << " at " << a;
       }
     }
@@ -199,9 +199,9 @@ TEST(HardProbe, ProbeThatUnjamsItsState) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Series s = read_series_hdf5(dir.file("unjam.h5"));
   ASSERT_NO_FATAL_FAILURE(expect_all_finite(s));
-  const double p = s.column("scaled_pressure")[0];
-  EXPECT_NEAR(s.column("delta_scaled_pressure")[0], -p, 1e-3 * p);
-  EXPECT_GT(s.column("contacts_changed")[0], 0.0);
+  const double p = s.column(column::scaled_pressure)[0];
+  EXPECT_NEAR(s.column(column::delta_scaled_pressure)[0], -p, 1e-3 * p);
+  EXPECT_GT(s.column(column::contacts_changed)[0], 0.0);
 }
 
 // --- long isochoric shear ------------------------------------------------------------------
@@ -267,7 +267,7 @@ TEST(HardShear, LongIsochoricShearToTheBoxLimit) {
   EXPECT_EQ(engine, touching_pairs(end));
   EXPECT_GT(engine.size(), 100u);
   const auto m = measure_file(dir.file("end.h5"));
-  EXPECT_LT(m.at("max_relative_overlap"), 0.5);  // the engine's limit; 0.19 found at 1000/s
+  EXPECT_LT(m.at(column::max_relative_overlap), 0.5);  // the engine's limit; 0.19 found at 1000/s
 }
 
 // --- degenerate inputs ---------------------------------------------------------------------
@@ -279,10 +279,10 @@ TEST(HardDegenerate, TwoAndTenParticles) {
     const std::string gas = dir.file("gas" + std::to_string(n) + ".h5");
     ASSERT_NO_FATAL_FAILURE(make_gas(gas, n, 1.0, 0.05, 1));
     const auto m = measure_file(gas);
-    EXPECT_EQ(m.at("particles"), n);
-    EXPECT_EQ(m.at("scaled_pressure"), 0.0);
-    EXPECT_EQ(m.at("rattler_fraction"), 1.0);
-    EXPECT_EQ(m.at("stress_ratio"), 0.0);
+    EXPECT_EQ(m.at(column::particles), n);
+    EXPECT_EQ(m.at(column::scaled_pressure), 0.0);
+    EXPECT_EQ(m.at(column::rattler_fraction), 1.0);
+    EXPECT_EQ(m.at(column::stress_ratio), 0.0);
   }
 }
 
@@ -344,7 +344,7 @@ TEST(HardDegenerate, NearlyCoincidentParticlesSeparate) {
   ScratchDir dir;
   write_state(dir.file("near.h5"), pair_at(dir, 1e-6));
   const auto before = measure_file(dir.file("near.h5"));
-  EXPECT_GT(before.at("max_relative_overlap"), 1.99);
+  EXPECT_GT(before.at(column::max_relative_overlap), 1.99);
   const ToolResult r = run_limited("relax", {"--in", dir.file("near.h5"), "--out",
                                              dir.file("apart.h5"), "--require-equilibrium"});
   if (r.exit_code != 0) {
@@ -355,7 +355,7 @@ TEST(HardDegenerate, NearlyCoincidentParticlesSeparate) {
     return;
   }
   const auto after = measure_file(dir.file("apart.h5"));
-  EXPECT_EQ(after.at("contact_pairs"), 0.0);
+  EXPECT_EQ(after.at(column::contact_pairs), 0.0);
 }
 
 // A box barely larger than the largest particle (L = 2.2 r_max): measure and relax refuse it

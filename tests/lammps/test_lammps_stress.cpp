@@ -73,13 +73,14 @@ TEST(LammpsStress, RunZeroFindsTheStressMeasureReports) {
   const auto m = measure_file(state_path);
   const LammpsRun run = run_lammps(state_path, dir);
   ASSERT_EQ(run.pressure.size(), 6u);
-  const double p = m.at("pressure");
+  const double p = m.at(column::pressure);
   ASSERT_GT(p, 0.0);
   // LAMMPS' pressure tensor of the pair virial is measure's sigma (both compression positive).
   const double lammps[6] = {run.pressure[0], run.pressure[1], run.pressure[2],
                             run.pressure[3], run.pressure[4], run.pressure[5]};
-  const double ours[6] = {m.at("stress_xx"), m.at("stress_yy"), m.at("stress_zz"),
-                          m.at("stress_xy"), m.at("stress_zx"), m.at("stress_yz")};
+  const double ours[6] = {m.at(column::stress_xx), m.at(column::stress_yy),
+                          m.at(column::stress_zz), m.at(column::stress_xy),
+                          m.at(column::stress_zx), m.at(column::stress_yz)};
   double largest = 0;
   for (int k = 0; k < 6; ++k) largest = std::max(largest, std::abs(lammps[k] - ours[k]) / p);
   std::cout << "LAMMPS vs measure: P = " << p

@@ -11,6 +11,7 @@
 #include "core/state_io.hpp"
 #include "measures/measure.hpp"
 #include "measures/packing.hpp"
+#include "registry_columns.hpp"
 #include "tools/tool_fixtures.hpp"
 
 namespace anisogran::testing {
@@ -54,23 +55,24 @@ TEST(CompressTool, GasToJammedPackingWithSnapshots) {
     EXPECT_NEAR(final_state.box.strain[a], std::log(0.70 / 0.3) / 3.0, 1e-12);
   const auto m_final = measure_file(out);
   ASSERT_FALSE(m_final.empty());
-  EXPECT_GT(m_final.at("elastic_energy"), 0.0);
-  EXPECT_LT(m_final.at("kinetic_energy") / m_final.at("elastic_energy"), 1e-8);
+  EXPECT_GT(m_final.at(column::elastic_energy), 0.0);
+  EXPECT_LT(m_final.at(column::kinetic_energy) / m_final.at(column::elastic_energy), 1e-8);
 
   // The series: the loading branch, measure's columns plus "relaxed".
   const Series series = read_series_hdf5(series_path);
+  expect_registry_columns(series, series_path);
   EXPECT_EQ(series.attributes.at("branch"), "loading");
   const auto columns = measurement_columns();
   ASSERT_EQ(series.names.size(), columns.size() + 1);
   for (std::size_t c = 0; c < columns.size(); ++c) EXPECT_EQ(series.names[c], columns[c].first);
-  EXPECT_EQ(series.names.back(), "relaxed");
+  EXPECT_EQ(series.names.back(), column::relaxed);
   ASSERT_GT(series.rows(), 100u);
   EXPECT_EQ(lines_of(file_bytes(csv)).size(), series.rows() + 1);
 
-  const auto& nu = series.column("volume_fraction");
-  const auto& p = series.column("scaled_pressure");
-  const auto& c_star = series.column("corrected_coordination_number");
-  const auto& relaxed = series.column("relaxed");
+  const auto& nu = series.column(column::volume_fraction);
+  const auto& p = series.column(column::scaled_pressure);
+  const auto& c_star = series.column(column::corrected_coordination_number);
+  const auto& relaxed = series.column(column::relaxed);
   EXPECT_NEAR(nu.front(), 0.3, 1e-12);
   EXPECT_NEAR(nu.back(), 0.70, 1e-12);
   for (std::size_t i = 1; i < nu.size(); ++i) EXPECT_GE(nu[i], nu[i - 1] - 1e-15) << "row " << i;
@@ -112,8 +114,8 @@ TEST(CompressTool, GasToJammedPackingWithSnapshots) {
   for (const std::string& path : {s066, s068}) {
     const auto m = measure_file(path);
     ASSERT_FALSE(m.empty());
-    EXPECT_GT(m.at("scaled_pressure"), 0.0) << path;
-    EXPECT_LT(m.at("kinetic_energy") / m.at("elastic_energy"), 1e-8) << path;
+    EXPECT_GT(m.at(column::scaled_pressure), 0.0) << path;
+    EXPECT_LT(m.at(column::kinetic_energy) / m.at(column::elastic_energy), 1e-8) << path;
   }
 }
 
@@ -134,7 +136,7 @@ TEST(CompressTool, DecompressionIsTheUnloadingBranch) {
   EXPECT_NEAR(nu_of(snapshot), 0.45, 1e-12);
   const Series series = read_series_hdf5(series_path);
   EXPECT_EQ(series.attributes.at("branch"), "unloading");
-  const auto& nu = series.column("volume_fraction");
+  const auto& nu = series.column(column::volume_fraction);
   EXPECT_NEAR(nu.front(), 0.5, 1e-12);
   EXPECT_NEAR(nu.back(), 0.4, 1e-12);
   for (std::size_t i = 1; i < nu.size(); ++i) EXPECT_LE(nu[i], nu[i - 1] + 1e-15) << "row " << i;

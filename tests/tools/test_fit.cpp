@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/series.hpp"
+#include "registry_columns.hpp"
 #include "tools/model_tool_inputs.hpp"
 
 namespace anisogran::testing {
@@ -31,7 +32,7 @@ TEST(FitTool, WritesParametersSeriesAndComparisonTable) {
   EXPECT_NEAR(root["model"]["bulk_modulus"]["nu_c"].as<double>(), 0.658, 0.005);
   bool found = false;
   for (const auto& fit : root["fits"]) {
-    if (fit["name"].as<std::string>() != "first_anisotropy_modulus") continue;
+    if (fit["name"].as<std::string>() != column::first_anisotropy_modulus) continue;
     const YAML::Node a = fit["parameters"]["a_I"];
     EXPECT_GT(a["standard_error"].as<double>(), 0.0);
     EXPECT_EQ(a["n_points"].as<int>(), 55);
@@ -43,8 +44,11 @@ TEST(FitTool, WritesParametersSeriesAndComparisonTable) {
   EXPECT_TRUE(found);
 
   const Series table = read_series_hdf5(dir.file("params.h5"));
+  expect_registry_columns(table, "params.h5");
   EXPECT_EQ(table.attributes.at("parameters_format"), "anisogran-model-parameters");
-  EXPECT_NE(table.attributes.at("rows").find("octahedral_shear_modulus/g_I"), std::string::npos);
+  EXPECT_NE(
+      table.attributes.at("rows").find(std::string(column::octahedral_shear_modulus) + "/g_I"),
+      std::string::npos);
   EXPECT_GT(table.rows(), 20u);
   EXPECT_TRUE(fs::exists(dir.file("table.md")));
   EXPECT_TRUE(fs::exists(dir.file("table.csv")));
@@ -67,16 +71,17 @@ TEST(FitTool, MissingColumnIsAnError) {
     if (kind == "moduli" && i == 2) s.names[6] = "bulk";
   });
   expect_failure(inputs.fit_arguments(dir.file("p.yaml")), dir.file("p.yaml"),
-                 {"moduli_2.h5", "missing column 'bulk_modulus'"});
+                 {"moduli_2.h5", "missing column '" + std::string(column::bulk_modulus) + "'"});
 }
 
 TEST(FitTool, MismatchedUnitIsAnError) {
   ScratchDir dir;
   const ModelToolInputs inputs(dir, [](const std::string& kind, std::size_t, Series& s) {
-    if (kind == "compression") set_unit(s, "scaled_pressure", "Pa");
+    if (kind == "compression") set_unit(s, column::scaled_pressure, "Pa");
   });
   expect_failure(inputs.fit_arguments(dir.file("p.yaml")), dir.file("p.yaml"),
-                 {"compression.h5", "'scaled_pressure'", "unit 'Pa'", "expected '1'"});
+                 {"compression.h5", "'" + std::string(column::scaled_pressure) + "'", "unit 'Pa'",
+                  "expected '1'"});
 }
 
 TEST(FitTool, NonMonotonicShearStrainIsAnError) {
@@ -85,7 +90,7 @@ TEST(FitTool, NonMonotonicShearStrainIsAnError) {
     if (kind == "shear" && i == 1) s.columns[0][50] = 0.0;
   });
   expect_failure(inputs.fit_arguments(dir.file("p.yaml")), dir.file("p.yaml"),
-                 {"shear_1.h5", "deviatoric_strain", "row 50"});
+                 {"shear_1.h5", column::deviatoric_strain, "row 50"});
 }
 
 TEST(FitTool, ModuliAtOneVolumeFractionIsAnError) {

@@ -12,6 +12,7 @@
 #include "core/series.hpp"
 #include "core/state_io.hpp"
 #include "measures/measure.hpp"
+#include "registry_columns.hpp"
 #include "scene/paper_scene.hpp"
 #include "tools/tool_fixtures.hpp"
 
@@ -27,11 +28,13 @@ TEST(MeasureTool, TextSeriesAndCsvOfAGas) {
 
   // Text (the default when no file output is asked for).
   const ToolResult text = run_ok("measure", {"--in", gas});
-  EXPECT_TRUE(std::regex_search(text.out, std::regex(R"((^|\n)volume_fraction += 0\.3 \[1\]\n)")))
-      << text.out;
-  EXPECT_TRUE(std::regex_search(text.out, std::regex(R"((^|\n)particles += 100 \[1\]\n)")));
-  EXPECT_TRUE(std::regex_search(text.out, std::regex(R"((^|\n)contacts += 0 \[1\]\n)")));
-  EXPECT_TRUE(std::regex_search(text.out, std::regex(R"((^|\n)scaled_pressure += 0 \[1\]\n)")));
+  const auto line = [](const Column& c, const std::string& value) {
+    return std::regex(std::string(R"((^|\n))") + c.name + " += " + value + R"( \[1\]\n)");
+  };
+  EXPECT_TRUE(std::regex_search(text.out, line(column::volume_fraction, R"(0\.3)"))) << text.out;
+  EXPECT_TRUE(std::regex_search(text.out, line(column::particles, "100")));
+  EXPECT_TRUE(std::regex_search(text.out, line(column::contacts, "0")));
+  EXPECT_TRUE(std::regex_search(text.out, line(column::scaled_pressure, "0")));
   EXPECT_EQ(lines_of(text.out).size(), measurement_columns().size());
 
   // Series and CSV.
@@ -39,6 +42,7 @@ TEST(MeasureTool, TextSeriesAndCsvOfAGas) {
   const ToolResult files = run_ok("measure", {"--in", gas, "--out", out, "--csv", csv});
   EXPECT_TRUE(files.out.empty()) << "no text unless --text: " << files.out;
   const Series series = read_series_hdf5(out);
+  expect_registry_columns(series, out);
   const auto expected = measurement_columns();
   ASSERT_EQ(series.names.size(), expected.size());
   for (std::size_t c = 0; c < expected.size(); ++c) {
@@ -46,8 +50,8 @@ TEST(MeasureTool, TextSeriesAndCsvOfAGas) {
     EXPECT_EQ(series.units[c], expected[c].second) << expected[c].first;
   }
   ASSERT_EQ(series.rows(), 1u);
-  EXPECT_NEAR(series.column("volume_fraction")[0], 0.3, 1e-14);
-  EXPECT_EQ(series.column("particles")[0], 100.0);
+  EXPECT_NEAR(series.column(column::volume_fraction)[0], 0.3, 1e-14);
+  EXPECT_EQ(series.column(column::particles)[0], 100.0);
   EXPECT_EQ(series.attributes.at("source"), gas);
 
   const std::vector<std::string> csv_lines = lines_of(file_bytes(csv));
@@ -162,31 +166,32 @@ TEST(MeasureTool, TwoTouchingSpheresMatchHandValues) {
   ASSERT_FALSE(m.empty());
   const double V = L * L * L;
   const double p_star = 2 * r * l * delta / (3 * V);
-  EXPECT_EQ(m.at("contact_pairs"), 1.0);
-  EXPECT_EQ(m.at("contacts"), 2.0);
-  EXPECT_EQ(m.at("particles"), 2.0);
-  EXPECT_DOUBLE_EQ(m.at("coordination_number"), 1.0);
-  EXPECT_EQ(m.at("particles_n4"), 0.0);
-  EXPECT_DOUBLE_EQ(m.at("rattler_fraction"), 1.0);
-  EXPECT_EQ(m.at("corrected_coordination_number"), 0.0);
-  EXPECT_NEAR(m.at("stiffness_scale"), k / (2 * r), 1e-12 * k / (2 * r));
-  EXPECT_NEAR(m.at("scaled_pressure"), p_star, 1e-10 * p_star);
-  EXPECT_NEAR(m.at("pressure"), p_star * k / (2 * r), 1e-10 * p_star * k / (2 * r));
-  EXPECT_NEAR(m.at("stress_yy"), l * k * delta / V, 1e-10 * l * k * delta / V);
-  EXPECT_NEAR(m.at("stress_xx"), 0.0, 1e-12 * l * k * delta / V);
-  EXPECT_NEAR(m.at("stress_xy"), 0.0, 1e-12 * l * k * delta / V);
-  EXPECT_NEAR(m.at("scaled_deviatoric_stress"), std::sqrt(6.0) * p_star, 1e-9 * p_star);
-  EXPECT_NEAR(m.at("stress_ratio"), std::sqrt(6.0), 1e-9);
-  EXPECT_NEAR(m.at("elastic_energy"), 0.5 * k * delta * delta, 1e-9 * 0.5 * k * delta * delta);
-  EXPECT_NEAR(m.at("max_overlap"), delta, 1e-9 * delta);
-  EXPECT_NEAR(m.at("mean_overlap"), delta, 1e-9 * delta);
-  EXPECT_NEAR(m.at("max_relative_overlap"), delta / r, 1e-9 * delta / r);
-  EXPECT_EQ(m.at("kinetic_energy"), 0.0);
+  EXPECT_EQ(m.at(column::contact_pairs), 1.0);
+  EXPECT_EQ(m.at(column::contacts), 2.0);
+  EXPECT_EQ(m.at(column::particles), 2.0);
+  EXPECT_DOUBLE_EQ(m.at(column::coordination_number), 1.0);
+  EXPECT_EQ(m.at(column::particles_n4), 0.0);
+  EXPECT_DOUBLE_EQ(m.at(column::rattler_fraction), 1.0);
+  EXPECT_EQ(m.at(column::corrected_coordination_number), 0.0);
+  EXPECT_NEAR(m.at(column::stiffness_scale), k / (2 * r), 1e-12 * k / (2 * r));
+  EXPECT_NEAR(m.at(column::scaled_pressure), p_star, 1e-10 * p_star);
+  EXPECT_NEAR(m.at(column::pressure), p_star * k / (2 * r), 1e-10 * p_star * k / (2 * r));
+  EXPECT_NEAR(m.at(column::stress_yy), l * k * delta / V, 1e-10 * l * k * delta / V);
+  EXPECT_NEAR(m.at(column::stress_xx), 0.0, 1e-12 * l * k * delta / V);
+  EXPECT_NEAR(m.at(column::stress_xy), 0.0, 1e-12 * l * k * delta / V);
+  EXPECT_NEAR(m.at(column::scaled_deviatoric_stress), std::sqrt(6.0) * p_star, 1e-9 * p_star);
+  EXPECT_NEAR(m.at(column::stress_ratio), std::sqrt(6.0), 1e-9);
+  EXPECT_NEAR(m.at(column::elastic_energy), 0.5 * k * delta * delta,
+              1e-9 * 0.5 * k * delta * delta);
+  EXPECT_NEAR(m.at(column::max_overlap), delta, 1e-9 * delta);
+  EXPECT_NEAR(m.at(column::mean_overlap), delta, 1e-9 * delta);
+  EXPECT_NEAR(m.at(column::max_relative_overlap), delta / r, 1e-9 * delta / r);
+  EXPECT_EQ(m.at(column::kinetic_energy), 0.0);
   // Orientation fabric: the one normal is along y.
-  EXPECT_NEAR(m.at("orientation_fabric_yy"), 1.0, 1e-12);
-  EXPECT_NEAR(m.at("orientation_fabric_xx"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at(column::orientation_fabric_yy), 1.0, 1e-12);
+  EXPECT_NEAR(m.at(column::orientation_fabric_xx), 0.0, 1e-12);
   const double nu = 2 * 4.0 / 3.0 * std::numbers::pi * r * r * r / V;
-  EXPECT_NEAR(m.at("volume_fraction"), nu, 1e-14);
+  EXPECT_NEAR(m.at(column::volume_fraction), nu, 1e-14);
 }
 
 }  // namespace

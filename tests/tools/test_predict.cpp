@@ -7,6 +7,7 @@
 
 #include "core/series.hpp"
 #include "model/relations.hpp"
+#include "registry_columns.hpp"
 #include "tools/model_tool_inputs.hpp"
 
 namespace anisogran::testing {
@@ -51,11 +52,12 @@ TEST_F(PredictTool, CyclicShearFromGivenState) {
   const ToolResult r = run_tool("predict", a);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Series s = read_series_hdf5(dir.file("cycle.h5"));
+  expect_registry_columns(s, "cycle.h5");
   EXPECT_TRUE(fs::exists(dir.file("cycle.csv")));
   ASSERT_EQ(s.rows(), 161u);
-  const auto& strain = s.column("deviatoric_strain");
-  const auto& ratio = s.column("stress_ratio");
-  const auto& fdev = s.column("deviatoric_fabric");
+  const auto& strain = s.column(column::deviatoric_strain);
+  const auto& ratio = s.column(column::stress_ratio);
+  const auto& fdev = s.column(column::deviatoric_fabric);
   EXPECT_NEAR(strain[40], 0.4, 1e-12);
   EXPECT_NEAR(strain[120], -0.4, 1e-12);
   EXPECT_NEAR(strain.back(), 0.0, 1e-12);
@@ -64,16 +66,18 @@ TEST_F(PredictTool, CyclicShearFromGivenState) {
   EXPECT_NEAR(fdev[40], 0.124, 0.005);
   EXPECT_NEAR(ratio[120], -0.167, 0.005);
   EXPECT_NEAR(fdev[120], -0.124, 0.005);
-  for (const char* column : {"scaled_pressure", "scaled_deviatoric_stress", "isotropic_fabric",
-                             "volume_fraction", "bulk_modulus", "first_anisotropy_modulus",
-                             "second_anisotropy_modulus", "octahedral_shear_modulus"})
+  for (const Column& column :
+       {column::scaled_pressure, column::scaled_deviatoric_stress, column::isotropic_fabric,
+        column::volume_fraction, column::bulk_modulus, column::first_anisotropy_modulus,
+        column::second_anisotropy_modulus, column::octahedral_shear_modulus})
     EXPECT_TRUE(s.has_column(column)) << column;
 }
 
 TEST_F(PredictTool, MeasuredStateGivesTheSameResult) {
   Series state;
-  for (const char* name : {"scaled_pressure", "scaled_deviatoric_stress", "deviatoric_fabric",
-                           "isotropic_fabric", "volume_fraction"})
+  for (const Column& name :
+       {column::scaled_pressure, column::scaled_deviatoric_stress, column::deviatoric_fabric,
+        column::isotropic_fabric, column::volume_fraction})
     state.add_column(name, "1");
   state.append_row(
       {std::stod(std::to_string(pressure)), 0, 0, std::stod(std::to_string(fabric)), 0.711});
@@ -84,7 +88,7 @@ TEST_F(PredictTool, MeasuredStateGivesTheSameResult) {
             0);
   ASSERT_EQ(run_tool("predict", args(initial(), "dev:+0.2", dir.file("b.h5"))).exit_code, 0);
   const Series a = read_series_hdf5(dir.file("a.h5")), b = read_series_hdf5(dir.file("b.h5"));
-  EXPECT_EQ(a.column("scaled_deviatoric_stress"), b.column("scaled_deviatoric_stress"));
+  EXPECT_EQ(a.column(column::scaled_deviatoric_stress), b.column(column::scaled_deviatoric_stress));
 
   state.append_row({pressure, 0, 0, fabric, 0.711});
   write_series_hdf5(dir.file("two.h5"), state,
@@ -95,7 +99,7 @@ TEST_F(PredictTool, MeasuredStateGivesTheSameResult) {
   EXPECT_NE(two.err.find("2 rows, expected one"), std::string::npos) << two.err;
   EXPECT_FALSE(fs::exists(dir.file("c.h5")));
 
-  set_unit(state, "scaled_pressure", "Pa");
+  set_unit(state, column::scaled_pressure, "Pa");
   state.columns[0].resize(1);
   for (auto& c : state.columns) c.resize(1);
   write_series_hdf5(dir.file("pa.h5"), state,
@@ -157,47 +161,50 @@ void write_states(const std::string& path, const std::vector<std::string>& names
 
 TEST_F(PredictTool, ModuliAtStatesWithThePaperTableEqualTheHandValues) {
   const std::string states = dir.file("states.h5");
-  write_states(states,
-               {"volume_fraction", "isotropic_fabric", "isotropic_fabric_log_slope",
-                "deviatoric_fabric", "scaled_deviatoric_stress"},
-               {{0.706, 5.0, 3.0, 0.05, 0.02}, {0.8, 6.5, 1.5, 0.0, 0.0}});
+  write_states(
+      states,
+      {column::volume_fraction, column::isotropic_fabric, column::isotropic_fabric_log_slope,
+       column::deviatoric_fabric, column::scaled_deviatoric_stress},
+      {{0.706, 5.0, 3.0, 0.05, 0.02}, {0.8, 6.5, 1.5, 0.0, 0.0}});
   const ToolResult r = run_tool("predict", {"--paper-table", "--moduli-at", states, "--out",
                                             dir.file("m.h5"), "--csv", dir.file("m.csv")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir.file("m.csv")));
   const Series m = read_series_hdf5(dir.file("m.h5"));
+  expect_registry_columns(m, "m.h5");
   ASSERT_EQ(m.rows(), 2u);
-  EXPECT_EQ(m.column("volume_fraction")[1], 0.8);  // the states are passed through
+  EXPECT_EQ(m.column(column::volume_fraction)[1], 0.8);  // the states are passed through
   // Table moduli_param: p0 = 0.0425, gamma_p = 0.2, nu_c = 0.658, g3 = 1.22; a_I = a_II = 1;
   // (G/B)_max = 0.51, F_v^min = 4.2, F_v^alpha = 1.9, g_I = 130.
   const double x = std::log(0.706 / 0.658);
   const double bulk = 0.0425 * 5.0 / (1.22 * 0.658) * (1 - 0.4 * x + x * (1 - 0.2 * x) * 3.0);
   const double initial_ratio = 0.51 * (1 - std::exp(-(5.0 - 4.2) / 1.9));
-  EXPECT_NEAR(m.column("model_bulk_modulus")[0], bulk, 1e-14);
-  EXPECT_NEAR(m.column("model_first_anisotropy_ratio")[0], 0.05, 1e-15);
-  EXPECT_NEAR(m.column("model_second_anisotropy_ratio")[0], 0.05, 1e-15);
-  EXPECT_NEAR(m.column("model_initial_shear_to_bulk_ratio")[0], initial_ratio, 1e-15);
-  EXPECT_NEAR(m.column("model_shear_to_bulk_ratio")[0], initial_ratio - 130 * 0.02 * 0.05, 1e-14);
+  EXPECT_NEAR(m.column(column::model_bulk_modulus)[0], bulk, 1e-14);
+  EXPECT_NEAR(m.column(column::model_first_anisotropy_ratio)[0], 0.05, 1e-15);
+  EXPECT_NEAR(m.column(column::model_second_anisotropy_ratio)[0], 0.05, 1e-15);
+  EXPECT_NEAR(m.column(column::model_initial_shear_to_bulk_ratio)[0], initial_ratio, 1e-15);
+  EXPECT_NEAR(m.column(column::model_shear_to_bulk_ratio)[0], initial_ratio - 130 * 0.02 * 0.05,
+              1e-14);
   // Without anisotropy the shear ratio is the initial one.
-  EXPECT_EQ(m.column("model_shear_to_bulk_ratio")[1],
-            m.column("model_initial_shear_to_bulk_ratio")[1]);
+  EXPECT_EQ(m.column(column::model_shear_to_bulk_ratio)[1],
+            m.column(column::model_initial_shear_to_bulk_ratio)[1]);
 }
 
 TEST_F(PredictTool, ModuliAtStatesEvaluateOnlyWhatColumnsAndParametersGive) {
   const std::string states = dir.file("fabric_only.h5");
-  write_states(states, {"isotropic_fabric"}, {{4.5}, {5.5}});
+  write_states(states, {column::isotropic_fabric}, {{4.5}, {5.5}});
   ASSERT_EQ(run_tool("predict", {"--params", params, "--moduli-at", states, "--out",
                                  dir.file("f.h5"), "--quiet"})
                 .exit_code,
             0);
   const Series f = read_series_hdf5(dir.file("f.h5"));
-  EXPECT_EQ(f.names,
-            (std::vector<std::string>{"isotropic_fabric", "model_initial_shear_to_bulk_ratio"}));
-  EXPECT_LT(f.column("model_initial_shear_to_bulk_ratio")[0],
-            f.column("model_initial_shear_to_bulk_ratio")[1]);
+  EXPECT_EQ(f.names, (std::vector<std::string>{column::isotropic_fabric,
+                                               column::model_initial_shear_to_bulk_ratio}));
+  EXPECT_LT(f.column(column::model_initial_shear_to_bulk_ratio)[0],
+            f.column(column::model_initial_shear_to_bulk_ratio)[1]);
 
   const std::string strain_only = dir.file("strain_only.h5");
-  write_states(strain_only, {"deviatoric_strain"}, {{0.1}});
+  write_states(strain_only, {column::deviatoric_strain}, {{0.1}});
   const ToolResult none = run_tool(
       "predict", {"--params", params, "--moduli-at", strain_only, "--out", dir.file("n.h5")});
   EXPECT_EQ(none.exit_code, 1);
@@ -206,18 +213,20 @@ TEST_F(PredictTool, ModuliAtStatesEvaluateOnlyWhatColumnsAndParametersGive) {
   EXPECT_FALSE(fs::exists(dir.file("n.h5")));
 
   const std::string negative = dir.file("negative.h5");
-  write_states(negative, {"isotropic_fabric"}, {{4.5}, {-1.0}});
+  write_states(negative, {column::isotropic_fabric}, {{4.5}, {-1.0}});
   const ToolResult bad =
       run_tool("predict", {"--paper-table", "--moduli-at", negative, "--out", dir.file("b.h5")});
   EXPECT_EQ(bad.exit_code, 1);
-  EXPECT_NE(bad.err.find("'isotropic_fabric' row 1 is -1 (expected > 0)"), std::string::npos)
+  EXPECT_NE(
+      bad.err.find("'" + std::string(column::isotropic_fabric) + "' row 1 is -1 (expected > 0)"),
+      std::string::npos)
       << bad.err;
   EXPECT_FALSE(fs::exists(dir.file("b.h5")));
 }
 
 TEST_F(PredictTool, ModuliAtExcludesAPathAndNeedsParameters) {
   const std::string states = dir.file("states.h5");
-  write_states(states, {"isotropic_fabric"}, {{5.0}});
+  write_states(states, {column::isotropic_fabric}, {{5.0}});
   EXPECT_EQ(run_tool("predict", {"--moduli-at", states, "--out", dir.file("x.h5")}).exit_code, 2);
   EXPECT_EQ(run_tool("predict", {"--paper-table", "--params", params, "--moduli-at", states,
                                  "--out", dir.file("x.h5")})

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/series.hpp"
+#include "registry_columns.hpp"
 #include "support/test_support.hpp"
 
 namespace anisogran::testing {
@@ -33,7 +34,7 @@ class ProbeTool : public ::testing::Test {
           run_tool("probe", {"--in", state(), "--moduli", "--amplitude", "1e-6",
                              "--no-linear-response", "--out", file("elastic.h5"), "--quiet"});
       ASSERT_EQ(moduli.exit_code, 0) << moduli.err;
-      if (read_series_hdf5(file("elastic.h5")).column("contacts_changed")[0] == 0.0) return;
+      if (read_series_hdf5(file("elastic.h5")).column(column::contacts_changed)[0] == 0.0) return;
       std::filesystem::remove(state());
       std::filesystem::remove(file("elastic.h5"));
     }
@@ -48,9 +49,9 @@ class ProbeTool : public ::testing::Test {
 
 std::unique_ptr<ScratchDir> ProbeTool::dir_;
 
-const std::vector<std::string> kReferenceColumns{"deviatoric_strain", "volume_fraction",
-                                                 "isotropic_fabric",  "deviatoric_fabric",
-                                                 "scaled_pressure",   "scaled_deviatoric_stress"};
+const std::vector<std::string> kReferenceColumns{
+    column::deviatoric_strain, column::volume_fraction, column::isotropic_fabric,
+    column::deviatoric_fabric, column::scaled_pressure, column::scaled_deviatoric_stress};
 
 TEST_F(ProbeTool, SweepWritesOneRowPerAmplitudeAndSign) {
   const ToolResult r =
@@ -59,22 +60,24 @@ TEST_F(ProbeTool, SweepWritesOneRowPerAmplitudeAndSign) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(file("sweep.csv")));
   const Series s = read_series_hdf5(file("sweep.h5"));
+  expect_registry_columns(s, "sweep.h5");
   ASSERT_EQ(s.rows(), 4u);
   for (const auto& name : kReferenceColumns) EXPECT_TRUE(s.has_column(name)) << name;
-  for (const char* name : {"amplitude", "sign", "applied_strain", "delta_scaled_pressure",
-                           "delta_scaled_deviatoric_stress", "delta_isotropic_fabric",
-                           "delta_deviatoric_fabric", "delta_corrected_coordination_number",
-                           "delta_reduced_coordination_number", "contacts_changed", "relax_steps"})
+  for (const Column& name :
+       {column::amplitude, column::sign, column::applied_strain, column::delta_scaled_pressure,
+        column::delta_scaled_deviatoric_stress, column::delta_isotropic_fabric,
+        column::delta_deviatoric_fabric, column::delta_corrected_coordination_number,
+        column::delta_reduced_coordination_number, column::contacts_changed, column::relax_steps})
     EXPECT_TRUE(s.has_column(name)) << name;
   EXPECT_EQ(s.attributes.at("mode"), "isotropic");
   // Exact numbers (docs/errors.md, C8): probe's default tolerances, not "0.000000".
   EXPECT_EQ(s.attributes.at("kinetic_tolerance"), "1e-12");
   EXPECT_EQ(s.attributes.at("force_tolerance"), "1e-09");
-  EXPECT_NEAR(s.column("volume_fraction")[0], 0.70, 1e-12);
-  const auto& applied = s.column("applied_strain");
+  EXPECT_NEAR(s.column(column::volume_fraction)[0], 0.70, 1e-12);
+  const auto& applied = s.column(column::applied_strain);
   EXPECT_EQ(applied, (std::vector<double>{1e-6, -1e-6, 2e-6, -2e-6}));
   // An elastic, odd response: delta P* / (3 delta eps_v) is the same B for every row.
-  const auto& dp = s.column("delta_scaled_pressure");
+  const auto& dp = s.column(column::delta_scaled_pressure);
   const double bulk = dp[0] / applied[0];
   EXPECT_GT(bulk, 0.0);
   for (std::size_t k = 0; k < s.rows(); ++k) EXPECT_NEAR(dp[k] / applied[k], bulk, 1e-3 * bulk);
@@ -86,16 +89,21 @@ TEST_F(ProbeTool, ModuliRowHasDemAndLinearResponseSideBySide) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("linear response"), std::string::npos) << r.err;  // the cost report
   const Series s = read_series_hdf5(file("moduli.h5"));
+  expect_registry_columns(s, "moduli.h5");
   ASSERT_EQ(s.rows(), 1u);
   for (const auto& name : kReferenceColumns) EXPECT_TRUE(s.has_column(name)) << name;
-  const double bulk = s.column("linear_response_bulk_modulus")[0];
+  const double bulk = s.column(column::linear_response_bulk_modulus)[0];
   EXPECT_GT(bulk, 0.0);
-  for (const std::string name : {"bulk_modulus", "first_anisotropy_modulus",
-                                 "second_anisotropy_modulus", "octahedral_shear_modulus"}) {
-    EXPECT_NEAR(s.column(name)[0], s.column("linear_response_" + name)[0], 1e-3 * bulk) << name;
-    EXPECT_TRUE(s.has_column(name + "_plus") && s.has_column(name + "_minus")) << name;
+  for (std::size_t k = 0; k < column::set::modulus.size(); ++k) {
+    const Column name = column::set::modulus[k];
+    EXPECT_NEAR(s.column(name)[0], s.column(column::family::linear_response_modulus[k])[0],
+                1e-3 * bulk)
+        << name;
+    EXPECT_TRUE(s.has_column(column::family::modulus_plus[k]) &&
+                s.has_column(column::family::modulus_minus[k]))
+        << name;
   }
-  EXPECT_EQ(s.column("contacts_changed")[0], 0.0);
+  EXPECT_EQ(s.column(column::contacts_changed)[0], 0.0);
 }
 
 TEST_F(ProbeTool, LoadUnloadWritesResidualsAndThePathSeries) {
@@ -104,15 +112,17 @@ TEST_F(ProbeTool, LoadUnloadWritesResidualsAndThePathSeries) {
                 "--probe-steps", "200", "--out", file("elas.h5"), "--series", file("path.h5")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Series table = read_series_hdf5(file("elas.h5"));
+  expect_registry_columns(table, "elas.h5");
   ASSERT_EQ(table.rows(), 1u);
-  EXPECT_EQ(table.column("strain_steps")[0], 200.0);
-  EXPECT_LT(std::abs(table.column("residual_scaled_deviatoric_stress")[0]),
-            1e-2 * std::abs(table.column("delta_scaled_deviatoric_stress")[0]));
+  EXPECT_EQ(table.column(column::strain_steps)[0], 200.0);
+  EXPECT_LT(std::abs(table.column(column::residual_scaled_deviatoric_stress)[0]),
+            1e-2 * std::abs(table.column(column::delta_scaled_deviatoric_stress)[0]));
   const Series path = read_series_hdf5(file("path.h5"));
-  for (const char* name :
-       {"half", "applied_strain", "relaxed", "scaled_pressure", "scaled_deviatoric_stress"})
+  expect_registry_columns(path, "path.h5");
+  for (const Column& name : {column::half, column::applied_strain, column::relaxed,
+                             column::scaled_pressure, column::scaled_deviatoric_stress})
     EXPECT_TRUE(path.has_column(name)) << name;
-  EXPECT_EQ(path.column("half").back(), 1.0);
+  EXPECT_EQ(path.column(column::half).back(), 1.0);
 }
 
 void expect_refused(const std::vector<std::string>& args, int code, const std::string& fragment) {

@@ -56,8 +56,8 @@ void expect_relaxed(const std::string& path, const std::string& input, double ki
   EXPECT_EQ(out.provenance.tool, "relax");
   // The run record carries the printed outcome: steps and residuals of the relaxed state.
   const auto& record = out.provenance.run_record;
-  ASSERT_EQ(record.count("relax_steps"), 1u);
-  EXPECT_EQ(record.at("relax_steps"), static_cast<double>(report.steps));
+  ASSERT_EQ(record.count(column::relax_steps), 1u);
+  EXPECT_EQ(record.at(column::relax_steps), static_cast<double>(report.steps));
   EXPECT_EQ(record.at("relax_equilibrium"), report.outcome == "equilibrium" ? 1.0 : 0.0);
   EXPECT_NEAR(record.at("relax_kinetic_ratio"), report.kinetic_ratio,
               1e-5 * report.kinetic_ratio + 1e-300);
@@ -65,18 +65,19 @@ void expect_relaxed(const std::string& path, const std::string& input, double ki
   // Measured independently: below the tolerance, and equal to the reported ratio.
   const auto m = measure_file(path);
   ASSERT_FALSE(m.empty());
-  ASSERT_GT(m.at("elastic_energy"), 0.0);
-  const double ratio = m.at("kinetic_energy") / m.at("elastic_energy");
+  ASSERT_GT(m.at(column::elastic_energy), 0.0);
+  const double ratio = m.at(column::kinetic_energy) / m.at(column::elastic_energy);
   EXPECT_LT(ratio, kinetic_tolerance);
   EXPECT_NEAR(ratio, report.kinetic_ratio, 1e-5 * report.kinetic_ratio + 1e-300);
   EXPECT_LT(report.force_ratio, force_tolerance);
-  EXPECT_GT(m.at("scaled_pressure"), 0.0);
+  EXPECT_GT(m.at(column::scaled_pressure), 0.0);
 }
 
 TEST_F(RelaxTool, DampedDynamicsReachesEquilibriumAndSaysSo) {
   const auto m0 = measure_file(compressed);
   ASSERT_FALSE(m0.empty());
-  ASSERT_GT(m0.at("kinetic_energy") / m0.at("elastic_energy"), 1e-6) << "input already relaxed";
+  ASSERT_GT(m0.at(column::kinetic_energy) / m0.at(column::elastic_energy), 1e-6)
+      << "input already relaxed";
 
   const std::string out = dir.file("relaxed.h5");
   // Without --quiet: the report line is on stdout (--quiet silences it, docs/errors.md C7).

@@ -13,6 +13,7 @@
 #include "core/state_io.hpp"
 #include "measures/invariants.hpp"
 #include "measures/measure.hpp"
+#include "registry_columns.hpp"
 #include "tools/tool_fixtures.hpp"
 
 namespace anisogran::testing {
@@ -49,14 +50,15 @@ TEST(ShearTool, MonotonicShearOfAJammedPacking) {
 
   // The series: volume (and so nu) constant to round-off, one leg, eps_dev from 0 to 0.1.
   const Series series = read_series_hdf5(series_path);
-  EXPECT_EQ(series.names.back(), "leg");
+  expect_registry_columns(series, series_path);
+  EXPECT_EQ(series.names.back(), column::leg);
   EXPECT_EQ(series.names.size(), measurement_columns().size() + 1);
   ASSERT_GT(series.rows(), 100u);
   EXPECT_EQ(lines_of(file_bytes(csv)).size(), series.rows() + 1);
-  EXPECT_LT(max_relative_spread(series.column("box_volume")), 1e-12);
-  EXPECT_LT(max_relative_spread(series.column("volume_fraction")), 1e-12);
-  for (double leg : series.column("leg")) EXPECT_EQ(leg, 0.0);
-  const auto& eps = series.column("deviatoric_strain");
+  EXPECT_LT(max_relative_spread(series.column(column::box_volume)), 1e-12);
+  EXPECT_LT(max_relative_spread(series.column(column::volume_fraction)), 1e-12);
+  for (double leg : series.column(column::leg)) EXPECT_EQ(leg, 0.0);
+  const auto& eps = series.column(column::deviatoric_strain);
   EXPECT_NEAR(eps.front(), 0.0, 1e-15);
   EXPECT_NEAR(eps.back(), 0.1, 1e-12);
   for (std::size_t i = 1; i < eps.size(); ++i) EXPECT_GE(eps[i], eps[i - 1]) << "row " << i;
@@ -66,20 +68,20 @@ TEST(ShearTool, MonotonicShearOfAJammedPacking) {
   for (const auto& record : {final_state.provenance.run_record, series_record}) {
     ASSERT_EQ(record.count("volume_drift"), 1u);
     EXPECT_LT(record.at("volume_drift"), 1e-12);  // isochoric: round-off only
-    EXPECT_DOUBLE_EQ(record.at("max_relative_overlap"),
-                     *std::max_element(series.column("max_relative_overlap").begin(),
-                                       series.column("max_relative_overlap").end()));
+    EXPECT_DOUBLE_EQ(record.at(column::max_relative_overlap),
+                     *std::max_element(series.column(column::max_relative_overlap).begin(),
+                                       series.column(column::max_relative_overlap).end()));
     EXPECT_GT(record.at("wall_time_s"), 0.0);
   }
   // On this path eps_dev = sqrt(2) eps_yy (measured from the start).
-  const auto& eps_yy = series.column("box_strain_y");
+  const auto& eps_yy = series.column(column::box_strain_y);
   for (std::size_t i = 0; i < eps.size(); i += 50)
     EXPECT_NEAR(eps[i], std::sqrt(2.0) * (eps_yy[i] - eps_yy[0]), 1e-12) << "row " << i;
 
   // sigma*_dev builds up from ~0 (a small residual anisotropy of the compressed packing) to a
   // clearly positive value with s_dev = sigma*_dev/P* ~ 0.1-0.2 (the paper's s_dev^max ~ 0.17).
-  const auto& p = series.column("scaled_pressure");
-  const auto& tau = series.column("scaled_deviatoric_stress");
+  const auto& p = series.column(column::scaled_pressure);
+  const auto& tau = series.column(column::scaled_deviatoric_stress);
   ASSERT_GT(p.front(), 0.01);
   EXPECT_LT(std::abs(tau.front()), 0.15 * p.front());
   double late_tau = 0, late_p = 0;
@@ -105,8 +107,9 @@ TEST(ShearTool, MonotonicShearOfAJammedPacking) {
   for (const auto& [path, target] : {std::pair{s1, 0.02}, std::pair{s2, 0.065}}) {
     const auto m = measure_file(path);
     ASSERT_FALSE(m.empty());
-    EXPECT_NEAR(m.at("deviatoric_strain"), target, 1e-12) << path;
-    EXPECT_NEAR(m.at("box_volume"), initial.box.volume(), 1e-12 * initial.box.volume()) << path;
+    EXPECT_NEAR(m.at(column::deviatoric_strain), target, 1e-12) << path;
+    EXPECT_NEAR(m.at(column::box_volume), initial.box.volume(), 1e-12 * initial.box.volume())
+        << path;
   }
 }
 
@@ -131,12 +134,12 @@ TEST(ShearTool, CyclicPathClosesAndNumbersItsLegs) {
   EXPECT_NEAR(deviatoric_strain_of(final_state), 0.0, 1e-14);
 
   const Series series = read_series_hdf5(series_path);
-  const auto& leg = series.column("leg");
-  const auto& eps = series.column("deviatoric_strain");
+  const auto& leg = series.column(column::leg);
+  const auto& eps = series.column(column::deviatoric_strain);
   const std::set<double> legs(leg.begin(), leg.end());
   EXPECT_EQ(legs, (std::set<double>{0.0, 1.0, 2.0}));
   for (std::size_t i = 1; i < leg.size(); ++i) EXPECT_GE(leg[i], leg[i - 1]) << "row " << i;
-  EXPECT_LT(max_relative_spread(series.column("box_volume")), 1e-12);
+  EXPECT_LT(max_relative_spread(series.column(column::box_volume)), 1e-12);
   // The extremes are the turning points, never passed; rows come about every 0.3/400 of
   // strain, so the nearest row lies within 1e-3 of each.
   const double highest = *std::max_element(eps.begin(), eps.end());
@@ -174,8 +177,8 @@ TEST(ShearTool, SkinChangesTheSpeedNotTheResult) {
     finals.push_back(read_state(out));
     measured.push_back(measure_file(out));
   }
-  const PackingState& reference = finals[1];                 // the default skin
-  const double mean_radius = measured[1].at("mean_radius");  // <r>, m
+  const PackingState& reference = finals[1];                       // the default skin
+  const double mean_radius = measured[1].at(column::mean_radius);  // <r>, m
   for (std::size_t k : {0u, 2u}) {
     const PackingState& other = finals[k];
     ASSERT_EQ(other.particles.size(), reference.particles.size());
@@ -187,9 +190,10 @@ TEST(ShearTool, SkinChangesTheSpeedNotTheResult) {
               .norm());
     EXPECT_LT(max_shift, 1e-9 * mean_radius);
     const auto &a = measured[1], &b = measured[k];
-    EXPECT_EQ(b.at("contact_pairs"), a.at("contact_pairs"));
-    EXPECT_GT(a.at("contact_pairs"), 0.0);
-    for (const char* name : {"scaled_pressure", "scaled_deviatoric_stress", "deviatoric_fabric"})
+    EXPECT_EQ(b.at(column::contact_pairs), a.at(column::contact_pairs));
+    EXPECT_GT(a.at(column::contact_pairs), 0.0);
+    for (const Column& name :
+         {column::scaled_pressure, column::scaled_deviatoric_stress, column::deviatoric_fabric})
       EXPECT_NEAR(b.at(name), a.at(name), 1e-9 * std::abs(a.at(name))) << name;
   }
 }

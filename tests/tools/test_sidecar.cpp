@@ -52,17 +52,17 @@ TEST_F(Sidecars, ParticleFieldsAddUpToTheMeasuredStress) {
     for (int k = 0; k < 9; ++k)
       total(k / 3, k % 3) += sphere_volume(state.particles.radius[i]) * stress.values[9 * i + k];
   total /= state.box.volume();
-  const double scale = std::abs(m.at("pressure"));
+  const double scale = std::abs(m.at(column::pressure));
   ASSERT_GT(scale, 0.0);
-  EXPECT_NEAR(total(0, 0), m.at("stress_xx"), 1e-12 * scale);
-  EXPECT_NEAR(total(1, 1), m.at("stress_yy"), 1e-12 * scale);
-  EXPECT_NEAR(total(2, 2), m.at("stress_zz"), 1e-12 * scale);
-  EXPECT_NEAR(total(0, 1), m.at("stress_xy"), 1e-12 * scale);
-  EXPECT_NEAR(total(1, 2), m.at("stress_yz"), 1e-12 * scale);
-  EXPECT_NEAR(total(2, 0), m.at("stress_zx"), 1e-12 * scale);
+  EXPECT_NEAR(total(0, 0), m.at(column::stress_xx), 1e-12 * scale);
+  EXPECT_NEAR(total(1, 1), m.at(column::stress_yy), 1e-12 * scale);
+  EXPECT_NEAR(total(2, 2), m.at(column::stress_zz), 1e-12 * scale);
+  EXPECT_NEAR(total(0, 1), m.at(column::stress_xy), 1e-12 * scale);
+  EXPECT_NEAR(total(1, 2), m.at(column::stress_yz), 1e-12 * scale);
+  EXPECT_NEAR(total(2, 0), m.at(column::stress_zx), 1e-12 * scale);
   std::int64_t sum = 0;
   for (const auto c : counts.values) sum += c;
-  EXPECT_EQ(static_cast<double>(sum), m.at("contacts"));
+  EXPECT_EQ(static_cast<double>(sum), m.at(column::contacts));
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
       }
     }();
     Series series;
-    for (const auto& [name, unit] : measurement_columns()) series.add_column(name, unit);
+    for (const Column& c : measurement_columns()) series.add_column(c);
     series.append_row(measurement_row(measurement));
     series.attributes["source"] = common.in;
     std::vector<std::string> inputs{common.in};

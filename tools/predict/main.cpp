@@ -1,7 +1,9 @@
 // predict: integrates the incremental model, Eq. (delevolutionprop), along a
 // strain path from a measured or a given initial state; or, with --moduli-at,
 // evaluates the moduli relations at given states (docs/model.md).
+#include <array>
 #include <cmath>
+#include <string>
 
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
@@ -35,10 +37,16 @@ int main(int argc, char** argv) {
                                 "relations at each (Eq. B, A_1/B, A_2/B, iso_GB, G/B; "
                                 "docs/model.md)")
                      ->check(CLI::ExistingFile);
+  // The columns of --in, in the order of model::ModelState.
+  const std::array<Column, 5> initial_columns{
+      column::scaled_pressure, column::scaled_deviatoric_stress, column::deviatoric_fabric,
+      column::isotropic_fabric, column::volume_fraction};
+  std::string initial_column_list;
+  for (const Column& c : initial_columns)
+    initial_column_list += (initial_column_list.empty() ? "" : ", ") + std::string(c.name);
   auto* in = app.add_option("--in", options.in,
-                            "initial state as a one-row measurement Series (HDF5) with columns "
-                            "scaled_pressure, scaled_deviatoric_stress, deviatoric_fabric, "
-                            "isotropic_fabric, volume_fraction")
+                            "initial state as a one-row measurement Series (HDF5) with columns " +
+                                initial_column_list)
                  ->check(CLI::ExistingFile);
   std::vector<CLI::Option*> given{
       app.add_option("--initial-pressure", initial.scaled_pressure, "initial P*"),
@@ -120,9 +128,11 @@ int main(int argc, char** argv) {
       if (measured.series.rows() != 1)
         throw Error(options.in + ": " + std::to_string(measured.series.rows()) +
                     " rows, expected one (a measurement of the initial state)");
-      const auto value = [&](const char* name) { return model::checked_column(measured, name)[0]; };
-      initial = {value("scaled_pressure"), value("scaled_deviatoric_stress"),
-                 value("deviatoric_fabric"), value("isotropic_fabric"), value("volume_fraction")};
+      const auto value = [&](const Column& name) {
+        return model::checked_column(measured, name)[0];
+      };
+      initial = {value(initial_columns[0]), value(initial_columns[1]), value(initial_columns[2]),
+                 value(initial_columns[3]), value(initial_columns[4])};
     }
     // Overrides apply first, so that the nu-relations are not needed when all three are given.
     model::ModelParameters used = fitted;

@@ -43,7 +43,7 @@ Series random_series(std::size_t rows) {
   Series series;
   series.add_column("strain_dev", "1");
   series.add_column("P*", "1");
-  series.add_column("time", "s");
+  series.add_column(column::time, "s");
   std::mt19937_64 random(5);
   std::normal_distribution<double> value(0.0, 1.0);
   for (std::size_t r = 0; r < rows; ++r)

@@ -131,31 +131,31 @@ TEST(Measure, ColumnsAreUniqueSnakeCaseAndMatchTheRow) {
                   std::isdigit(static_cast<unsigned char>(ch)) || ch == '_')
           << name;
   }
-  for (const char* required : {"time",
-                               "step",
-                               "volume_fraction",
-                               "scaled_pressure",
-                               "scaled_deviatoric_stress",
-                               "stress_ratio",
-                               "isotropic_fabric",
-                               "deviatoric_fabric",
-                               "coordination_number",
-                               "corrected_coordination_number",
-                               "reduced_coordination_number",
-                               "rattler_fraction",
-                               "fabric_xx",
-                               "fabric_yy",
-                               "fabric_zz",
-                               "orientation_fabric_xx",
-                               "fabric_eigenvalue_1",
-                               "orientation_fabric_eigenvalue_3",
-                               "g3",
-                               "kinetic_energy",
-                               "elastic_energy",
-                               "mean_overlap",
-                               "max_overlap",
-                               "deviatoric_strain",
-                               "volumetric_strain"})
+  for (const Column& required : {column::time,
+                                 column::step,
+                                 column::volume_fraction,
+                                 column::scaled_pressure,
+                                 column::scaled_deviatoric_stress,
+                                 column::stress_ratio,
+                                 column::isotropic_fabric,
+                                 column::deviatoric_fabric,
+                                 column::coordination_number,
+                                 column::corrected_coordination_number,
+                                 column::reduced_coordination_number,
+                                 column::rattler_fraction,
+                                 column::fabric_xx,
+                                 column::fabric_yy,
+                                 column::fabric_zz,
+                                 column::orientation_fabric_xx,
+                                 column::fabric_eigenvalue_1,
+                                 column::orientation_fabric_eigenvalue_3,
+                                 column::g3,
+                                 column::kinetic_energy,
+                                 column::elastic_energy,
+                                 column::mean_overlap,
+                                 column::max_overlap,
+                                 column::deviatoric_strain,
+                                 column::volumetric_strain})
     EXPECT_TRUE(names.count(required)) << required;
 
   Measurement m;
@@ -169,16 +169,16 @@ TEST(Measure, ColumnsAreUniqueSnakeCaseAndMatchTheRow) {
       if (columns[c].first == name) return row[c];
     return std::nan("");
   };
-  EXPECT_EQ(value_of("scaled_pressure"), 0.25);
-  EXPECT_EQ(value_of("fabric_yy"), 0.75);
-  EXPECT_EQ(value_of("rattler_fraction"), 0.125);
+  EXPECT_EQ(value_of(column::scaled_pressure), 0.25);
+  EXPECT_EQ(value_of(column::fabric_yy), 0.75);
+  EXPECT_EQ(value_of(column::rattler_fraction), 0.125);
 }
 
 TEST(Measure, TextReportHasOneAlignedLinePerColumn) {
   Measurement m;
   m.scaled_pressure = 0.25;
   const std::string text = format_measurement(m);
-  EXPECT_NE(text.find("scaled_pressure "), std::string::npos);
+  EXPECT_NE(text.find(std::string(column::scaled_pressure) + " "), std::string::npos);
   EXPECT_NE(text.find("= 0.25 [1]\n"), std::string::npos);
   EXPECT_NE(text.find("= 0 [Pa]\n"), std::string::npos);
   std::size_t lines = 0, equals_column = std::string::npos;

@@ -33,9 +33,10 @@ class SyntheticData {
 
   // Loading to 0.82 then unloading to 0.64 (two branches in one file).
   Series compression(const SyntheticTruth& t) {
-    Series s = series({"volume_fraction", "scaled_pressure", "coordination_number",
-                       "corrected_coordination_number", "rattler_fraction", "isotropic_fabric",
-                       "deviatoric_fabric"});
+    Series s =
+        series({column::volume_fraction, column::scaled_pressure, column::coordination_number,
+                column::corrected_coordination_number, column::rattler_fraction,
+                column::isotropic_fabric, column::deviatoric_fabric});
     std::vector<double> nu;
     for (int i = 0; i <= 60; ++i) nu.push_back(0.66 + 0.16 * i / 60.0);
     for (int i = 60; i >= 0; --i) nu.push_back(0.665 + 0.155 * i / 60.0);
@@ -53,10 +54,11 @@ class SyntheticData {
 
   // Probed states along the shear path at one nu.
   Series moduli(const SyntheticTruth& t, double nu) {
-    Series s = series({"deviatoric_strain", "volume_fraction", "isotropic_fabric",
-                       "deviatoric_fabric", "scaled_pressure", "scaled_deviatoric_stress",
-                       "bulk_modulus", "first_anisotropy_modulus", "second_anisotropy_modulus",
-                       "octahedral_shear_modulus"});
+    Series s = series({column::deviatoric_strain, column::volume_fraction, column::isotropic_fabric,
+                       column::deviatoric_fabric, column::scaled_pressure,
+                       column::scaled_deviatoric_stress, column::bulk_modulus,
+                       column::first_anisotropy_modulus, column::second_anisotropy_modulus,
+                       column::octahedral_shear_modulus});
     for (double e : {0.0, 0.002, 0.005, 0.01, 0.02, 0.04, 0.07, 0.1, 0.15, 0.2, 0.3}) {
       const double fv = model::isotropic_fabric(t.compression, nu);
       const double p = model::compression_pressure(t.bulk, fv, nu);
@@ -73,9 +75,9 @@ class SyntheticData {
   }
 
   Series shear(const SyntheticTruth& t, double nu) {
-    Series s = series({"deviatoric_strain", "volume_fraction", "scaled_pressure",
-                       "scaled_deviatoric_stress", "stress_ratio", "isotropic_fabric",
-                       "deviatoric_fabric"});
+    Series s = series({column::deviatoric_strain, column::volume_fraction, column::scaled_pressure,
+                       column::scaled_deviatoric_stress, column::stress_ratio,
+                       column::isotropic_fabric, column::deviatoric_fabric});
     const double fv = model::isotropic_fabric(t.compression, nu);
     const double p = model::compression_pressure(t.bulk, fv, nu);
     for (int i = 0; i <= 200; ++i) {

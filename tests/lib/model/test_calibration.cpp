@@ -34,7 +34,7 @@ Calibration run(const Inputs& in) { return calibrate(in.compression, in.moduli, 
 
 // (fit, parameter, true value) for every parameter the truth fixes.
 std::vector<std::tuple<std::string, std::string, double>> expectations(const SyntheticTruth& t) {
-  return {{"isotropic_fabric_scale", "g3", t.compression.g3},
+  return {{"isotropic_fabric_scale", column::g3, t.compression.g3},
           {"compression_branch", "p0", t.bulk.p0},
           {"compression_branch", "gamma_p", t.bulk.gamma_p},
           {"compression_branch", "nu_c", t.bulk.jamming_volume_fraction},
@@ -43,15 +43,15 @@ std::vector<std::tuple<std::string, std::string, double>> expectations(const Syn
           {"compression_branch", "alpha", t.compression.coordination_exponent},
           {"compression_branch", "phi_c", t.compression.rattlers_at_jamming},
           {"compression_branch", "phi_v", t.compression.rattler_decay},
-          {"bulk_modulus", "p0", t.bulk.p0},
-          {"bulk_modulus", "gamma_p", t.bulk.gamma_p},
-          {"bulk_modulus", "nu_c", t.bulk.jamming_volume_fraction},
-          {"first_anisotropy_modulus", "a_I", t.a_I},
-          {"second_anisotropy_modulus", "a_II", t.a_II},
-          {"octahedral_shear_modulus", "ratio_max", t.shear.ratio_max},
-          {"octahedral_shear_modulus", "fabric_min", t.shear.fabric_min},
-          {"octahedral_shear_modulus", "fabric_scale", t.shear.fabric_scale},
-          {"octahedral_shear_modulus", "g_I", t.shear.g_I}};
+          {column::bulk_modulus, "p0", t.bulk.p0},
+          {column::bulk_modulus, "gamma_p", t.bulk.gamma_p},
+          {column::bulk_modulus, "nu_c", t.bulk.jamming_volume_fraction},
+          {column::first_anisotropy_modulus, "a_I", t.a_I},
+          {column::second_anisotropy_modulus, "a_II", t.a_II},
+          {column::octahedral_shear_modulus, "ratio_max", t.shear.ratio_max},
+          {column::octahedral_shear_modulus, "fabric_min", t.shear.fabric_min},
+          {column::octahedral_shear_modulus, "fabric_scale", t.shear.fabric_scale},
+          {column::octahedral_shear_modulus, "g_I", t.shear.g_I}};
 }
 
 TEST(Calibration, RecoversExactParametersFromNoiseFreeData) {
@@ -146,8 +146,7 @@ TEST(Calibration, CompressionRowsAtOrBelowJammingLeaveTheFitsWithANote) {
   for (const auto& [name, expected] :
        {std::pair{"nu_c", truth.bulk.jamming_volume_fraction},
         std::pair{"C0", truth.compression.coordination_at_jamming},
-        std::pair{"phi_c", truth.compression.rattlers_at_jamming},
-        std::pair{"p0", truth.bulk.p0}})
+        std::pair{"phi_c", truth.compression.rattlers_at_jamming}, std::pair{"p0", truth.bulk.p0}})
     EXPECT_NEAR(branch[name], expected, 1e-6 * expected) << name;
 }
 
@@ -176,8 +175,9 @@ TEST(Calibration, ZeroDeviatoricFabricLeavesAnisotropyCoefficientUnidentified) {
   for (auto& table : in.moduli) {
     Series& s = table.series;
     for (std::size_t k = 0; k < s.names.size(); ++k)
-      if (s.names[k] == "deviatoric_fabric" || s.names[k] == "first_anisotropy_modulus" ||
-          s.names[k] == "second_anisotropy_modulus")
+      if (s.names[k] == column::deviatoric_fabric ||
+          s.names[k] == column::first_anisotropy_modulus ||
+          s.names[k] == column::second_anisotropy_modulus)
         std::fill(s.columns[k].begin(), s.columns[k].end(), 0.0);
   }
   expect_error([&] { calibrate(in.compression, in.moduli, {}); },
@@ -217,16 +217,17 @@ TEST(Calibration, ColumnErrorsNameFileColumnAndExpectation) {
   Series& m = missing.moduli[0].series;
   m.names[6] = "bulk";  // bulk_modulus renamed
   expect_error([&] { calibrate(missing.compression, missing.moduli, {}); },
-               {"moduli_0.69", "missing column 'bulk_modulus'"});
+               {"moduli_0.69", "missing column '" + std::string(column::bulk_modulus) + "'"});
   Inputs units = in;
   units.moduli[2].series.units[6] = "Pa";
-  expect_error([&] { calibrate(units.compression, units.moduli, {}); },
-               {"moduli_0.75", "'bulk_modulus'", "unit 'Pa'", "expected '1'"});
+  expect_error(
+      [&] { calibrate(units.compression, units.moduli, {}); },
+      {"moduli_0.75", "'" + std::string(column::bulk_modulus) + "'", "unit 'Pa'", "expected '1'"});
   Inputs reversed = in;
   auto& strain = reversed.shear[1].series.columns[0];
   std::swap(strain[10], strain[11]);
   expect_error([&] { calibrate({}, {}, reversed.shear); },
-               {"shear_0.711", "deviatoric_strain", "row 11"});
+               {"shear_0.711", column::deviatoric_strain, "row 11"});
 }
 
 }  // namespace
@@ -244,15 +245,15 @@ TEST(Calibration, ConstantInitialShearRatioFallsBackToTheReducedEquationG) {
   const double ratio = 0.4;
   for (auto& table : in.moduli) {
     Series& s = table.series;
-    const auto& bulk = s.column("bulk_modulus");
+    const auto& bulk = s.column(column::bulk_modulus);
     for (std::size_t k = 0; k < s.names.size(); ++k)
-      if (s.names[k] == "octahedral_shear_modulus")
+      if (s.names[k] == column::octahedral_shear_modulus)
         for (std::size_t row = 0; row < bulk.size(); ++row) s.columns[k][row] = ratio * bulk[row];
   }
   const Calibration calibration = run(in);
   const NamedFit* shear = nullptr;
   for (const auto& fit : calibration.fits)
-    if (fit.name == "octahedral_shear_modulus") shear = &fit;
+    if (fit.name == column::octahedral_shear_modulus) shear = &fit;
   ASSERT_NE(shear, nullptr);
   EXPECT_EQ(shear->result.names, (std::vector<std::string>{"ratio_max", "g_I"}));
   EXPECT_NEAR(shear->result["ratio_max"], ratio, 1e-6);

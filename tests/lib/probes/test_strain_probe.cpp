@@ -278,9 +278,9 @@ TEST_F(StrainProbeTest, LoadThenUnloadReturnsToTheReference) {
   EXPECT_LT(std::abs(r.unloading->response.scaled_pressure), relaxation_error);
 
   const Series& s = path.series();
-  const auto& half = s.column("half");
-  const auto& applied = s.column("applied_strain");
-  const auto& relaxed = s.column("relaxed");
+  const auto& half = s.column(column::half);
+  const auto& applied = s.column(column::applied_strain);
+  const auto& relaxed = s.column(column::relaxed);
   ASSERT_GT(s.rows(), 40u);
   EXPECT_EQ(half.front(), 0.0);
   EXPECT_EQ(half.back(), 1.0);
@@ -288,7 +288,7 @@ TEST_F(StrainProbeTest, LoadThenUnloadReturnsToTheReference) {
   EXPECT_NEAR(applied.back(), 0.0, 1e-15);
   EXPECT_EQ(relaxed.back(), 1.0);
   EXPECT_NEAR(*std::max_element(applied.begin(), applied.end()), a, 1e-15);
-  for (double p : s.column("probe_strain")) EXPECT_EQ(p, a);
+  for (double p : s.column(column::probe_strain)) EXPECT_EQ(p, a);
 }
 
 TEST_F(StrainProbeTest, RejectsBadOptionsAndAnUnrelaxableReference) {

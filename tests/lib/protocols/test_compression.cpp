@@ -80,23 +80,24 @@ TEST(CompressIsotropically, ReachesTheTargetExactlyOnTheLoadingBranch) {
   EXPECT_EQ(result.state.particles.id, gas.particles.id);
   EXPECT_TRUE(result.relaxations.empty());
   EXPECT_EQ(result.series.attributes.at("branch"), "loading");
-  ASSERT_TRUE(result.series.has_column("relaxed"));
-  for (double r : result.series.column("relaxed")) EXPECT_EQ(r, 0.0);
-  const auto& nu = result.series.column("volume_fraction");
+  ASSERT_TRUE(result.series.has_column(column::relaxed));
+  for (double r : result.series.column(column::relaxed)) EXPECT_EQ(r, 0.0);
+  const auto& nu = result.series.column(column::volume_fraction);
   ASSERT_GE(nu.size(), 100u);  // about 200 rows by default
   EXPECT_LE(nu.size(), 210u);
   EXPECT_NEAR(nu.front(), 0.3, 1e-14);
   EXPECT_NEAR(nu.back(), 0.5, 1e-12);
   for (std::size_t i = 1; i < nu.size(); ++i) EXPECT_GE(nu[i], nu[i - 1] - 1e-15);
   // Steps follow the rate: |ln(0.5/0.3)| / rate / dt, to one step.
-  const double dt = result.series.column("time").back() / static_cast<double>(result.state.step);
+  const double dt =
+      result.series.column(column::time).back() / static_cast<double>(result.state.step);
   EXPECT_NEAR(static_cast<double>(result.state.step), std::log(0.5 / 0.3) / 5000 / dt, 1.0);
 
   // A given series interval is honoured.
   CompressionOptions every = fast(0.35);
   every.series_interval = 100;
   const CompressionResult short_run = compress_isotropically(gas, scene(), every);
-  const auto& steps = short_run.series.column("step");
+  const auto& steps = short_run.series.column(column::step);
   for (std::size_t i = 1; i + 1 < steps.size(); ++i) EXPECT_EQ(steps[i], 100.0 * double(i));
 }
 
@@ -132,7 +133,7 @@ TEST(CompressIsotropically, SnapshotsComeInTravelOrderAtTheirVolumeFractions) {
   }
   EXPECT_EQ(loaded.relaxations.size(), 3u);  // one per snapshot, none at the end
   EXPECT_NEAR(nu_of(loaded.state), 0.5, 1e-12);
-  const auto& relaxed = loaded.series.column("relaxed");
+  const auto& relaxed = loaded.series.column(column::relaxed);
   EXPECT_EQ(std::count(relaxed.begin(), relaxed.end(), 1.0), 3);
 
   // Back down: the unloading branch, snapshots in decreasing order; relax at the end too.
@@ -151,7 +152,7 @@ TEST(CompressIsotropically, SnapshotsComeInTravelOrderAtTheirVolumeFractions) {
   EXPECT_EQ(unloaded.relaxations.size(), 4u);
   EXPECT_NEAR(nu_of(unloaded.state), 0.3, 1e-12);
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(unloaded.state.box.strain[a], 0.0, 1e-13);
-  const auto& nu = unloaded.series.column("volume_fraction");
+  const auto& nu = unloaded.series.column(column::volume_fraction);
   for (std::size_t i = 1; i < nu.size(); ++i) EXPECT_LE(nu[i], nu[i - 1] + 1e-15);
   EXPECT_GT(unloaded.state.step, loaded.state.step);
 }

@@ -80,7 +80,7 @@ TEST(ShearUndrained, VolumeIsConstantToRoundOffAlongACyclicPath) {
   options.series_interval = 25;
   const ShearResult result = shear_undrained(start, scene(), options);
   const double v0 = start.box.volume();
-  const auto& volume = result.series.column("box_volume");
+  const auto& volume = result.series.column(column::box_volume);
   ASSERT_GT(volume.size(), 200u);
   for (std::size_t i = 0; i < volume.size(); ++i)
     ASSERT_NEAR(volume[i], v0, 1e-12 * v0) << "row " << i;
@@ -92,8 +92,8 @@ TEST(ShearUndrained, VolumeIsConstantToRoundOffAlongACyclicPath) {
   EXPECT_NEAR(eps_dev(result.state), 0.02, 1e-12);
 
   // Legs 0, 1, 2 in order, turning exactly at the turning points.
-  const auto& leg = result.series.column("leg");
-  const auto& eps = result.series.column("deviatoric_strain");
+  const auto& leg = result.series.column(column::leg);
+  const auto& eps = result.series.column(column::deviatoric_strain);
   EXPECT_EQ(leg.front(), 0.0);
   EXPECT_EQ(leg.back(), 2.0);
   for (std::size_t i = 1; i < leg.size(); ++i) {
@@ -149,7 +149,7 @@ TEST(ShearUndrained, ContinuesFromAShearedState) {
   ASSERT_NEAR(eps_dev(first.state), 0.03, 1e-12);
   // Turning points are values of eps_dev, so a sheared state goes on from where it is.
   const ShearResult second = shear_undrained(first.state, scene(), path({0.05}));
-  EXPECT_NEAR(second.series.column("deviatoric_strain").front(), 0.03, 1e-12);
+  EXPECT_NEAR(second.series.column(column::deviatoric_strain).front(), 0.03, 1e-12);
   EXPECT_NEAR(eps_dev(second.state), 0.05, 1e-12);
   EXPECT_NEAR(second.state.box.volume(), packing().box.volume(), 1e-12 * packing().box.volume());
 }
