@@ -3,8 +3,12 @@
 # "%.6g" form: 0.706, 0.0065, 1e-06), so a path can be built from a number and parsed back.
 
 import os
+import sys
 
 import yaml
+
+sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
+from columns import COL  # noqa: E402  (the column registry, lib/core/columns.yaml)
 
 
 def fmt(value):
@@ -91,9 +95,9 @@ SUMMARY = "mean/" if ENSEMBLE else ""
 # file name (the realizations share the strain path, not their rows or times); other files (path
 # tables, gathered probes, the model's series) are averaged row by row.
 ALIGNED_ON = {
-    "series.h5": "deviatoric_strain",  # shear and cyclic shear
-    "unloading.h5": "volume_fraction",
-    ".path.h5": "applied_strain",  # load-unload probes
+    "series.h5": str(COL.deviatoric_strain),  # shear and cyclic shear (plain str: a rule param)
+    "unloading.h5": str(COL.volume_fraction),
+    ".path.h5": str(COL.applied_strain),  # load-unload probes
 }
 
 

@@ -19,6 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
+from columns import COL, COLUMN, REGISTRY_FILE  # noqa: E402,F401  (the column registry)
 
 
 class WorkflowDataError(RuntimeError):
@@ -34,60 +35,59 @@ with open(PAPER_VALUES_FILE) as _f:
 
 
 # --- column names ------------------------------------------------------------------------------
-# Quantity -> the column that carries it (a key not listed is a column name itself). Measurement
-# columns are those of lib/measures/measure.cpp; probe and moduli columns those of the probe tool.
+# Every name is the registry's (lib/core/columns.yaml, read by columns.py): COL.<name> is the
+# column (a str with .unit and .description); a name the registry lacks fails at import.
+# COLUMNS: quantity -> the column that carries it (a key not listed must be a column itself).
 COLUMNS = {
-    "time": "time",
-    "eps_dev": "deviatoric_strain",
-    "eps_v": "volumetric_strain",
-    "nu": "volume_fraction",
-    "P": "scaled_pressure",
-    "S": "scaled_deviatoric_stress",
-    "s_dev": "stress_ratio",
-    "Fv": "isotropic_fabric",
-    "Fdev": "deviatoric_fabric",
-    "C": "coordination_number",
-    "Cstar": "corrected_coordination_number",
-    "Cstar_p": "reduced_coordination_number",
-    "phi_r": "rattler_fraction",
-    "g3": "g3",
+    "eps_dev": COL.deviatoric_strain,
+    "eps_v": COL.volumetric_strain,
+    "nu": COL.volume_fraction,
+    "P": COL.scaled_pressure,
+    "S": COL.scaled_deviatoric_stress,
+    "s_dev": COL.stress_ratio,
+    "Fv": COL.isotropic_fabric,
+    "Fdev": COL.deviatoric_fabric,
+    "C": COL.coordination_number,
+    "Cstar": COL.corrected_coordination_number,
+    "Cstar_p": COL.reduced_coordination_number,
+    "phi_r": COL.rattler_fraction,
     # probe rows (one per amplitude and sign)
-    "amplitude": "amplitude",
-    "sign": "sign",
-    "dP": "delta_scaled_pressure",
+    "dP": COL.delta_scaled_pressure,
     # the path component H0 : delta sigma* / |H0|, the reading of A2 and G^oct in probe --moduli
     # (docs/linear_response.md)
-    "dS": "delta_scaled_path_deviatoric_stress",
-    "dFv": "delta_isotropic_fabric",
-    "dFdev": "delta_deviatoric_fabric",
-    "dCstar": "delta_corrected_coordination_number",
-    "dCstar_p": "delta_reduced_coordination_number",
+    "dS": COL.delta_scaled_path_deviatoric_stress,
+    "dFv": COL.delta_isotropic_fabric,
+    "dFdev": COL.delta_deviatoric_fabric,
+    "dCstar": COL.delta_corrected_coordination_number,
+    "dCstar_p": COL.delta_reduced_coordination_number,
     # moduli (probe --moduli): DEM probes and linear response
-    "B": "bulk_modulus",
-    "A1": "first_anisotropy_modulus",
-    "A2": "second_anisotropy_modulus",
-    "G": "octahedral_shear_modulus",
-    "B_lin": "linear_response_bulk_modulus",
-    "A1_lin": "linear_response_first_anisotropy_modulus",
-    "A2_lin": "linear_response_second_anisotropy_modulus",
-    "G_lin": "linear_response_octahedral_shear_modulus",
-    "target_strain": "target_strain",
+    "B": COL.bulk_modulus,
+    "A1": COL.first_anisotropy_modulus,
+    "A2": COL.second_anisotropy_modulus,
+    "G": COL.octahedral_shear_modulus,
+    "B_lin": COL.linear_response_bulk_modulus,
+    "A1_lin": COL.linear_response_first_anisotropy_modulus,
+    "A2_lin": COL.linear_response_second_anisotropy_modulus,
+    "G_lin": COL.linear_response_octahedral_shear_modulus,
     # load-unload probes
-    "probe_strain": "applied_strain",
-    "phase": "half",
+    "phase": COL.half,
 }
 
-DESCRIPTION = {
-    "eps_dev": "deviatoric strain eps_dev",
-    "P": "P* = P/k*",
-    "S": "sigma*_dev",
-    "Fv": "F_v = tr F",
-    "Fdev": "F_dev",
-    "dP": "delta P*",
-    "dS": "delta sigma*_dev (path component)",
-    "B": "bulk modulus B",
-    "G": "G^oct",
-}
+
+def column_name(key):
+    """The column of a quantity key of COLUMNS, or of a column name (checked against the
+    registry: a name it lacks is a WorkflowDataError)."""
+    if key in COLUMNS:
+        return COLUMNS[key]
+    if key not in COLUMN:
+        raise WorkflowDataError(f"{key}: neither a quantity of common.COLUMNS nor a column of "
+                                f"{REGISTRY_FILE}")
+    return COLUMN[key]
+
+
+def description(key):
+    """What the column of a quantity holds (the registry's description)."""
+    return column_name(key).description
 
 
 class Series:
@@ -113,13 +113,13 @@ class Series:
         self.rows = len(next(iter(self.columns.values()))) if self.columns else 0
 
     def has(self, key):
-        return COLUMNS.get(key, key) in self.columns
+        return column_name(key) in self.columns
 
     def col(self, key):
-        name = COLUMNS.get(key, key)
+        name = column_name(key)
         if name not in self.columns:
             raise WorkflowDataError(
-                f"{self.path}: no column {name} ({DESCRIPTION.get(key, key)}); "
+                f"{self.path}: no column {name} ({name.description}); "
                 f"columns: {', '.join(self.names)}"
             )
         return self.columns[name]
@@ -129,16 +129,17 @@ class Series:
 
     def prefixed(self, prefix, key):
         """Column of quantity `key` in a gathered table (prefix_<column name>)."""
-        name = f"{prefix}_{COLUMNS.get(key, key)}"
+        column = column_name(key)
+        name = f"{prefix}_{column}"
         if name not in self.columns:
             raise WorkflowDataError(
-                f"{self.path}: no column {name} ({DESCRIPTION.get(key, key)} of the {prefix} "
+                f"{self.path}: no column {name} ({column.description} of the {prefix} "
                 f"states); columns: {', '.join(self.names)}"
             )
         return self.columns[name]
 
     def has_prefixed(self, prefix, key):
-        return f"{prefix}_{COLUMNS.get(key, key)}" in self.columns
+        return f"{prefix}_{column_name(key)}" in self.columns
 
     def resampled(self, along, at):
         """A copy with every column interpolated linearly at the path coordinates `at` of the
@@ -206,8 +207,9 @@ def subset(error, rows):
 
 
 def column_error(series, key):
-    """The standard error over the realizations of a column of a mean file, else None."""
-    return series.get(COLUMNS.get(key, key) + ERROR_SUFFIX)
+    """The standard error over the realizations of a column of a mean file, else None (`key`: a
+    quantity of COLUMNS or a column's name, maybe a gathered table's prefixed one)."""
+    return series.columns.get(COLUMNS.get(key, key) + ERROR_SUFFIX)
 
 
 def band(ax, x, y, error, *args, **kwargs):
@@ -253,8 +255,21 @@ def sha256(path):
     return h.hexdigest()
 
 
+def unit_of(path, name, units):
+    """The unit of a column to be written: a registry column's is the registry's (a different
+    one given in `units` is an error), another's the one given, else "1"."""
+    given = units.get(name) or ""
+    if name in COLUMN:
+        if given and given != COLUMN[name].unit:
+            raise WorkflowDataError(f"{path}: column {name} in unit {given}, but "
+                                    f"{REGISTRY_FILE} says {COLUMN[name].unit}")
+        return COLUMN[name].unit
+    return given or "1"
+
+
 def write_series(path, columns, units, attributes, tool, inputs):
-    """Writes a series file in the tools' format (atomically: temporary file, then rename)."""
+    """Writes a series file in the tools' format (atomically: temporary file, then rename);
+    `units` may leave out the registry's columns (they are written in the registry's unit)."""
     names = list(columns)
     if not names:
         raise WorkflowDataError(f"{path}: refusing to write a series without columns")
@@ -284,7 +299,7 @@ def write_series(path, columns, units, attributes, tool, inputs):
             g.attrs.create(key, str(value), dtype=str_type)
         for n in names:
             d = g.create_dataset(n, data=np.asarray(columns[n], dtype=np.float64))
-            d.attrs.create("unit", units.get(n, "1") or "1", dtype=str_type)
+            d.attrs.create("unit", unit_of(path, n, units), dtype=str_type)
     os.replace(temporary, path)
 
 
@@ -442,19 +457,19 @@ def smk_setup():
 def probe_points(series, key):
     """(amplitude, response, sign) of a gathered probe file; the response of a negative probe
     is multiplied by -1 so that an elastic response collapses on the positive one."""
-    amp = series.get("requested_amplitude")
+    amp = series.get(COL.requested_amplitude)
     if amp is None:
-        amp = series.col("amplitude")
-    sign = series.get("requested_sign")
+        amp = series.col(COL.amplitude)
+    sign = series.get(COL.requested_sign)
     if sign is None:
-        sign = series.get("sign", np.ones_like(amp))
+        sign = series.get(COL.sign, np.ones_like(amp))
     amp = np.abs(np.asarray(amp, dtype=float))
     return amp, np.asarray(series.col(key)) * np.sign(sign), np.sign(sign)
 
 
 def state_row(path_table, eps):
     """Row index of the state with target eps_dev = eps in a gathered path table."""
-    targets = path_table.col("target_strain")
+    targets = path_table.col(COL.target_strain)
     hits = np.where(np.isclose(targets, float(eps), rtol=1e-9, atol=1e-12))[0]
     if len(hits) != 1:
         raise WorkflowDataError(f"{path_table.path}: no state at eps_dev = {eps} ({targets})")

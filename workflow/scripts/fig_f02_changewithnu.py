@@ -38,7 +38,7 @@ dF, dF_error = common.values_and_errors(dF)
 bnu, dB = [], []
 for path in smk.input.paths:
     t = common.read(path)
-    eps = t.col("target_strain")
+    eps = t.col(common.COL.target_strain)
     initial = eps <= p.initial_up_to
     if not initial.any():
         raise common.WorkflowDataError(f"{path}: no state with eps_dev <= {p.initial_up_to}")

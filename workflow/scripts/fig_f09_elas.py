@@ -32,7 +32,7 @@ for r, size in enumerate(sizes):
         ax = axes[r][c]
         for i, nu in enumerate(sorted(float(n) for n in p.lu_nus)):
             s = files[(nu, mode, amp)]
-            x = np.abs(s.col("probe_strain"))
+            x = np.abs(s.col(common.COL.applied_strain))
             y, error = common.mean_and_error(s, lambda m: m.col(key) - m.col(key)[0])
             if s.has("phase"):
                 loading = s.col("phase") == s.col("phase")[0]

@@ -31,7 +31,7 @@ relations.require(ours, ["g3"], smk.input.fit)
 for path, style, name in ((smk.input.branch_fit, "k-", "Eq. (B), our fit"),
                           (smk.input.branch_paper, "r:", "Eq. (B), paper Table 1")):
     line = common.read(path)
-    b.plot(line.col("Fv"), line.col("model_bulk_modulus"), style, lw=1, label=name)
+    b.plot(line.col("Fv"), line.col(common.COL.model_bulk_modulus), style, lw=1, label=name)
 Fv_min, B_min = common.PAPER["isotropic_fabric_at_jamming"], common.PAPER["bulk_modulus_min"]
 b.plot([Fv_min], [B_min], "r*", ms=10,
        label=r"paper $F_v^{min}$ = %g, $B^{min}$ = %g" % (Fv_min, B_min))

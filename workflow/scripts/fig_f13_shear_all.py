@@ -35,7 +35,7 @@ def shear_to_bulk(m):
 
 for t in tables:
     nu = common.path_nu(t.path)
-    eps = t.col("target_strain")
+    eps = t.col(common.COL.target_strain)
     B = common.modulus_column(t, "B")
     G = common.modulus_column(t, "G")
     Fv = t.col("Fv")
@@ -44,7 +44,7 @@ for t in tables:
                   color=colours[nu], label=f"ν = {nu:g}")
     o = np.argsort(eps)
     # Eq. (G) = B (G/B): the ratio of the model at the state times the state's measured B
-    G_model = B * model_of[nu].col("model_shear_to_bulk_ratio")
+    G_model = B * model_of[nu].col(common.COL.model_shear_to_bulk_ratio)
     b.plot(eps[o], G_model[o], "-", color=colours[nu], lw=1)
     ratio, ratio_error = common.mean_and_error(t, shear_to_bulk)
     common.points(c, Fv, ratio, ".", xerr=common.column_error(t, "Fv"), yerr=ratio_error,
@@ -78,7 +78,8 @@ for path, values, style, label in (
          % tuple(common.PAPER[k] for k in ISO_GB))):
     line = common.read(path)
     above = line.col("Fv") >= values["isotropic_fabric_min"]
-    c.plot(line.col("Fv")[above], line.col("model_initial_shear_to_bulk_ratio")[above], style,
+    c.plot(line.col("Fv")[above],
+           line.col(common.COL.model_initial_shear_to_bulk_ratio)[above], style,
            color="orange" if values is ours else "red", label=label)
 c.axhline(common.PAPER["shear_to_bulk_ratio_max"], color="crimson", lw=0.6, ls="--")
 c.set(xlabel=r"$F_v$ [–]", ylabel=r"$G^{oct}/B$ [–]", title="(c)")

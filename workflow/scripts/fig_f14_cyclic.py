@@ -18,8 +18,8 @@ model = common.read(smk.input.model)
 # nu-relations, or the shear series at that nu)
 ours = {k: float(model.attrs[k]) for k in ("s_dev_max", "F_dev_max", "beta_F")}
 eps = dem.col("eps_dev")
-if dem.has("leg"):  # shear --turning-points: leg 0 is the first loading
-    loading = dem.col("leg") == dem.col("leg")[0]
+if dem.has(common.COL.leg):  # shear --turning-points: leg 0 is the first loading
+    loading = dem.col(common.COL.leg) == dem.col(common.COL.leg)[0]
 else:
     loading = np.arange(len(eps)) <= int(np.argmax(eps))
 fig, axes = plt.subplots(2, 2, figsize=(10, 7.6))

@@ -38,7 +38,7 @@ for n in tables["moduli"][0].names:
 for n in tables["relaxed"][0].names:
     if n not in columns:
         add(n, "relaxed", n)
-columns["target_strain"], units["target_strain"] = strains, "1"
+columns[common.COL.target_strain] = strains
 for n in tables["unrelaxed"][0].names:
     add(f"unrelaxed_{n}", "unrelaxed", n)
 inputs = [p for files in groups.values() for p in files]

@@ -26,11 +26,11 @@ for path in smk.input:
 if not rows:
     raise common.WorkflowDataError(f"{smk.output[0]}: no probes to gather (empty amplitude list)")
 rows.sort(key=lambda t: (t[0], t[1]))
-columns = {"requested_amplitude": [r[0] for r in rows], "requested_sign": [r[1] for r in rows]}
+columns = {common.COL.requested_amplitude: [r[0] for r in rows],
+           common.COL.requested_sign: [r[1] for r in rows]}
 for n in names:
     if n not in columns:
         columns[n] = [r[2][n] for r in rows]
-units.update({"requested_amplitude": "1", "requested_sign": "1"})
 common.write_series(
     smk.output[0], columns, units,
     {"mode": smk.wildcards.mode, "volume_fraction": smk.wildcards.nu,

@@ -39,7 +39,7 @@ class ModuliFigure:
     def initial_steady(self, t):
         """Masks of the initial (eps_dev <= initial_up_to) and steady (eps_dev >= steady_from)
         states of a path table."""
-        eps = t.col("target_strain")
+        eps = t.col(common.COL.target_strain)
         return eps <= self.params.initial_up_to, eps >= self.params.steady_from
 
     def path_probe_panel(self, ax, mode, key, xlabel, ylabel, modulus):
@@ -48,7 +48,7 @@ class ModuliFigure:
         p = self.params
         table = next(t for t in self.tables
                      if f"{common.path_nu(t.path):g}" == f"{float(p.nu_sweep):g}")
-        eps_all = table.col("target_strain")
+        eps_all = table.col(common.COL.target_strain)
         cmap = plt.get_cmap("plasma")
         norm = plt.Normalize(float(min(eps_all)), float(max(eps_all)))
         probes = [q for q in self.smk.input.probes if q.endswith(f"/{mode}.h5")]

@@ -88,8 +88,9 @@ for path in sorted(glob.glob(os.path.join(smk.params.results, "**", "*.h5"), rec
         if "run" not in f:
             continue  # not a tool's output (the workflow's gathered tables and means)
         entry = dict(f["run"].attrs)
-        if "series/contacts_changed" in f:
-            entry["contacts_changed"] = float(np.sum(f["series/contacts_changed"][()]))
+        changed = f"series/{common.COL.contacts_changed}"
+        if changed in f:
+            entry[common.COL.contacts_changed] = float(np.sum(f[changed][()]))
     records.setdefault(kind(path), []).append(entry)
 rows = [["files", "count", "wall time, total [s]", "largest overlap / <r>", "volume drift, max",
          "relax steps, median (max)", "E_kin/E_el, max", "max|f|/<|f|>, max",
@@ -103,7 +104,7 @@ for name, entries in sorted(records.items()):
         return fmt % max(v) if v else ""
 
     steps = values("relax_steps")
-    changed = values("contacts_changed")
+    changed = values(common.COL.contacts_changed)
     unrelaxed = sum(1 for e in entries if "relax_equilibrium" in e and e["relax_equilibrium"] < 1)
     rows.append([name, len(entries), "%.1f" % sum(values("wall_time_s")),
                  largest("max_relative_overlap"), largest("volume_drift"),

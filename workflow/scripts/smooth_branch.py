@@ -30,10 +30,10 @@ slope = np.polyval(np.polyder(coefficients), grid)
 rising = slope > 0
 common.write_series(
     smk.output[0],
-    {"volume_fraction": np.exp(grid[rising]),
-     "isotropic_fabric": np.exp(np.polyval(coefficients, grid[rising])),
-     "isotropic_fabric_log_slope": slope[rising]},
-    {"volume_fraction": "1", "isotropic_fabric": "1", "isotropic_fabric_log_slope": "1"},
+    {common.COL.volume_fraction: np.exp(grid[rising]),
+     common.COL.isotropic_fabric: np.exp(np.polyval(coefficients, grid[rising])),
+     common.COL.isotropic_fabric_log_slope: slope[rising]},
+    {},  # the registry's units
     {"smoothing": "cubic in ln(nu) of ln F_v, rows nu > 1.01 nu_c",
      "nu_c": f"{nu_c:.6g}", "rows_used": str(int(np.count_nonzero(keep)))},
     "workflow/smooth_branch", [smk.input.compression, smk.input.fit])

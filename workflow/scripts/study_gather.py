@@ -89,7 +89,7 @@ def quantities(files):
     for key in ("B", "A1", "A2", "G", "B_lin", "A1_lin", "A2_lin", "G_lin"):
         q[key] = float(column(files["moduli"], C[key])[0])
     q["G_dem_minus_lin"] = q["G"] - q["G_lin"]
-    q["contacts_changed"] = float(column(files["moduli"], "contacts_changed")[0])
+    q["contacts_changed"] = float(column(files["moduli"], common.COL.contacts_changed)[0])
     sheared = os.path.join(os.path.dirname(series), "final.h5")
     q["relax_steps"] = attribute(files["relaxed"], "step") - attribute(sheared, "step")
     return q
@@ -104,7 +104,7 @@ def stage_steps(files):
         "prep": attribute(prep_state, "step"),
         "shear": attribute(sheared, "step") - attribute(prep_state, "step"),
         "relax": attribute(files["relaxed"], "step") - attribute(sheared, "step"),
-        "probe": float(column(files["moduli"], "probe_steps")[0]),
+        "probe": float(column(files["moduli"], common.COL.probe_steps)[0]),
     }
 
 
