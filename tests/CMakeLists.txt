@@ -99,6 +99,10 @@ set_tests_properties(workflow_config PROPERTIES TIMEOUT 300 LABELS workflow)
 # The docs' config-key and figure tables follow the schema and workflow/figures.yaml.
 add_test(NAME workflow_tables COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/check_tables.py)
 set_tests_properties(workflow_tables PROPERTIES TIMEOUT 60 LABELS workflow)
+# Column names from one source: no column name typed outside lib/core/columns.yaml, and
+# docs/format.md's column table is the registry's.
+add_test(NAME column_names COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/check_columns.py)
+set_tests_properties(column_names PROPERTIES TIMEOUT 60 LABELS workflow)
 # The presets' Table-1-against-cost comparison (workflow/scripts/presets.py) on made-up runs.
 add_test(NAME workflow_presets COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/check_presets.py)
 set_tests_properties(workflow_presets PROPERTIES TIMEOUT 60 LABELS workflow)
