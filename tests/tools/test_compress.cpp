@@ -64,7 +64,7 @@ TEST(CompressTool, GasToJammedPackingWithSnapshots) {
   EXPECT_EQ(series.attributes.at("branch"), "loading");
   const auto columns = measurement_columns();
   ASSERT_EQ(series.names.size(), columns.size() + 1);
-  for (std::size_t c = 0; c < columns.size(); ++c) EXPECT_EQ(series.names[c], columns[c].first);
+  for (std::size_t c = 0; c < columns.size(); ++c) EXPECT_EQ(series.names[c], columns[c]);
   EXPECT_EQ(series.names.back(), column::relaxed);
   ASSERT_GT(series.rows(), 100u);
   EXPECT_EQ(lines_of(file_bytes(csv)).size(), series.rows() + 1);

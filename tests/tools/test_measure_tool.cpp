@@ -46,8 +46,8 @@ TEST(MeasureTool, TextSeriesAndCsvOfAGas) {
   const auto expected = measurement_columns();
   ASSERT_EQ(series.names.size(), expected.size());
   for (std::size_t c = 0; c < expected.size(); ++c) {
-    EXPECT_EQ(series.names[c], expected[c].first);
-    EXPECT_EQ(series.units[c], expected[c].second) << expected[c].first;
+    EXPECT_EQ(series.names[c], expected[c]);
+    EXPECT_EQ(series.units[c], expected[c].unit) << expected[c];
   }
   ASSERT_EQ(series.rows(), 1u);
   EXPECT_NEAR(series.column(column::volume_fraction)[0], 0.3, 1e-14);

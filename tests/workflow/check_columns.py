@@ -48,6 +48,7 @@ ALLOWED = {
                                          _STATE + "; the /run attribute relax_steps; file text"),
     "tests/lib/core/test_columns.cpp": ({"delta_"}, "checks the family rule itself"),
     "tests/lib/model/test_least_squares.cpp": ({"amplitude"}, "a fitted parameter's name"),
+    "tests/lib/model/test_calibration.cpp": ({"g3"}, "the fitted parameter g3"),
     "tests/lib/model/test_paper_values.cpp": ({"g3"}, "a name of config/paper_values.yaml"),
     "tests/lib/model/test_parameters.cpp": (
         {"format: anisogran-model-parameters\\nformat_version: 1\\nmodel:\\n  bulk_modulus: "

@@ -270,7 +270,7 @@ def unit_of(path, name, units):
 def write_series(path, columns, units, attributes, tool, inputs):
     """Writes a series file in the tools' format (atomically: temporary file, then rename);
     `units` may leave out the registry's columns (they are written in the registry's unit)."""
-    names = list(columns)
+    names = [str(n) for n in columns]  # plain str (a Column is a str with a unit)
     if not names:
         raise WorkflowDataError(f"{path}: refusing to write a series without columns")
     rows = {len(columns[n]) for n in names}

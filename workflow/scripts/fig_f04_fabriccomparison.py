@@ -15,19 +15,21 @@ smk = common.smk_setup()
 
 paths = sorted(smk.input.shear, key=lambda q: float(common.path_w(q)))
 fig, axes = plt.subplots(1, len(paths), figsize=(3.4 * len(paths), 3.4), squeeze=False)
-styles = {"xx": ("tab:blue", "x: extension"), "yy": ("tab:red", "y: compression"),
-          "zz": ("tab:green", "z: non-mobile")}
+COL = common.COL
+# component -> (colour, label, the columns of F^o and of F)
+styles = {"xx": ("tab:blue", "x: extension", COL.orientation_fabric_xx, COL.fabric_xx),
+          "yy": ("tab:red", "y: compression", COL.orientation_fabric_yy, COL.fabric_yy),
+          "zz": ("tab:green", "z: non-mobile", COL.orientation_fabric_zz, COL.fabric_zz)}
 for ax, path in zip(axes[0], paths):
     s = common.read(path)
     eps = s.col("eps_dev")
     every = max(1, len(eps) // 40)
-    for comp, (colour, label) in styles.items():
-        orientation = f"orientation_fabric_{comp}"
+    for comp, (colour, label, orientation, fabric) in styles.items():
         error = common.column_error(s, orientation)
         common.points(ax, eps[::every], s.col(orientation)[::every], "o",
                       yerr=common.subset(error, slice(None, None, every)), ms=2.5, color=colour,
                       label=r"$F^o_{%s}$ (%s)" % (comp, label))
-        ratio, error = common.mean_and_error(s, lambda m: m.col(f"fabric_{comp}") / m.col("Fv"))
+        ratio, error = common.mean_and_error(s, lambda m: m.col(fabric) / m.col("Fv"))
         common.points(ax, eps[::every], ratio[::every], "s",
                       yerr=common.subset(error, slice(None, None, every)), ms=6, mfc="none",
                       color=colour, label=r"$F_{%s}/\mathrm{tr}F$" % comp)

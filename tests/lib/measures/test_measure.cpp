@@ -123,7 +123,8 @@ TEST(Measure, InconsistentStatesAreErrors) {
 TEST(Measure, ColumnsAreUniqueSnakeCaseAndMatchTheRow) {
   const auto columns = measurement_columns();
   std::set<std::string> names;
-  for (const auto& [name, unit] : columns) {
+  for (const Column& c : columns) {
+    const std::string name = c.name, unit = c.unit;
     EXPECT_TRUE(names.insert(name).second) << "duplicate column " << name;
     EXPECT_FALSE(unit.empty()) << name;
     for (const char ch : name)
@@ -166,7 +167,7 @@ TEST(Measure, ColumnsAreUniqueSnakeCaseAndMatchTheRow) {
   ASSERT_EQ(row.size(), columns.size());
   const auto value_of = [&](const std::string& name) {
     for (std::size_t c = 0; c < columns.size(); ++c)
-      if (columns[c].first == name) return row[c];
+      if (columns[c] == name) return row[c];
     return std::nan("");
   };
   EXPECT_EQ(value_of(column::scaled_pressure), 0.25);

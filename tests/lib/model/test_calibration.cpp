@@ -34,7 +34,7 @@ Calibration run(const Inputs& in) { return calibrate(in.compression, in.moduli, 
 
 // (fit, parameter, true value) for every parameter the truth fixes.
 std::vector<std::tuple<std::string, std::string, double>> expectations(const SyntheticTruth& t) {
-  return {{"isotropic_fabric_scale", column::g3, t.compression.g3},
+  return {{"isotropic_fabric_scale", "g3", t.compression.g3},
           {"compression_branch", "p0", t.bulk.p0},
           {"compression_branch", "gamma_p", t.bulk.gamma_p},
           {"compression_branch", "nu_c", t.bulk.jamming_volume_fraction},
