@@ -11,7 +11,7 @@
 #include "core/state_io.hpp"
 #include "measures/measure.hpp"
 #include "measures/packing.hpp"
-#include "registry_columns.hpp"
+#include "support/registry_columns.hpp"
 #include "tools/tool_fixtures.hpp"
 
 namespace anisogran::testing {

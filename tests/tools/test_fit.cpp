@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/series.hpp"
-#include "registry_columns.hpp"
+#include "support/registry_columns.hpp"
 #include "tools/model_tool_inputs.hpp"
 
 namespace anisogran::testing {

@@ -12,8 +12,8 @@
 #include "core/series.hpp"
 #include "core/state_io.hpp"
 #include "measures/measure.hpp"
-#include "registry_columns.hpp"
 #include "scene/paper_scene.hpp"
+#include "support/registry_columns.hpp"
 #include "tools/tool_fixtures.hpp"
 
 namespace anisogran::testing {

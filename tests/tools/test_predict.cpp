@@ -7,7 +7,7 @@
 
 #include "core/series.hpp"
 #include "model/relations.hpp"
-#include "registry_columns.hpp"
+#include "support/registry_columns.hpp"
 #include "tools/model_tool_inputs.hpp"
 
 namespace anisogran::testing {

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "core/series.hpp"
-#include "registry_columns.hpp"
+#include "support/registry_columns.hpp"
 #include "support/test_support.hpp"
 
 namespace anisogran::testing {

@@ -13,7 +13,7 @@
 #include "core/state_io.hpp"
 #include "measures/invariants.hpp"
 #include "measures/measure.hpp"
-#include "registry_columns.hpp"
+#include "support/registry_columns.hpp"
 #include "tools/tool_fixtures.hpp"
 
 namespace anisogran::testing {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "anisogran/columns.hpp"
-#include "test_support.hpp"
+#include "support/test_support.hpp"
 
 using namespace anisogran;
 
