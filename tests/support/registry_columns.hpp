@@ -16,8 +16,9 @@ inline void expect_registry_columns(const Series& series, const std::string& wha
     const Column* registered = column::find(series.names[c]);
     EXPECT_NE(registered, nullptr)
         << what << ": column " << series.names[c] << " is not in lib/core/columns.yaml";
-    if (registered)
+    if (registered) {
       EXPECT_EQ(series.units[c], registered->unit) << what << ": unit of " << series.names[c];
+    }
   }
 }
 

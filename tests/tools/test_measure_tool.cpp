@@ -57,8 +57,8 @@ TEST(MeasureTool, TextSeriesAndCsvOfAGas) {
   const std::vector<std::string> csv_lines = lines_of(file_bytes(csv));
   ASSERT_EQ(csv_lines.size(), 2u);
   std::string header;
-  for (const auto& [name, unit] : expected)
-    header += (header.empty() ? "" : ",") + name + " [" + unit + "]";
+  for (const Column& c : expected)
+    header += (header.empty() ? "" : ",") + std::string(c.name) + " [" + c.unit + "]";
   EXPECT_EQ(csv_lines[0], header);
   EXPECT_EQ(std::count(csv_lines[1].begin(), csv_lines[1].end(), ','),
             static_cast<long>(expected.size() - 1));
