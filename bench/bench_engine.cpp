@@ -4,22 +4,27 @@
 // E_dot = 28.39 s^-1 diag(-1, +1, 0), on 1 and 2 threads. Variants: normal force only (no
 // background damping) and with gravity, to show that effects cost only their own work.
 //
-// The dense state is prepared once per process, the way a LAMMPS run of the same scene is set up for the speed comparison: a
-// gas on a cubic lattice (spacing 3.2 mm, random velocities) compressed isotropically to
-// nu = 0.70 in 8000 steps and settled by FIRE to a loose equilibrium (at most 5000 steps), so
-// that the contact network and the neighbour-list rebuild rate are those of a dense packing.
-// Reported counter: particle_steps_per_s (compare with LAMMPS gran/hooke on the same machine,
-// in the same run: these machines are noisy).
+// The dense state is prepared once per process, the way a LAMMPS run of the same scene is set up
+// for the speed comparison: a gas on a cubic lattice (spacing 3.2 mm, random velocities) compressed
+// isotropically to nu = 0.70 in 8000 steps and settled by FIRE to a loose equilibrium (at most 5000
+// steps), so that the contact network and the neighbour-list rebuild rate are those of a dense
+// packing. Reported counter: particle_steps_per_s. `--write-state PATH` (before the benchmark
+// flags) also writes that dense state, so that LAMMPS can run the same packing:
+// bench/engine_vs_lammps.sh compares the two in one run (these machines are noisy).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string_view>
 
+#include "core/provenance.hpp"
+#include "core/state_io.hpp"
 #include "engine/relax.hpp"
 #include "engine/simulation.hpp"
 #include "measures/packing.hpp"
+#include "scene/paper_scene.hpp"
 
 namespace anisogran {
 namespace {
@@ -139,4 +144,25 @@ BENCHMARK(BM_PaperShearWithGravity)
 }  // namespace
 }  // namespace anisogran
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // Our one flag, taken out before the benchmark library parses the rest.
+  constexpr std::string_view kWriteState = "--write-state=";
+  int kept = 1;
+  for (int a = 1; a < argc; ++a) {
+    const std::string_view arg = argv[a];
+    if (arg.rfind(kWriteState, 0) == 0) {
+      anisogran::PackingState state = anisogran::dense_state();
+      state.scene_yaml = anisogran::paper_scene_yaml();  // the scene paper_scene(true, false) is
+      state.provenance = anisogran::make_provenance("bench_engine", argc, argv, {});
+      anisogran::write_state(std::string(arg.substr(kWriteState.size())), state);
+    } else {
+      argv[kept++] = argv[a];
+    }
+  }
+  argc = kept;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -186,27 +186,50 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
       const int ci = cell_of_[i];
       const int c[3] = {ci / (cells[1] * cells[2]), (ci / cells[2]) % cells[1], ci % cells[2]};
       const std::size_t before = my_partner.size();
+      const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
       for (const StencilCell& visit : stencil) {
-        const int cx = (c[0] + visit.offset[0] + cells[0]) % cells[0];
-        const int cy = (c[1] + visit.offset[1] + cells[1]) % cells[1];
-        const int cz = (c[2] + visit.offset[2] + cells[2]) % cells[2];
-        const std::size_t cell = static_cast<std::size_t>((cx * cells[1] + cy) * cells[2] + cz);
+        int cv[3], image[3];
+        for (int a = 0; a < 3; ++a) {
+          const int unwrapped = c[a] + visit.offset[a];
+          cv[a] = (unwrapped + cells[a]) % cells[a];
+          // With at least three cells per axis a pair within reach (< one cell) is met only
+          // through the adjacent cell, and its minimum image is the one the cell wrapped by:
+          // the image is the cell's, not each candidate's (the same list, fewer branches).
+          image[a] = unwrapped < 0 ? -1 : (unwrapped >= cells[a] ? 1 : 0);
+        }
+        const std::size_t cell =
+            static_cast<std::size_t>((cv[0] * cells[1] + cv[1]) * cells[2] + cv[2]);
+        const std::uint8_t code = static_cast<std::uint8_t>(image_code(image));
+        const double shift[3] = {image[0] * lengths[0], image[1] * lengths[1],
+                                 image[2] * lengths[2]};
         for (std::int32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
           const std::size_t j = static_cast<std::size_t>(cell_members_[k]);
           if (visit.own && j <= i) continue;
-          // Wrapped positions: |d| < L, so the nearest image is n in {-1, 0, 1}.
-          int image[3];
+          if (half) {
+            const double lx = xi[0] - x[3 * j] - shift[0];
+            const double ly = xi[1] - x[3 * j + 1] - shift[1];
+            const double lz = xi[2] - x[3 * j + 2] - shift[2];
+            const double reach = r[i] + r[j] + skin_;
+            if (lx * lx + ly * ly + lz * lz < reach * reach) {
+              my_partner.push_back(static_cast<std::int32_t>(j));
+              my_image.push_back(code);
+            }
+            continue;
+          }
+          // Fewer than three cells on an axis: a cell can be reached both ways, so the
+          // minimum image is found per candidate (wrapped positions: |d| < L, n in {-1, 0, 1}).
+          int nearest[3];
           double d2 = 0;
           for (int a = 0; a < 3; ++a) {
-            const double d = x[3 * i + a] - x[3 * j + a];
-            image[a] = d > half_length[a] ? 1 : (d < -half_length[a] ? -1 : 0);
-            const double l = d - image[a] * lengths[a];
+            const double d = xi[a] - x[3 * j + a];
+            nearest[a] = d > half_length[a] ? 1 : (d < -half_length[a] ? -1 : 0);
+            const double l = d - nearest[a] * lengths[a];
             d2 += l * l;
           }
           const double reach = r[i] + r[j] + skin_;
           if (d2 < reach * reach) {
             my_partner.push_back(static_cast<std::int32_t>(j));
-            my_image.push_back(static_cast<std::uint8_t>(image_code(image)));
+            my_image.push_back(static_cast<std::uint8_t>(image_code(nearest)));
           }
         }
       }
