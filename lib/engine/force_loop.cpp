@@ -101,7 +101,9 @@ class PairPassOf final : public PairPass {
     const double rate[3] = {input.strain_rate[0], input.strain_rate[1], input.strain_rate[2]};
     const Law law = law_;  // a local copy: its parameters stay in registers
 
-    for_each_particle(n, [&](std::size_t i) {
+    // Captured by value: the array pointers stay in registers instead of being reloaded from
+    // the closure after every store (which the compiler cannot prove they do not alias).
+    for_each_particle(n, [=](std::size_t i) {
       double fi[3] = {0.0, 0.0, 0.0};
       for (std::int32_t k = first[i]; k < first[i + 1]; ++k) {
         typename PairKernel<Law>::Result pair;
@@ -177,7 +179,7 @@ class BodyPassOf final : public BodyPass {
     const double* __restrict fp = pair_force.data();
     const std::int32_t* __restrict partner_first = list.partner_first().data();
     const std::int32_t* __restrict partner_pairs = list.partner_pairs().data();
-    for_each_particle(n, [&](std::size_t j) {
+    for_each_particle(n, [=, this](std::size_t j) {
       double reaction[3] = {0.0, 0.0, 0.0};
       for (std::int32_t k = partner_first[j]; k < partner_first[j + 1]; ++k) {
         const std::size_t p = static_cast<std::size_t>(partner_pairs[k]);

@@ -161,7 +161,7 @@ void Simulation::step_once() {
   const double* __restrict inverse_mass = particles_.inverse_mass.data();
   const double* __restrict x_build = list_.reference_position().data();
   // Kick, peculiar drift, affine map, and the non-affine displacement since the list build.
-  const double max_displacement2 = max_over_particles(n, [&](std::size_t i) {
+  const double max_displacement2 = max_over_particles(n, [=](std::size_t i) {
     double u2 = 0;
     for (int a = 0; a < 3; ++a) {
       const std::size_t c = 3 * i + static_cast<std::size_t>(a);
@@ -185,7 +185,7 @@ void Simulation::step_once() {
   double* __restrict v_new = particles_.velocity.data();
   const double* __restrict f_new = particles_.force.data();
   const double* __restrict inverse_mass_new = particles_.inverse_mass.data();
-  for_each_particle(n, [&](std::size_t i) {
+  for_each_particle(n, [=](std::size_t i) {
     for (int a = 0; a < 3; ++a) {
       const std::size_t c = 3 * i + static_cast<std::size_t>(a);
       v_new[c] += half_dt * f_new[c] * inverse_mass_new[i];
