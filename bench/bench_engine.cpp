@@ -5,14 +5,19 @@
 // background damping) and with gravity, to show that effects cost only their own work.
 //
 // The dense state (bench/dense_packing.hpp) is prepared once per process.
-// Reported counter: particle_steps_per_s (compare with LAMMPS gran/hooke on the same machine,
-// in the same run: these machines are noisy).
+// Reported counter: particle_steps_per_s. `--write-state=PATH` (before the benchmark flags)
+// also writes that dense state, so that LAMMPS can run the same packing:
+// bench/engine_vs_lammps.sh compares the two in one run (these machines are noisy).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <algorithm>
+#include <string_view>
 
+#include "core/provenance.hpp"
+#include "core/state_io.hpp"
 #include "dense_packing.hpp"
+#include "scene/paper_scene.hpp"
 
 namespace anisogran {
 namespace {
@@ -87,4 +92,25 @@ BENCHMARK(BM_PaperShearWithGravity)
 }  // namespace
 }  // namespace anisogran
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // Our one flag, taken out before the benchmark library parses the rest.
+  constexpr std::string_view kWriteState = "--write-state=";
+  int kept = 1;
+  for (int a = 1; a < argc; ++a) {
+    const std::string_view arg = argv[a];
+    if (arg.rfind(kWriteState, 0) == 0) {
+      anisogran::PackingState state = anisogran::dense_state();
+      state.scene_yaml = anisogran::paper_scene_yaml();  // the scene paper_scene(true, false) is
+      state.provenance = anisogran::make_provenance("bench_engine", argc, argv, {});
+      anisogran::write_state(std::string(arg.substr(kWriteState.size())), state);
+    } else {
+      argv[kept++] = argv[a];
+    }
+  }
+  argc = kept;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
