@@ -44,6 +44,7 @@ ALLOWED = {
     "lib/model/calibration.cpp": ({"g3"}, "the fitted parameter g3 (" + _PARAMETERS + ")"),
     "lib/model/moduli_at_states.cpp": ({"g3"}, "a name of config/paper_values.yaml"),
     "bench/bench_measure.cpp": ({"particles", "contacts"}, "benchmark counters"),
+    "bench/bench_moduli.cpp": ({"particles", "contacts", "contacts_changed"}, "benchmark counters"),
     "tests/lib/core/test_state_io.cpp": ({"step", "time", "relax_steps", "half"},
                                          _STATE + "; the /run attribute relax_steps; file text"),
     "tests/lib/core/test_columns.cpp": ({"delta_"}, "checks the family rule itself"),
