@@ -4,46 +4,30 @@
 // E_dot = 28.39 s^-1 diag(-1, +1, 0), on 1 and 2 threads. Variants: normal force only (no
 // background damping) and with gravity, to show that effects cost only their own work.
 //
-// The dense state is prepared once per process, the way a LAMMPS run of the same scene is set up
-// for the speed comparison: a gas on a cubic lattice (spacing 3.2 mm, random velocities) compressed
-// isotropically to nu = 0.70 in 8000 steps and settled by FIRE to a loose equilibrium (at most 5000
-// steps), so that the contact network and the neighbour-list rebuild rate are those of a dense
-// packing. Reported counter: particle_steps_per_s (compare with LAMMPS gran/hooke on the same
-// machine, in the same run: these machines are noisy). BM_FrictionalShear: the same packing and
-// shear in config/scenes/frictional.yaml's scene (tangential spring-dashpot with history, mu = 0.3,
-// rotations), beside LAMMPS pair granular `tangential linear_history` by
-// bench/lammps_frictional.sh, which takes the dense state this program writes when
-// ANISOGRAN_BENCH_STATE names a file (a LAMMPS data file, convert's format).
+// The dense state (bench/dense_packing.hpp) is prepared once per process. Reported counter:
+// particle_steps_per_s. BM_FrictionalShear: the same packing and shear in
+// config/scenes/frictional.yaml's scene (tangential spring-dashpot with history, mu = 0.3,
+// rotations). `--write-lammps=PATH` (before the benchmark flags) also writes that dense state as
+// a LAMMPS data file, and beside it PATH.scene, the frictional scene's LAMMPS commands with this
+// engine's time step, so that LAMMPS runs the same packing: bench/engine_vs_lammps.sh (gran/hooke)
+// and bench/lammps_frictional.sh (pair granular, tangential linear_history) compare the two in
+// one run (these machines are noisy).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
 #include <fstream>
-#include <numbers>
-#include <random>
+#include <string_view>
 
-#include "engine/relax.hpp"
-#include "engine/simulation.hpp"
+#include "dense_packing.hpp"
 #include "interchange/lammps.hpp"
-#include "measures/packing.hpp"
 #include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 
 namespace anisogran {
 namespace {
 
-constexpr double kDensity = 2000.0;   // kg/m^3
-constexpr double kShearRate = 28.39;  // 1/s (docs/paper_notes.md)
-
-Scene paper_scene(bool background, bool gravity) {
-  Scene scene;
-  scene.name = "paper";
-  scene.normal = std::make_shared<LinearSpringDashpot>(1e8, 1.0);
-  if (background) scene.background_damping = 0.1;
-  if (gravity) scene.gravity = Vec3(0.0, 0.0, -9.81);
-  return scene;
-}
+using paper_bench::kShearRate;
+using paper_bench::paper_scene;
 
 // config/scenes/frictional.yaml: k_t = (2/7) k, gamma_t = (2/7) gamma, mu = 0.3.
 Scene frictional_scene() {
@@ -53,61 +37,8 @@ Scene frictional_scene() {
   return scene;
 }
 
-PackingState lattice_gas() {
-  constexpr int side = 21;
-  constexpr double spacing = 3.2e-3;  // m: no overlap for r <= 1.5 mm
-  std::mt19937_64 rng(2014);
-  std::uniform_real_distribution<double> radius(0.5e-3, 1.5e-3), velocity(-0.1, 0.1);
-  PackingState state;
-  state.box.lengths = Vec3::Constant(side * spacing);
-  Particles& p = state.particles;
-  for (int a = 0; a < side; ++a)
-    for (int b = 0; b < side; ++b)
-      for (int c = 0; c < side; ++c) {
-        const double r = radius(rng);
-        p.id.push_back(static_cast<std::int64_t>(p.id.size()));
-        p.radius.push_back(r);
-        p.mass.push_back(kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r);
-        p.position.push_back(spacing * Vec3(a + 0.5, b + 0.5, c + 0.5));
-        p.velocity.push_back(Vec3(velocity(rng), velocity(rng), velocity(rng)));
-      }
-  return state;
-}
-
 const PackingState& dense_state() {
-  static const PackingState state = [] {
-    const PackingState gas = lattice_gas();
-    Simulation simulation(gas, paper_scene(true, false));
-    const double strain = std::log(0.70 / volume_fraction(gas.particles, gas.box)) / 3.0;
-    const double duration = 8000 * simulation.time_step();
-    simulation.set_strain_path(StrainPath::isotropic(strain / duration, duration));
-    simulation.advance_path();
-    // Settle with FIRE to a loose equilibrium (LAMMPS relaxes 20000 damped steps instead).
-    RelaxCriteria criteria;
-    criteria.kinetic_ratio = 1e-4;
-    criteria.force_ratio = 1e-2;
-    criteria.check_interval = 250;
-    criteria.max_steps = 5000;
-    relax(simulation, RelaxMethod::fire, criteria);
-    PackingState out = simulation.state();
-    if (const char* path = std::getenv("ANISOGRAN_BENCH_STATE")) {
-      // For bench/lammps_frictional.sh: the state, and beside it the frictional scene's LAMMPS
-      // commands with this engine's time step.
-      PackingState exported = out;
-      exported.scene_yaml.clear();
-      write_lammps_data(path, exported);
-      const Scene friction = frictional_scene();
-      const std::size_t lightest = static_cast<std::size_t>(
-          std::min_element(out.particles.mass.begin(), out.particles.mass.end()) -
-          out.particles.mass.begin());
-      std::ofstream commands(std::string(path) + ".scene");
-      commands.precision(17);
-      commands << lammps_scene_commands(friction) << "timestep "
-               << time_step(friction, out.particles.radius[lightest], out.particles.mass[lightest])
-               << "\n";
-    }
-    return out;
-  }();
+  static const PackingState state = paper_bench::dense_packing(21);
   return state;
 }
 
@@ -177,7 +108,42 @@ BENCHMARK(BM_PaperShearWithGravity)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
 
+// The dense state as a LAMMPS data file at `path`, and at path + ".scene" the frictional scene's
+// LAMMPS commands with this engine's time step (LAMMPS commands of the frictionless scene differ
+// only in their tangential model).
+void write_lammps_files(const std::string& path) {
+  PackingState exported = dense_state();
+  exported.scene_yaml.clear();
+  write_lammps_data(path, exported);
+  const Scene friction = frictional_scene();
+  const Particles& p = exported.particles;
+  const std::size_t lightest =
+      static_cast<std::size_t>(std::min_element(p.mass.begin(), p.mass.end()) - p.mass.begin());
+  std::ofstream commands(path + ".scene");
+  commands.precision(17);
+  commands << lammps_scene_commands(friction) << "timestep "
+           << time_step(friction, p.radius[lightest], p.mass[lightest]) << "\n";
+  if (!commands) throw Error("bench_engine: cannot write " + path + ".scene");
+}
+
 }  // namespace
 }  // namespace anisogran
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // Our one flag, taken out before the benchmark library parses the rest.
+  constexpr std::string_view kWriteLammps = "--write-lammps=";
+  int kept = 1;
+  for (int a = 1; a < argc; ++a) {
+    const std::string_view arg = argv[a];
+    if (arg.rfind(kWriteLammps, 0) == 0)
+      anisogran::write_lammps_files(std::string(arg.substr(kWriteLammps.size())));
+    else
+      argv[kept++] = argv[a];
+  }
+  argc = kept;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -13,7 +13,7 @@ command -v lmp >/dev/null || { echo "lammps_frictional: lmp not on PATH" >&2; ex
 work=$(mktemp -d "${TMPDIR:-/tmp}/anisogran-lammps-bench.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1
-ANISOGRAN_BENCH_STATE="$work/state.data" "$build/bin/bench_engine" \
+"$build/bin/bench_engine" --write-lammps="$work/state.data" \
   --benchmark_filter='BM_(FrictionalShear|PaperShear)/1/' \
   2>&1 | grep -E '^BM_' || true
 for variant in frictional frictionless; do
