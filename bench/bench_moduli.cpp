@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/state_io.hpp"
+#include "probes/cholmod.hpp"
 #include "probes/linear_response.hpp"
 #include "probes/strain_probe.hpp"
 #include "scene/scene_of_state.hpp"
@@ -128,23 +129,6 @@ void BM_IncompleteCholeskyCG(benchmark::State& state) {
   solve_iteratively<Solver>(state, pinned, -w.affine_force.bottomRows(free));
 }
 
-// A CHOLMOD view of a compressed lower triangle (no copy).
-cholmod_sparse cholmod_lower(Eigen::SparseMatrix<double>& lower, int xtype) {
-  cholmod_sparse m{};
-  m.nrow = m.ncol = static_cast<std::size_t>(lower.rows());
-  m.nzmax = static_cast<std::size_t>(lower.nonZeros());
-  m.p = lower.outerIndexPtr();
-  m.i = lower.innerIndexPtr();
-  m.x = lower.valuePtr();
-  m.stype = -1;
-  m.itype = CHOLMOD_INT;
-  m.xtype = xtype;
-  m.dtype = CHOLMOD_DOUBLE;
-  m.sorted = 1;
-  m.packed = 1;
-  return m;
-}
-
 // Supernodal Cholesky factorisation of the pinned Hessian with a chosen fill-reducing ordering,
 // analysis and factorisation timed (no solve): range(0) is CHOLMOD's ordering (2 AMD, 3 METIS,
 // 4 NESDIS) of the 3n-3 unknowns, or 10 + that ordering of the particles' graph (n-1 nodes),
@@ -156,7 +140,7 @@ void BM_CholmodOrdering(benchmark::State& state) {
       Eigen::SparseMatrix<double>(w.hessian.bottomRightCorner(free, free))
           .triangularView<Eigen::Lower>();
   lower.makeCompressed();
-  cholmod_sparse matrix = cholmod_lower(lower, CHOLMOD_REAL);
+  cholmod_sparse matrix = cholmod_lower_view(lower, CHOLMOD_REAL);
   const int method = static_cast<int>(state.range(0));
   // The particles' graph: block (i, j) of H non-zero.
   std::vector<Eigen::Triplet<double>> pairs;
@@ -166,15 +150,13 @@ void BM_CholmodOrdering(benchmark::State& state) {
   Eigen::SparseMatrix<double> graph(free / 3, free / 3);
   graph.setFromTriplets(pairs.begin(), pairs.end());
   graph.makeCompressed();
-  cholmod_sparse pattern = cholmod_lower(graph, CHOLMOD_PATTERN);
+  cholmod_sparse pattern = cholmod_lower_view(graph, CHOLMOD_PATTERN);
   double analysis = 0, factorization = 0, flops = 0, nonzeros = 0;
   for (auto _ : state) {
-    cholmod_common common;
-    cholmod_start(&common);
-    common.print = 0;
-    common.supernodal = CHOLMOD_SUPERNODAL;
+    Cholmod cholmod;
+    cholmod_common& common = cholmod.common();
+    cholmod_factor*& factor = cholmod.factor();
     const auto start = std::chrono::steady_clock::now();
-    cholmod_factor* factor = nullptr;
     if (method < 10) {
       common.nmethods = 1;
       common.method[0].ordering = method;
@@ -205,8 +187,6 @@ void BM_CholmodOrdering(benchmark::State& state) {
     flops = common.fl;
     nonzeros = common.lnz;
     if (common.status != CHOLMOD_OK) state.SkipWithError("CHOLMOD failed");
-    cholmod_free_factor(&factor, &common);
-    cholmod_finish(&common);
   }
   const auto iterations = static_cast<double>(state.iterations());
   state.counters["analysis_s"] = analysis / iterations;

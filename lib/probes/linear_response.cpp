@@ -1,7 +1,5 @@
 #include "probes/linear_response.hpp"
 
-#include <cholmod.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -12,6 +10,7 @@
 #include "measures/invariants.hpp"
 #include "measures/packing.hpp"
 #include "measures/stress.hpp"
+#include "probes/cholmod.hpp"
 
 namespace anisogran {
 
@@ -182,29 +181,6 @@ ElasticModuli moduli_of_probes(const Mat6& stiffness, double stiffness_scale,
   return moduli;
 }
 
-// CHOLMOD's workspace, and a factor in it; freed on every path out.
-class Cholmod {
- public:
-  Cholmod() {
-    cholmod_start(&common_);
-    common_.print = 0;  // failures become exceptions with their own message
-    common_.supernodal = CHOLMOD_SUPERNODAL;
-  }
-  ~Cholmod() {
-    if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
-    cholmod_finish(&common_);
-  }
-  Cholmod(const Cholmod&) = delete;
-  Cholmod& operator=(const Cholmod&) = delete;
-
-  cholmod_common& common() { return common_; }
-  cholmod_factor*& factor() { return factor_; }
-
- private:
-  cholmod_common common_{};
-  cholmod_factor* factor_ = nullptr;
-};
-
 // The pivots of the supernodal LL^T factor, the squares of L's diagonal, in its (fill-reducing)
 // order. Each supernode stores its columns as one dense column-major block of its rows, the
 // diagonal block on top.
@@ -241,18 +217,7 @@ Eigen::MatrixXd solve_pinned(std::size_t n, const ContactList& contacts,
   pinned.makeCompressed();
   profile.assembly_s = lap(clock);
   profile.matrix_nonzeros = static_cast<double>(pinned.nonZeros());
-  cholmod_sparse matrix{};
-  matrix.nrow = matrix.ncol = static_cast<std::size_t>(pinned.rows());
-  matrix.nzmax = static_cast<std::size_t>(pinned.nonZeros());
-  matrix.p = pinned.outerIndexPtr();
-  matrix.i = pinned.innerIndexPtr();
-  matrix.x = pinned.valuePtr();
-  matrix.stype = -1;  // symmetric, lower triangle stored
-  matrix.itype = CHOLMOD_INT;
-  matrix.xtype = CHOLMOD_REAL;
-  matrix.dtype = CHOLMOD_DOUBLE;
-  matrix.sorted = 1;
-  matrix.packed = 1;
+  cholmod_sparse matrix = cholmod_lower_view(pinned, CHOLMOD_REAL);
 
   Cholmod cholmod;
   cholmod_common& common = cholmod.common();
