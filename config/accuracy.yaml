@@ -44,6 +44,18 @@ study:
     hybrid_s1e-3: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-3}}
     hybrid_s1e-4: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-4}}
     hybrid_s1e-5: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-5}}
+    # the scene's dynamics at a coarser time step (dt / t_c of the smallest pair) in the damped
+    # phase; the shear's step (time_step above) is unchanged
+    damped_dt0.05: {options: {relax-time-step-fraction: 0.05}}
+    damped_dt0.1: {options: {relax-time-step-fraction: 0.1}}
+    hybrid_s1e-3_dt0.1: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-3, relax-time-step-fraction: 0.1}}
+    hybrid_s1e-4_dt0.05: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-4, relax-time-step-fraction: 0.05}}
+    hybrid_s1e-4_dt0.1: {options: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-4, relax-time-step-fraction: 0.1}}
+    # The most accurate protocol again, from the same sheared states with every velocity perturbed
+    # by 1e-12 of the rms velocity (seeds 1-3): its own reproducibility (docs/accuracy.md)
+    damped_k1e-10_p1: {options: {kinetic-tolerance: 1.0e-10, force-tolerance: 1.0e-5, perturb-velocities: 1.0e-12, perturb-seed: 1}}
+    damped_k1e-10_p2: {options: {kinetic-tolerance: 1.0e-10, force-tolerance: 1.0e-5, perturb-velocities: 1.0e-12, perturb-seed: 2}}
+    damped_k1e-10_p3: {options: {kinetic-tolerance: 1.0e-10, force-tolerance: 1.0e-5, perturb-velocities: 1.0e-12, perturb-seed: 3}}
 
   # One sweep per knob: its values (the reference's among them) and the one taken as the most
   # accurate affordable (deviations are measured from it).
@@ -54,8 +66,11 @@ study:
     relaxation:
       values: [damped_k1e-6, damped_k1e-7, damped, damped_k1e-10, damped_gb1, damped_gb0.01, fire,
                fire_k1e-12, hybrid_s1e-2, hybrid_s3e-3, hybrid_s1e-3, hybrid_s1e-4,
-               hybrid_s1e-5]
+               hybrid_s1e-5, damped_dt0.05, damped_dt0.1, hybrid_s1e-3_dt0.1, hybrid_s1e-4_dt0.05,
+               hybrid_s1e-4_dt0.1, damped_k1e-10_p1, damped_k1e-10_p2, damped_k1e-10_p3]
       most_accurate: damped_k1e-10
+      repeats: [damped_k1e-10_p1, damped_k1e-10_p2, damped_k1e-10_p3]
+      seeds: [1, 2, 3, 4, 5, 6]  # more realizations than the other sweeps: the same-state test
     amplitude: {values: [1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3], most_accurate: 1.0e-7}
     probe_steps: {values: [100, 1000, 10000], most_accurate: 10000}
     # One large sample against several small ones: seeds per particle number (the reference's

@@ -29,6 +29,7 @@ packages=(
   libopenblas0-serial
   libgtest-dev libgmock-dev libbenchmark-dev
   snakemake python3-h5py python3-numpy python3-matplotlib python3-yaml hdf5-tools
+  python3-scipy  # the accuracy study's same-state test (Fisher's F, workflow/scripts/study_gather.py)
   lammps  # tests/tools/test_convert.cpp (label lammps): LAMMPS reads exported states, run 0
 )
 [ "$slurm" = 1 ] && packages+=(slurm-wlm munge)

@@ -52,7 +52,7 @@ constexpr double kFireMaximumStepFactor = 10.0;
 // scene's step is above ~0.03 t_c: at the allowed 0.1-0.2 t_c, FIRE's 1-2 t_c blew up a
 // relaxation at nu = 0.72 (docs/hard_cases.md). 0.2 t_c,min is FIRE's step at the default
 // fraction 0.02, which is unchanged.
-constexpr double kFireMaximumContactFraction = 0.2;
+constexpr double kFireMaximumContactFraction = kMaximumRelaxTimeStepFraction;
 
 }  // namespace
 
@@ -74,6 +74,11 @@ RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteri
                   Checkpoints* checkpoints) {
   if (criteria.check_interval < 1 || criteria.max_steps < 0)
     throw Error("relax: check_interval must be >= 1 and max_steps >= 0");
+  if (!(criteria.time_step_fraction >= 0 &&
+        criteria.time_step_fraction <= kMaximumRelaxTimeStepFraction))
+    throw Error("relax: time step fraction " + exact_number(criteria.time_step_fraction) +
+                " of the contact duration; expected 0 (the scene's step) or at most " +
+                exact_number(kMaximumRelaxTimeStepFraction));
   Cursor none;
   Cursor& cursor = checkpoints ? checkpoints->cursor : none;
   const bool resumed = cursor.count("relax.steps") > 0;
@@ -90,29 +95,41 @@ RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteri
   // Hybrid: the damped phase is over once FIRE's variables are in the cursor (a resumed run) or
   // at the first check below the switch ratio.
   const bool fire_started = resumed && cursor.count("relax.fire_step") > 0;
+  // The simulation's own step, restored at the end: a run resumed from a checkpoint was saved
+  // at the relaxation's step (damped phase at time_step_fraction, or FIRE's) and takes it from
+  // the cursor.
+  const double md_step = resumed && cursor.count("relax.md_step") > 0 ? cursor.at("relax.md_step")
+                                                                      : simulation.time_step();
   const auto damped_done = [&](const Simulation& s) {
     if (stop(s)) return true;
     return method == RelaxMethod::hybrid &&
            result.ratios.kinetic_ratio < criteria.switch_kinetic_ratio;
   };
   if (method != RelaxMethod::fire && !fire_started) {
+    const double damped_step =
+        criteria.time_step_fraction > 0
+            ? criteria.time_step_fraction * simulation.smallest_contact_duration()
+            : md_step;
+    // (a resumed run already has it: changing nothing keeps the continuation bit for bit)
+    if (simulation.time_step() != damped_step) simulation.set_time_step(damped_step);
     // The steps of Simulation::advance_until, with a safe point before each chunk.
     while (result.steps < criteria.max_steps && !damped_done(simulation)) {
       cursor["relax.steps"] = static_cast<double>(result.steps);
+      cursor["relax.md_step"] = md_step;
       safe_point();
       const std::int64_t chunk =
           std::min(criteria.check_interval, criteria.max_steps - result.steps);
       simulation.advance(chunk);
       result.steps += chunk;
     }
+    if (simulation.time_step() != md_step) simulation.set_time_step(md_step);
   }
   const bool fire_phase =
       method == RelaxMethod::fire ||
       (method == RelaxMethod::hybrid &&
        (fire_started || (!holds(result.ratios, criteria) && result.steps < criteria.max_steps)));
   if (fire_phase) {
-    // FIRE's variables; a resumed run takes them (and the MD step it must restore) from the cursor.
-    const double md_step = fire_started ? cursor.at("relax.md_step") : simulation.time_step();
+    // FIRE's variables; a resumed run takes them from the cursor.
     // (compared with a margin, so that at the default fraction the bound is exactly 10 dt)
     const double contact_bound =
         kFireMaximumContactFraction * simulation.smallest_contact_duration();

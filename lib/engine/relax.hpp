@@ -25,6 +25,8 @@ enum class RelaxMethod {
 RelaxMethod parse_relax_method(const std::string& word);
 std::string to_string(RelaxMethod method);
 
+inline constexpr double kMaximumRelaxTimeStepFraction = 0.2;
+
 struct RelaxCriteria {
   double kinetic_ratio = 1e-8;  // E_kin / E_el
   double force_ratio = 1e-4;    // max |f_i| / mean |f^n|
@@ -34,7 +36,12 @@ struct RelaxCriteria {
   // E_el >= N U(delta_ref) and mean |f^n| >= f(delta_ref) of the scene's law (N k delta_ref^2 / 2
   // and k delta_ref for the paper's). Above jamming (delta ~ 1e-2 <r>) the floor never acts.
   double reference_overlap = 1e-3;
-  double switch_kinetic_ratio = 1e-4;   // hybrid: damped dynamics down to this E_kin / E_el
+  double switch_kinetic_ratio = 1e-4;  // hybrid: damped dynamics down to this E_kin / E_el
+  // The damped phase's time step as a fraction of the smallest pair's contact duration; 0: the
+  // simulation's own (the scene's). The scene's dynamics at a coarser step: at most
+  // kMaximumRelaxTimeStepFraction, FIRE's own bound, below velocity Verlet's stability limit on a
+  // dense network. The simulation's step is restored at the end (docs/accuracy.md).
+  double time_step_fraction = 0;
   std::int64_t check_interval = 1000;   // steps
   std::int64_t max_steps = 10'000'000;  // give up after this many steps
 };
@@ -60,7 +67,9 @@ struct RelaxResult {
 // With checkpoints, a safe point before every chunk of steps (cursor "relax.*"); when the
 // cursor already holds "relax.steps", the relaxation continues from a restored checkpoint.
 // Hybrid: the damped phase stops at the first check with E_kin/E_el < switch_kinetic_ratio
-// (or when the criteria already hold); its steps count in the result's.
+// (or when the criteria already hold); its steps count in the result's. The damped phase runs at
+// time_step_fraction of the smallest contact duration when that is > 0; throws Error when it is
+// negative or above kMaximumRelaxTimeStepFraction.
 // FIRE uses the standard parameters (N_min = 5, f_inc = 1.1, f_dec = 0.5, alpha_start = 0.1,
 // f_alpha = 0.99, dt_max = 10 dt, at most max(dt, 0.2 t_c of the smallest pair)) starting from the
 // simulation's time step, which it restores.

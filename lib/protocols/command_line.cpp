@@ -22,6 +22,12 @@ void add_relax_options(CLI::App& app, RelaxCommandLine& relax) {
                  "hybrid: the scene's dynamics until E_kin/E_el is below this, then FIRE")
       ->check(positive_number())
       ->capture_default_str();
+  app.add_option("--relax-time-step-fraction", relax.criteria.time_step_fraction,
+                 "damped phase: time step as a fraction of the smallest pair's contact duration "
+                 "(0: the scene's step; at most " +
+                     exact_number(kMaximumRelaxTimeStepFraction) + ")")
+      ->check(CLI::Range(0.0, kMaximumRelaxTimeStepFraction))
+      ->capture_default_str();
   app.add_option("--kinetic-tolerance", relax.criteria.kinetic_ratio,
                  "equilibrium when E_kin/E_el is below this ...")
       ->check(positive_number())

@@ -177,23 +177,22 @@ TEST_F(Checkpoint, ShearStartsOverWhenASnapshotWrittenBeforeTheCheckpointIsGone)
   expect_same_state(scratch.file("reference_snap.h5"), snapshot);
 }
 
-// SIGTERM at the first checkpoint, SIGKILL at a later one, for damped dynamics and for FIRE.
-TEST_F(Checkpoint, RelaxResumedIsBitIdenticalForBothMethods) {
+// SIGTERM at the first checkpoint, SIGKILL at a later one, for damped dynamics, for FIRE and for
+// the hybrid with its damped phase at a coarser step (restored for FIRE and for the output).
+TEST_F(Checkpoint, RelaxResumedIsBitIdenticalForEveryMethod) {
   const std::string sheared = scratch.file("sheared.h5");
   run_ok("shear", {"--in", state, "--rate", "3000", "--to", "0.1", "--out", sheared, "--quiet"});
-  for (const std::string method : {"damped", "fire"}) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> methods{
+      {"damped", {"--relax-method", "damped"}},
+      {"fire", {"--relax-method", "fire"}},
+      {"hybrid",
+       {"--relax-method", "hybrid", "--relax-time-step-fraction", "0.1", "--switch-kinetic-ratio",
+        "1e-7"}}};
+  for (const auto& [method, method_options] : methods) {
     const auto args = [&](const std::string& name) {
-      return std::vector<std::string>{"--in",
-                                      sheared,
-                                      "--relax-method",
-                                      method,
-                                      "--out",
-                                      scratch.file(name + method + ".h5"),
-                                      "--quiet",
-                                      "--kinetic-tolerance",
-                                      "1e-11",
-                                      "--force-tolerance",
-                                      "1e-6"};
+      return with({"--in", sheared, "--out", scratch.file(name + method + ".h5"), "--quiet",
+                   "--kinetic-tolerance", "1e-11", "--force-tolerance", "1e-6"},
+                  method_options);
     };
     run_ok("relax", args("reference"));
     const std::string out = scratch.file("run" + method + ".h5"),

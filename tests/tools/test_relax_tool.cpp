@@ -122,12 +122,33 @@ TEST_F(RelaxTool, StepLimitIsReportedAndFailsWhenEquilibriumIsRequired) {
   EXPECT_EQ(read_state(out).step, read_state(compressed).step + 10);
 }
 
+// --perturb-velocities: the same seed gives the same relaxed state, another seed another one, and
+// the output's provenance records the command line that made it. The input is not modified.
+TEST_F(RelaxTool, PerturbedStartsAreReproducibleBySeed) {
+  const std::string before = file_bytes(compressed);
+  const auto relaxed = [&](const std::string& name, const std::string& seed) {
+    const std::string out = dir.file(name + ".h5");
+    const ToolResult r =
+        run_tool("relax", {"--in", compressed, "--out", out, "--quiet", "--perturb-velocities",
+                           "1e-12", "--perturb-seed", seed});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return read_state(out);
+  };
+  const PackingState a = relaxed("a", "1"), b = relaxed("b", "1"), c = relaxed("c", "2");
+  EXPECT_TRUE(a.particles.position == b.particles.position);
+  EXPECT_FALSE(a.particles.position == c.particles.position);
+  EXPECT_TRUE(contains(a.provenance.command_line, "--perturb-seed 1")) << a.provenance.command_line;
+  EXPECT_TRUE(file_bytes(compressed) == before);
+}
+
 TEST_F(RelaxTool, BadOptionsAndOwnInput) {
   const std::string out = dir.file("relaxed.h5");
   for (const std::vector<std::string>& bad : {std::vector<std::string>{"--relax-method", "newton"},
                                               {"--kinetic-tolerance", "-1"},
                                               {"--max-relax-steps", "0"},
-                                              {"--check-interval", "0"}}) {
+                                              {"--check-interval", "0"},
+                                              {"--relax-time-step-fraction", "0.3"},
+                                              {"--perturb-velocities", "-1e-12"}}) {
     std::vector<std::string> args{"--in", compressed, "--out", out};
     args.insert(args.end(), bad.begin(), bad.end());
     const ToolResult r = run_tool("relax", args);

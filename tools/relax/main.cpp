@@ -1,5 +1,6 @@
 // relax: hold the box and run until mechanical equilibrium (engine/relax.hpp) or a step limit.
 //   relax --in sheared.h5 --out relaxed.h5 [--relax-method fire] [--require-equilibrium]
+//         [--relax-time-step-fraction 0.1] [--perturb-velocities 1e-10 --perturb-seed 2]
 #include <iostream>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "core/state_io.hpp"
 #include "engine/relax.hpp"
 #include "interchange/state_output.hpp"
+#include "packing/perturbation.hpp"
 #include "protocols/checkpoint_file.hpp"
 #include "protocols/command_line.hpp"
 #include "protocols/progress.hpp"
@@ -29,6 +31,15 @@ int main(int argc, char** argv) {
   add_simulation_options(app, simulation_options);
   CheckpointCommandLine checkpoint_line;
   checkpoint_line.add_options(app);
+  double perturbation = 0;
+  std::uint64_t perturbation_seed = 1;
+  app.add_option("--perturb-velocities", perturbation,
+                 "add this times the rms velocity component, times a standard normal number, to "
+                 "every velocity before relaxing (the protocol's reproducibility; 0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--perturb-seed", perturbation_seed, "seed of --perturb-velocities")
+      ->capture_default_str();
   app.add_flag("--require-equilibrium", require_equilibrium,
                "fail (exit 1, no output) when the step limit stops the run");
   return run_tool_main(app, argc, argv, [&] {
@@ -36,7 +47,13 @@ int main(int argc, char** argv) {
     plan.input("--in", common.in).input("--scene", common.scene);
     plan_state_output(plan, "--out", common.out);
     plan.check();  // before anything is read or computed
-    const PackingState initial = read_state(common.in);
+    PackingState initial = read_state(common.in);
+    try {
+      perturb_velocities(initial.particles, perturbation, perturbation_seed);
+    } catch (const Error& error) {
+      throw Error("--perturb-velocities " + exact_number(perturbation) + " on " + common.in + ": " +
+                  error.what());
+    }
     const Scene scene = scene_of_state(common.scene, initial, common.in);
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);

@@ -164,6 +164,7 @@ rule study_gather:
             for k, v, seed, s in study_runs()
         ],
         stages=STUDY_KNOB_STAGE,
+        repeats={k: [str(v) for v in sweep.get("repeats", []) or []] for k, sweep in STUDY_SWEEPS.items()},
         bench_dir=BENCH,
         steady_from=STUDY.get("steady_from", 0.2),
         reference=study_setting(),

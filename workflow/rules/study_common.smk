@@ -30,6 +30,9 @@ def _study_check():
             for v in values:
                 if v not in STUDY_RELAX:
                     problems.append(f"study.sweeps.relaxation: {v} is not a key of study.relaxations")
+        for v in sweep.get("repeats", []) or []:
+            if str(v) not in values:
+                problems.append(f"study.sweeps.{knob}.repeats: {v} is not one of its values {values}")
     if str(STUDY_REF.get("relaxation")) not in STUDY_RELAX:
         problems.append("study.reference.relaxation is not a key of study.relaxations")
     if problems:
@@ -46,6 +49,8 @@ def study_setting(**changes):
 
 def study_seeds(knob, value):
     per_value = (STUDY_SWEEPS.get(knob, {}) or {}).get("seeds", {}) or {}
+    if isinstance(per_value, list):  # the same realizations at every value of the sweep
+        return [int(s) for s in per_value]
     for v, seeds in per_value.items():
         if fmt(v) == fmt(value):
             return [int(s) for s in seeds]

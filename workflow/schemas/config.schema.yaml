@@ -170,6 +170,11 @@ properties:
           check-interval:
             description: time steps between two checks of the equilibrium criterion
             $ref: "#/definitions/positive_integer"
+          relax-time-step-fraction:
+            description: damped phase, time step as a fraction of the smallest pair's contact duration (0, the scene's)
+            type: number
+            minimum: 0
+            maximum: 0.2
           skin:
             description: Verlet skin of the neighbour list [<r>] (speed only)
             $ref: "#/definitions/positive_number"
@@ -232,6 +237,14 @@ properties:
       require-equilibrium:
         description: fail when the step limit is reached before equilibrium
         $ref: "#/definitions/flag"
+      perturb-velocities:
+        description: relative size of a seeded perturbation of the velocities before relaxing (reproducibility, 0 none)
+        type: number
+        minimum: 0
+      perturb-seed:
+        description: seed of perturb-velocities
+        type: integer
+        minimum: 0
   moduli:
     type: object
     additionalProperties: false
@@ -491,6 +504,13 @@ properties:
               description: the value deviations are measured from (one of values)
               type: [number, string]
             seeds:
-              description: "realizations per value, {value: seeds} (default study.seeds)"
-              type: object
-              additionalProperties: {$ref: "#/definitions/seeds"}
+              description: "realizations of every value of the sweep (a list), or per value, {value: seeds} (default study.seeds)"
+              type: [array, object]
+              oneOf:
+                - $ref: "#/definitions/seeds"
+                - type: object
+                  additionalProperties: {$ref: "#/definitions/seeds"}
+            repeats:
+              description: values that are most_accurate run again from perturbed inputs; their spread is its reproducibility, against which every other value is tested (docs/accuracy.md)
+              type: array
+              items: {type: [number, string]}

@@ -6,7 +6,9 @@ probe --moduli) and the jobs' benchmark files, and writes
   accuracy.csv   one row per (knob, value, quantity): mean, deviation from the most accurate
                  setting (paired by seed where the samples are the same), its standard error,
                  bias or noise, the realization scatter, the cost
-  accuracy.md    the same as a Markdown table of the main quantities
+  accuracy.md    the same as a Markdown table of the main quantities; for a sweep with repeats
+                 (the most accurate setting run again from perturbed inputs), a second table:
+                 each value's deviations against that setting's own reproducibility
   figures/<knob>.png|pdf   deviation against cost (particle-steps), with error bars, the reference marked
 """
 import csv
@@ -20,6 +22,7 @@ import h5py  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import NullFormatter  # noqa: E402
 import numpy as np  # noqa: E402
+from scipy import stats  # noqa: E402
 
 smk = common.smk_setup()
 C = common.COLUMNS
@@ -47,6 +50,11 @@ QUANTITIES = {
 }
 SCALE_OF = {"G_dem_minus_lin": "G_lin"}  # relative deviations of a difference: to this quantity
 MAIN = ["S_shear", "Fdev_shear", "S_relaxed", "Fdev_relaxed", "B_lin", "G_lin", "G"]
+# The quantities that make "the same relaxed state" (issue 11: sigma*_dev, F_dev and the moduli,
+# by linear response, which is exact for the relaxed state) and the test's significance level,
+# shared by all of them (Bonferroni).
+SAME_STATE = ["S_relaxed", "Fdev_relaxed", "B_lin", "A1_lin", "A2_lin", "G_lin"]
+SAME_STATE_ALPHA = 0.05
 STAGES = ["prep", "shear", "relax", "probe"]
 
 
@@ -171,10 +179,37 @@ def values_in_order(knob):
     return seen
 
 
+def relative_deviations(group, best, key):
+    """Paired deviations of a group's runs from the most accurate run of the same seed, relative
+    to the most accurate setting's mean of the quantity (of the quantity it is a difference of)."""
+    scale = abs(mean_sem([r["q"][SCALE_OF.get(key, key)] for r in best.values()])[0])
+    return [(r["q"][key] - best[r["seed"]]["q"][key]) / scale for r in group
+            if r["seed"] in best and scale and math.isfinite(r["q"][key] - best[r["seed"]]["q"][key])]
+
+
+def same_state_test(deviations, repeat_deviations):
+    """Is a value's outcome the most accurate setting's, to that setting's own reproducibility?
+
+    repeat_deviations: the most accurate setting run again from perturbed inputs, each paired
+    with its unperturbed run. If the value's runs are draws of the same outcome distribution,
+    their paired deviations have the repeats' distribution, and the ratio of mean squares
+    F = <d^2> / <d_r^2> follows Fisher's F(n, n_r). Returns (rms, F, p): p the probability of an F
+    at least this large by chance. A bias and an excess spread both raise F."""
+    d, dr = np.asarray(deviations), np.asarray(repeat_deviations)
+    if len(d) == 0 or len(dr) == 0:
+        return math.nan, math.nan, math.nan
+    ms, ms_repeats = float(np.mean(d ** 2)), float(np.mean(dr ** 2))
+    if ms_repeats == 0:
+        return math.sqrt(ms), (0.0 if ms == 0 else math.inf), (1.0 if ms == 0 else 0.0)
+    ratio = ms / ms_repeats
+    return math.sqrt(ms), ratio, float(stats.f.sf(ratio, len(d), len(dr)))
+
+
 rows = []
 for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config's order
     knob_runs = [r for r in runs if r["knob"] == knob]
     best = {r["seed"]: r for r in knob_runs if r["most_accurate"]}
+    repeats = smk.params.repeats.get(knob, [])
     paired = knob != "particles"  # the same realizations at every value of the knob
     for value in values_in_order(knob):
         group = [r for r in knob_runs if r["value"] == value]
@@ -195,6 +230,11 @@ for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config
             scale_mean, _ = mean_sem([r["q"][scale_key] for r in best.values()])
             scale = abs(scale_mean) if scale_mean else math.nan
             bias = math.isfinite(dev_sem) and abs(deviation) > 2 * dev_sem
+            repeat_runs = [r for r in knob_runs if r["value"] in repeats]
+            rms, f_ratio, p_same = same_state_test(relative_deviations(group, best, key),
+                                                   relative_deviations(repeat_runs, best, key))
+            reproducibility = (math.sqrt(np.mean(np.square(relative_deviations(repeat_runs, best, key))))
+                               if repeat_runs and paired else math.nan)
             rows.append({
                 "knob": knob, "value": value, "realizations": len(group),
                 "reference": group[0]["reference"], "most_accurate": group[0]["most_accurate"],
@@ -203,6 +243,12 @@ for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config
                 "relative_deviation": deviation / scale if scale else math.nan,
                 "relative_deviation_sem": dev_sem / scale if scale else math.nan,
                 "scatter": scatter,
+                # with repeats: rms paired deviation, the repeats' (the most accurate setting's
+                # reproducibility), their F ratio and its p value
+                "relative_rms_deviation": rms if repeat_runs and paired else math.nan,
+                "reproducibility": reproducibility,
+                "f_ratio": f_ratio if repeat_runs and paired else math.nan,
+                "p_same": p_same if repeat_runs and paired else math.nan,
                 "verdict": "most accurate" if group[0]["most_accurate"] else (
                     "bias" if bias else ("within noise" if math.isfinite(dev_sem) else "one realization")),
                 "cost_particle_steps": work_mean,
@@ -253,6 +299,43 @@ for r in ref_rows:
     if r["quantity"] in MAIN and r["mean"]:
         lines.append(f"- {QUANTITIES[r['quantity']][0]}: {r['mean']:.5g}, scatter "
                      f"{100 * r['scatter'] / abs(r['mean']):.2g} %")
+
+# The same-state test of the sweeps with repeats.
+alpha = SAME_STATE_ALPHA / len(SAME_STATE)
+for knob in STUDY_KNOBS:
+    repeats = smk.params.repeats.get(knob, [])
+    if not repeats:
+        continue
+    steps_of = {v: mean_sem([r["q"]["relax_steps"] for r in runs if r["knob"] == knob and r["value"] == v])[0]
+                for v in values_in_order(knob)}
+    ref_value = [v for v in values_in_order(knob) if by_key[(knob, v, MAIN[0])]["reference"]][0]
+    best_value = [v for v in values_in_order(knob) if by_key[(knob, v, MAIN[0])]["most_accurate"]][0]
+    n_repeats = by_key[(knob, repeats[0], SAME_STATE[0])]["realizations"] * len(repeats)
+    lines += [
+        "", f"### {knob}: the same state, to the reproducibility of {best_value}", "",
+        f"Each cell: rms paired deviation from {best_value} (relative) and, in brackets, its mean square",
+        f"over that of the {n_repeats} repeats of {best_value} from perturbed inputs ({', '.join(repeats)}),",
+        "an F ratio. A value gives the same state when no quantity's F is significant at",
+        f"{SAME_STATE_ALPHA} / {len(SAME_STATE)} = {alpha:.3g} (Fisher's F, Bonferroni). Steps: mean relaxation steps;",
+        f"fewer: those of the reference ({ref_value}) over the value's.",
+        "",
+        "| value | n | steps | fewer | " + " | ".join(QUANTITIES[k][0] for k in SAME_STATE) + " | same state |",
+        "|---|---|---|---|" + "---|" * len(SAME_STATE) + "---|",
+    ]
+    first = by_key[(knob, repeats[0], SAME_STATE[0])]
+    lines.append("| reproducibility (repeats) | " + str(n_repeats) + " | | | " + " | ".join(
+        f"{100 * by_key[(knob, repeats[0], k)]['reproducibility']:.2g} %" for k in SAME_STATE) + " | |")
+    for value in values_in_order(knob):
+        if value in repeats or value == best_value:
+            continue
+        cells = [by_key[(knob, value, k)] for k in SAME_STATE]
+        same = all(math.isfinite(c["p_same"]) and c["p_same"] >= alpha for c in cells)
+        lines.append(
+            f"| {value} | {cells[0]['realizations']} | {steps_of[value]:.0f} | "
+            f"{steps_of[ref_value] / steps_of[value]:.3g}× | "
+            + " | ".join(f"{100 * c['relative_rms_deviation']:.2g} % ({c['f_ratio']:.2g})"
+                         + ("" if c["p_same"] >= alpha else " **✗**") for c in cells)
+            + f" | {'yes' if same else 'no'} |")
 with open(smk.output.md + ".tmp", "w") as f:
     f.write("\n".join(lines) + "\n")
 os.replace(smk.output.md + ".tmp", smk.output.md)

@@ -115,6 +115,34 @@ TEST(Relaxation, HybridIsDampedThenFire) {
   EXPECT_GT(hybrid.result.steps, switched);  // and FIRE took some steps after it
 }
 
+// The damped phase at a coarser step: the same dynamics integrated with 5x the paper scene's
+// step, to the same criteria in fewer steps, and the simulation's own step back at the end, at
+// which the state stays in equilibrium. Fractions above the stability bound are refused.
+TEST(Relaxation, DampedPhaseAtACoarserTimeStep) {
+  const RelaxedRun fine = relaxed(RelaxMethod::damped_dynamics, 1e-4);
+  Simulation simulation(compressed(), paper_scene());
+  const double scene_step = simulation.time_step();
+  RelaxCriteria criteria;
+  criteria.max_steps = 1'000'000;
+  criteria.time_step_fraction = 0.1;
+  ASSERT_GT(criteria.time_step_fraction * simulation.smallest_contact_duration(), 4 * scene_step);
+  for (RelaxMethod method : {RelaxMethod::damped_dynamics, RelaxMethod::hybrid}) {
+    Simulation run(compressed(), paper_scene());
+    const RelaxResult coarse = relax(run, method, criteria);
+    EXPECT_EQ(coarse.stopped_by, RelaxStop::equilibrium) << to_string(method);
+    EXPECT_LT(3 * coarse.steps, fine.result.steps) << to_string(method);
+    EXPECT_EQ(run.time_step(), scene_step);
+    run.advance(2000);
+    const EquilibriumRatios later = equilibrium_ratios(run);
+    EXPECT_LT(later.kinetic_ratio, 10 * criteria.kinetic_ratio) << to_string(method);
+    EXPECT_LT(later.force_ratio, 10 * criteria.force_ratio) << to_string(method);
+  }
+  for (double bad : {-0.01, kMaximumRelaxTimeStepFraction * 1.01, static_cast<double>(NAN)}) {
+    criteria.time_step_fraction = bad;
+    EXPECT_THROW(relax(simulation, RelaxMethod::damped_dynamics, criteria), Error) << bad;
+  }
+}
+
 TEST(Relaxation, MethodNames) {
   EXPECT_EQ(parse_relax_method("fire"), RelaxMethod::fire);
   EXPECT_EQ(parse_relax_method("damped"), RelaxMethod::damped_dynamics);
