@@ -56,6 +56,7 @@ study:
     damped_k1e-10_p1: {options: {kinetic-tolerance: 1.0e-10, force-tolerance: 1.0e-5, perturb-velocities: 1.0e-12, perturb-seed: 1}}
     damped_k1e-10_p2: {options: {kinetic-tolerance: 1.0e-10, force-tolerance: 1.0e-5, perturb-velocities: 1.0e-12, perturb-seed: 2}}
     damped_k1e-10_p3: {options: {kinetic-tolerance: 1.0e-10, force-tolerance: 1.0e-5, perturb-velocities: 1.0e-12, perturb-seed: 3}}
+    damped_k1e-10_p4: {options: {kinetic-tolerance: 1.0e-10, force-tolerance: 1.0e-5, perturb-velocities: 1.0e-12, perturb-seed: 4}}
 
   # One sweep per knob: its values (the reference's among them) and the one taken as the most
   # accurate affordable (deviations are measured from it).
@@ -67,10 +68,11 @@ study:
       values: [damped_k1e-6, damped_k1e-7, damped, damped_k1e-10, damped_gb1, damped_gb0.01, fire,
                fire_k1e-12, hybrid_s1e-2, hybrid_s3e-3, hybrid_s1e-3, hybrid_s1e-4,
                hybrid_s1e-5, damped_dt0.05, damped_dt0.1, hybrid_s1e-3_dt0.1, hybrid_s1e-4_dt0.05,
-               hybrid_s1e-4_dt0.1, damped_k1e-10_p1, damped_k1e-10_p2, damped_k1e-10_p3]
+               hybrid_s1e-4_dt0.1, damped_k1e-10_p1, damped_k1e-10_p2, damped_k1e-10_p3,
+               damped_k1e-10_p4]
       most_accurate: damped_k1e-10
-      repeats: [damped_k1e-10_p1, damped_k1e-10_p2, damped_k1e-10_p3]
-      seeds: [1, 2, 3, 4, 5, 6]  # more realizations than the other sweeps: the same-state test
+      repeats: [damped_k1e-10_p1, damped_k1e-10_p2, damped_k1e-10_p3, damped_k1e-10_p4]
+      seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]  # more realizations than the other sweeps: the same-state test
     amplitude: {values: [1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3], most_accurate: 1.0e-7}
     probe_steps: {values: [100, 1000, 10000], most_accurate: 10000}
     # One large sample against several small ones: seeds per particle number (the reference's

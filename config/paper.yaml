@@ -43,7 +43,9 @@ states:
             0.25, 0.26, 0.27, 0.28, 0.29, 0.30, 0.31, 0.32, 0.34, 0.36, 0.38, 0.40, 0.42]
   initial_up_to: 0.0065
   steady_from: 0.2
-relax: {}
+# The coarse-step hybrid relaxation: the default's damped state by the accuracy study's same-state
+# test at 17x fewer steps (docs/accuracy.md; tested at N = 1000, nu = 0.706, eps_dev = 0.3)
+relax: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-4, relax-time-step-fraction: 0.1}
 moduli: {amplitude: 1.0e-6, options: {}}
 probe: {options: {}}
 sweep:

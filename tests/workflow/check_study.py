@@ -2,7 +2,8 @@
     check_study.py STUDY_DIR CONFIG
 every sweep of CONFIG has its figure, one row per (value, quantity) in accuracy.csv and one row
 per (value, seed) in runs.csv; every number is finite; the most accurate setting deviates from
-itself by exactly 0; costs are positive and the time-step sweep's cost falls with a larger step."""
+itself by exactly 0; costs are positive and the time-step sweep's cost falls with a larger step;
+a sweep with repeats has a same-state test (p values in [0, 1]) of every other value and its table."""
 import csv
 import math
 import os
@@ -10,10 +11,15 @@ import sys
 
 import yaml
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow",
+                                "scripts"))
+import common  # noqa: E402
+
 study_dir, config_path = sys.argv[1], sys.argv[2]
 with open(config_path) as f:
     study = yaml.safe_load(f)["study"]
 problems = []
+SAME_STATE = common.SAME_STATE
 
 
 def read(name):
@@ -27,10 +33,11 @@ for knob, sweep in study["sweeps"].items():
         path = os.path.join(study_dir, "figures", f"{knob}.{ext}")
         if not os.path.exists(path) or os.path.getsize(path) < 1000:
             problems.append(f"missing or empty figure {path}")
-    seeds_of = {str(k): v for k, v in (sweep.get("seeds") or {}).items()}
+    sweep_seeds = sweep.get("seeds") or {}
+    seeds_of = {} if isinstance(sweep_seeds, list) else {str(k): v for k, v in sweep_seeds.items()}
     for value in sweep["values"]:
         text = str(value) if knob == "relaxation" else "%.6g" % float(value)
-        seeds = seeds_of.get(str(value), study["seeds"])
+        seeds = sweep_seeds if isinstance(sweep_seeds, list) else seeds_of.get(str(value), study["seeds"])
         mine = [r for r in runs if r["knob"] == knob and r["value"] == text]
         if sorted(int(r["seed"]) for r in mine) != sorted(seeds):
             problems.append(f"runs.csv: {knob} = {text} has seeds {[r['seed'] for r in mine]}, expected {seeds}")
@@ -38,6 +45,10 @@ for knob, sweep in study["sweeps"].items():
         if not rows:
             problems.append(f"accuracy.csv: no rows for {knob} = {text}")
         for r in rows:
+            if sweep.get("repeats") and r["quantity"] in SAME_STATE and \
+                    str(value) not in map(str, sweep["repeats"]) and \
+                    str(value) != str(sweep["most_accurate"]) and not 0 <= float(r["p_same"] or "nan") <= 1:
+                problems.append(f"accuracy.csv: {knob} = {text}: no same-state test of {r['quantity']} ({r['p_same']!r})")
             if float(r["cost_particle_steps"]) <= 0:
                 problems.append(f"accuracy.csv: {knob} = {text}: cost {r['cost_particle_steps']}")
             if r["verdict"] == "most accurate" and float(r["deviation"]) != 0.0:
@@ -53,8 +64,12 @@ if len(steps) >= 2:
     if any(a <= b for a, b in zip(ordered, ordered[1:])):
         problems.append(f"accuracy.csv: the cost does not fall with a larger time step: {steps}")
 with open(os.path.join(study_dir, "accuracy.md")) as f:
-    if "| knob | value |" not in f.read():
+    text = f.read()
+    if "| knob | value |" not in text:
         problems.append("accuracy.md has no table")
+    for knob, sweep in study["sweeps"].items():
+        if sweep.get("repeats") and f"### {knob}: the same state" not in text:
+            problems.append(f"accuracy.md has no same-state table of {knob}")
 if problems:
     print("check_study: FAILED\n  " + "\n  ".join(problems), file=sys.stderr)
     sys.exit(1)

@@ -19,6 +19,18 @@ STUDY_KNOB_STAGE = {
 }
 
 
+def _repeats(protocol, of):
+    """Whether relaxation `protocol` is `of` run from a perturbed input (nothing else changed)."""
+    def without_perturbation(p):
+        p = dict(p or {})
+        p["options"] = {k: v for k, v in (p.get("options") or {}).items()
+                        if k not in ("perturb-velocities", "perturb-seed")}
+        return p
+
+    return ((protocol or {}).get("options") or {}).get("perturb-velocities", 0) > 0 and \
+        without_perturbation(protocol) == without_perturbation(of)
+
+
 def _study_check():
     """Relations between the study's keys (each key alone: workflow/schemas/config.schema.yaml)."""
     problems = []
@@ -33,6 +45,9 @@ def _study_check():
         for v in sweep.get("repeats", []) or []:
             if str(v) not in values:
                 problems.append(f"study.sweeps.{knob}.repeats: {v} is not one of its values {values}")
+            elif knob == "relaxation" and not _repeats(STUDY_RELAX.get(v), STUDY_RELAX.get(sweep["most_accurate"])):
+                problems.append(f"study.relaxations.{v} is listed as a repeat of {sweep['most_accurate']} but "
+                                "differs from it in more than perturb-velocities and perturb-seed")
     if str(STUDY_REF.get("relaxation")) not in STUDY_RELAX:
         problems.append("study.reference.relaxation is not a key of study.relaxations")
     if problems:

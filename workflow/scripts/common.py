@@ -35,6 +35,12 @@ with open(PAPER_VALUES_FILE) as _f:
     PAPER = {name: float(entry["value"]) for name, entry in yaml.safe_load(_f).items()}
 
 
+# --- the accuracy study (study_gather.py; docs/accuracy.md) -------------------------------------
+# The quantities that make "the same relaxed state" (issue 11: sigma*_dev, F_dev and the moduli,
+# by linear response, which is exact for the relaxed state), keys of study_gather's QUANTITIES.
+SAME_STATE = ["S_relaxed", "Fdev_relaxed", "B_lin", "A1_lin", "A2_lin", "G_lin"]
+
+
 # --- cells of Table 1 (fit --table, fit/table.csv) ---------------------------------------------
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 _TABLE_CELL = re.compile(rf"^\s*(≈\s*)?({_NUMBER})(?:\s*±\s*({_NUMBER}))?")

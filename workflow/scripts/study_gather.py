@@ -50,11 +50,8 @@ QUANTITIES = {
 }
 SCALE_OF = {"G_dem_minus_lin": "G_lin"}  # relative deviations of a difference: to this quantity
 MAIN = ["S_shear", "Fdev_shear", "S_relaxed", "Fdev_relaxed", "B_lin", "G_lin", "G"]
-# The quantities that make "the same relaxed state" (issue 11: sigma*_dev, F_dev and the moduli,
-# by linear response, which is exact for the relaxed state) and the test's significance level,
-# shared by all of them (Bonferroni).
-SAME_STATE = ["S_relaxed", "Fdev_relaxed", "B_lin", "A1_lin", "A2_lin", "G_lin"]
-SAME_STATE_ALPHA = 0.05
+SAME_STATE = common.SAME_STATE
+SAME_STATE_ALPHA = 0.05  # the same-state test's significance level, shared by SAME_STATE (Bonferroni)
 STAGES = ["prep", "shear", "relax", "probe"]
 
 
