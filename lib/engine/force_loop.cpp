@@ -208,7 +208,8 @@ class TangentialPassOf final : public TangentialPass {
     const double rate[3] = {input.strain_rate[0], input.strain_rate[1], input.strain_rate[2]};
     const Law law = law_;
 
-    for_each_particle(n, [&](std::size_t i) {
+    // Captured by value, as in the pair pass: the pointers stay in registers.
+    for_each_particle(n, [=](std::size_t i) {
       double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0};
       for (std::int32_t k = first[i]; k < first[i + 1]; ++k) {
         const std::size_t p = static_cast<std::size_t>(k);
@@ -250,10 +251,11 @@ class TangentialPassOf final : public TangentialPass {
     // radii are equal, so summed from the stored n x f_t in increasing pair order.
     const std::int32_t* __restrict partner_first = list.partner_first().data();
     const std::int32_t* __restrict partner_pairs = list.partner_pairs().data();
-    for_each_particle(n, [&](std::size_t j) {
+    const double spin_damping_rate = spin_damping_;
+    for_each_particle(n, [=](std::size_t j) {
       double sum[3];
       sum_over_partner_pairs(partner_first, partner_pairs, j, arm, sum);
-      const double spin_damping = spin_damping_ * radius[j] * radius[j];
+      const double spin_damping = spin_damping_rate * radius[j] * radius[j];
       for (int a = 0; a < 3; ++a)
         torque[3 * j + a] -= radius[j] * sum[a] + spin_damping * w[3 * j + a];
     });
