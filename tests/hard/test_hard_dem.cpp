@@ -124,6 +124,43 @@ void compress_to_082(double w) {
 TEST(HardCompression, To082WithW3) { compress_to_082(3.0); }
 TEST(HardCompression, To082WithW10SmallestParticlesStable) { compress_to_082(10.0); }
 
+// The coarse-step relaxation at its largest step (0.2 t_c of the smallest pair, 10x the scene's)
+// on the densest state (nu = 0.82, w = 10, so the smallest pairs are the stiffest and fastest):
+// it stays stable, reaches the same criteria in fewer steps and the same isotropic state (P* and
+// the largest overlap within 1 %; an isotropic packing this dense has no basin to change).
+TEST(HardCompression, CoarseStepRelaxationAt082IsStable) {
+  ScratchDir dir;
+  ASSERT_NO_FATAL_FAILURE(make_gas(dir.file("gas.h5"), 150, 10.0, 0.45, 3));
+  ASSERT_EQ(run_limited("compress", {"--in", dir.file("gas.h5"), "--nu", "0.82", "--rate", "3000",
+                                     "--out", dir.file("dense.h5")})
+                .exit_code,
+            0);
+  const auto relaxed = [&](const std::string& name, std::vector<std::string> more) {
+    std::vector<std::string> args{"--in", dir.file("dense.h5"), "--require-equilibrium", "--out",
+                                  dir.file(name + ".h5")};
+    args.insert(args.end(), more.begin(), more.end());
+    const ToolResult r = run_limited("relax", args);
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    return read_state(dir.file(name + ".h5")).provenance.run_record.at(column::relax_steps);
+  };
+  const double fine_steps = relaxed("fine", {});
+  const double coarse_steps = relaxed("coarse", {"--relax-time-step-fraction", "0.2"});
+  const double hybrid_steps = relaxed("hybrid", {"--relax-method", "hybrid",
+                                                 "--relax-time-step-fraction", "0.2"});
+  EXPECT_LT(3 * coarse_steps, fine_steps);
+  EXPECT_LT(3 * hybrid_steps, fine_steps);
+  const auto fine = measure_file(dir.file("fine.h5"));
+  for (const std::string name : {"coarse", "hybrid"}) {
+    const auto m = measure_file(dir.file(name + ".h5"));
+    EXPECT_NEAR(m.at(column::scaled_pressure), fine.at(column::scaled_pressure),
+                0.01 * fine.at(column::scaled_pressure))
+        << name;
+    EXPECT_NEAR(m.at(column::max_relative_overlap), fine.at(column::max_relative_overlap),
+                0.01 * fine.at(column::max_relative_overlap))
+        << name;
+  }
+}
+
 std::string scene_with_fraction(const ScratchDir& dir, const std::string& fraction) {
   std::string yaml = file_bytes(source_path("config/scenes/paper.yaml"));
   const std::string key = "fraction_of_contact_duration: 0.02";
