@@ -145,8 +145,8 @@ TEST(HardCompression, CoarseStepRelaxationAt082IsStable) {
   };
   const double fine_steps = relaxed("fine", {});
   const double coarse_steps = relaxed("coarse", {"--relax-time-step-fraction", "0.2"});
-  const double hybrid_steps = relaxed("hybrid", {"--relax-method", "hybrid",
-                                                 "--relax-time-step-fraction", "0.2"});
+  const double hybrid_steps =
+      relaxed("hybrid", {"--relax-method", "hybrid", "--relax-time-step-fraction", "0.2"});
   EXPECT_LT(3 * coarse_steps, fine_steps);
   EXPECT_LT(3 * hybrid_steps, fine_steps);
   const auto fine = measure_file(dir.file("fine.h5"));
