@@ -43,7 +43,8 @@ TEST(PaperValues, TableParametersComeFromTheNamedEntries) {
   EXPECT_EQ(*p.a_I, paper_value("a_I").value);  // Table moduli_param, not the text's 0.66
   EXPECT_EQ(p.shear_modulus->g_I, paper_value("g_I").value);
   EXPECT_EQ(p.shear_modulus->ratio_max, paper_value("shear_to_bulk_ratio_max").value);
-  EXPECT_NE(paper_value("a_I").value, paper_value("a_I_text").value);  // docs/paper_notes.md, a_I and g_I
+  EXPECT_NE(paper_value("a_I").value,
+            paper_value("a_I_text").value);  // docs/paper_notes.md, a_I and g_I
 }
 
 TEST(PaperValues, ComparisonTableNamesOnlyExistingValues) {
