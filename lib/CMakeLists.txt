@@ -43,9 +43,9 @@ target_sources(anisogran_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/pap
 anisogran_module(measures anisogran_scene)
 anisogran_module(engine anisogran_measures)
 anisogran_module(interchange anisogran_engine)
-anisogran_module(protocols anisogran_interchange)
-anisogran_module(probes anisogran_protocols CHOLMOD::CHOLMOD)
 anisogran_module(packing anisogran_measures)
+anisogran_module(protocols anisogran_interchange anisogran_packing)
+anisogran_module(probes anisogran_protocols CHOLMOD::CHOLMOD)
 anisogran_module(model anisogran_core)
 # The paper's stated values are compiled in from config/paper_values.yaml (one source of truth,
 # also read by the workflow's figures).

@@ -8,6 +8,7 @@
 #include "core/output_plan.hpp"
 #include "core/state_io.hpp"
 #include "interchange/state_output.hpp"
+#include "packing/perturbation.hpp"
 #include "protocols/recorder.hpp"
 
 namespace anisogran {
@@ -48,6 +49,24 @@ void add_relax_options(CLI::App& app, RelaxCommandLine& relax) {
                  "steps between two checks of the equilibrium criterion")
       ->check(positive_number())
       ->capture_default_str();
+}
+
+void PerturbationCommandLine::add_options(CLI::App& app) {
+  app.add_option("--perturb-velocities", relative,
+                 "add this times the rms velocity component, times a standard normal number, to "
+                 "every velocity before the run (the run's reproducibility; 0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--perturb-seed", seed, "seed of --perturb-velocities")->capture_default_str();
+}
+
+void PerturbationCommandLine::apply(PackingState& state, const std::string& file) const {
+  try {
+    perturb_velocities(state.particles, relative, seed);
+  } catch (const Error& error) {
+    throw Error("--perturb-velocities " + exact_number(relative) + " on " + file + ": " +
+                error.what());
+  }
 }
 
 void add_simulation_options(CLI::App& app, SimulationOptions& simulation) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -26,6 +27,16 @@ struct RelaxCommandLine {
 // --relax-method, --kinetic-tolerance, --force-tolerance, --reference-overlap, --max-relax-steps,
 // --check-interval: the equilibrium criterion of engine/relax.hpp.
 void add_relax_options(CLI::App& app, RelaxCommandLine& relax);
+
+// --perturb-velocities, --perturb-seed (packing/perturbation.hpp): a seeded perturbation of the
+// input's velocities before the run, to measure how well the run defines its outcome.
+struct PerturbationCommandLine {
+  double relative = 0;  // of the rms velocity component; 0: none
+  std::uint64_t seed = 1;
+  void add_options(CLI::App& app);
+  // Perturbs `state`, read from `file`; throws Error naming the option and the file.
+  void apply(PackingState& state, const std::string& file) const;
+};
 
 // --skin: the neighbour list's Verlet skin (engine/simulation.hpp), a speed knob.
 void add_simulation_options(CLI::App& app, SimulationOptions& simulation);

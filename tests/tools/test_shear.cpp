@@ -198,6 +198,29 @@ TEST(ShearTool, SkinChangesTheSpeedNotTheResult) {
   }
 }
 
+// --perturb-velocities: the same seed gives the same sheared state, another seed (or none) another
+// one; the shear is chaotic, so a kick of 1e-12 of the rms velocity grows to a visible change.
+TEST(ShearTool, PerturbedStartsAreReproducibleBySeed) {
+  ScratchDir dir;
+  const std::string jammed = dir.file("nu070.h5");
+  ASSERT_NO_FATAL_FAILURE(make_compressed(dir.file("c"), jammed, 150, 0.70, false));
+  const auto sheared = [&](const std::string& name, const std::vector<std::string>& more) {
+    std::vector<std::string> args{"--in",   jammed, "--rate", "1000",
+                                  "--to",   "0.05", "--out",  dir.file(name + ".h5"),
+                                  "--quiet"};
+    args.insert(args.end(), more.begin(), more.end());
+    run_ok("shear", args);
+    return read_state(dir.file(name + ".h5")).particles.position;
+  };
+  const auto a = sheared("a", {"--perturb-velocities", "1e-12", "--perturb-seed", "1"});
+  const auto b = sheared("b", {"--perturb-velocities", "1e-12", "--perturb-seed", "1"});
+  const auto c = sheared("c", {"--perturb-velocities", "1e-12", "--perturb-seed", "2"});
+  const auto none = sheared("none", {});
+  EXPECT_TRUE(a == b);
+  EXPECT_FALSE(a == c);
+  EXPECT_FALSE(a == none);
+}
+
 TEST(ShearTool, RefusesPathsItCannotFollowAndWritesNothing) {
   ScratchDir dir;
   const std::string gas = dir.file("gas.h5"), out = dir.file("out.h5");
@@ -219,6 +242,7 @@ TEST(ShearTool, RefusesPathsItCannotFollowAndWritesNothing) {
       {{"--to", "0.1", "--snapshot", "0.05"}, 2, {"expected VALUE=FILE"}},
       {{"--to", "nan"}, 2, {"--to", "expected a finite number, got 'nan'"}},
       {{"--to", "0.1", "--skin", "0"}, 2, {"--skin"}},
+      {{"--to", "0.1", "--perturb-velocities", "-1"}, 2, {"--perturb-velocities"}},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args{"--in", gas, "--out", out, "--series", series};

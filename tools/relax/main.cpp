@@ -10,7 +10,6 @@
 #include "core/state_io.hpp"
 #include "engine/relax.hpp"
 #include "interchange/state_output.hpp"
-#include "packing/perturbation.hpp"
 #include "protocols/checkpoint_file.hpp"
 #include "protocols/command_line.hpp"
 #include "protocols/progress.hpp"
@@ -31,15 +30,8 @@ int main(int argc, char** argv) {
   add_simulation_options(app, simulation_options);
   CheckpointCommandLine checkpoint_line;
   checkpoint_line.add_options(app);
-  double perturbation = 0;
-  std::uint64_t perturbation_seed = 1;
-  app.add_option("--perturb-velocities", perturbation,
-                 "add this times the rms velocity component, times a standard normal number, to "
-                 "every velocity before relaxing (the protocol's reproducibility; 0: none)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_option("--perturb-seed", perturbation_seed, "seed of --perturb-velocities")
-      ->capture_default_str();
+  PerturbationCommandLine perturbation;
+  perturbation.add_options(app);
   app.add_flag("--require-equilibrium", require_equilibrium,
                "fail (exit 1, no output) when the step limit stops the run");
   return run_tool_main(app, argc, argv, [&] {
@@ -48,12 +40,7 @@ int main(int argc, char** argv) {
     plan_state_output(plan, "--out", common.out);
     plan.check();  // before anything is read or computed
     PackingState initial = read_state(common.in);
-    try {
-      perturb_velocities(initial.particles, perturbation, perturbation_seed);
-    } catch (const Error& error) {
-      throw Error("--perturb-velocities " + exact_number(perturbation) + " on " + common.in + ": " +
-                  error.what());
-    }
+    perturbation.apply(initial, common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);

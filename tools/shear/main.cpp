@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
       ->check(non_negative_number())
       ->capture_default_str();
   add_simulation_options(app, shear.simulation);
+  PerturbationCommandLine perturbation;
+  perturbation.add_options(app);
   CheckpointCommandLine checkpoint_line;
   checkpoint_line.add_options(app);
   return run_tool_main(app, argc, argv, [&] {
@@ -51,7 +53,8 @@ int main(int argc, char** argv) {
     plan.check();  // before anything is read or computed
     for (const auto& [strain, file] : outputs.snapshots()) shear.snapshot_strains.push_back(strain);
     shear.quiet = common.quiet;
-    const PackingState initial = read_state(common.in);
+    PackingState initial = read_state(common.in);
+    perturbation.apply(initial, common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
