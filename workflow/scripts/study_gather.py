@@ -206,8 +206,11 @@ rows = []
 for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config's order
     knob_runs = [r for r in runs if r["knob"] == knob]
     best = {r["seed"]: r for r in knob_runs if r["most_accurate"]}
-    repeats = smk.params.repeats.get(knob, [])
     paired = knob != "particles"  # the same realizations at every value of the knob
+    # The most accurate setting's repeats (paired sweeps only) and their deviations, per quantity.
+    repeats = smk.params.repeats.get(knob, []) if paired else []
+    repeat_runs = [r for r in knob_runs if r["value"] in repeats]
+    repeat_deviations = {key: relative_deviations(repeat_runs, best, key) for key in QUANTITIES}
     for value in values_in_order(knob):
         group = [r for r in knob_runs if r["value"] == value]
         cost_mean, _ = mean_sem([r["q"]["cost_s"] for r in group])
@@ -227,11 +230,12 @@ for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config
             scale_mean, _ = mean_sem([r["q"][scale_key] for r in best.values()])
             scale = abs(scale_mean) if scale_mean else math.nan
             bias = math.isfinite(dev_sem) and abs(deviation) > 2 * dev_sem
-            repeat_runs = [r for r in knob_runs if r["value"] in repeats]
+            # with repeats: rms paired deviation, its F ratio to the repeats' and the p value
+            # (all NaN without repeats)
             rms, f_ratio, p_same = same_state_test(relative_deviations(group, best, key),
-                                                   relative_deviations(repeat_runs, best, key))
-            reproducibility = (math.sqrt(np.mean(np.square(relative_deviations(repeat_runs, best, key))))
-                               if repeat_runs and paired else math.nan)
+                                                   repeat_deviations[key])
+            reproducibility = (math.sqrt(np.mean(np.square(repeat_deviations[key])))
+                               if repeat_deviations[key] else math.nan)
             rows.append({
                 "knob": knob, "value": value, "realizations": len(group),
                 "reference": group[0]["reference"], "most_accurate": group[0]["most_accurate"],
@@ -240,12 +244,10 @@ for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config
                 "relative_deviation": deviation / scale if scale else math.nan,
                 "relative_deviation_sem": dev_sem / scale if scale else math.nan,
                 "scatter": scatter,
-                # with repeats: rms paired deviation, the repeats' (the most accurate setting's
-                # reproducibility), their F ratio and its p value
-                "relative_rms_deviation": rms if repeat_runs and paired else math.nan,
-                "reproducibility": reproducibility,
-                "f_ratio": f_ratio if repeat_runs and paired else math.nan,
-                "p_same": p_same if repeat_runs and paired else math.nan,
+                "relative_rms_deviation": rms,
+                "reproducibility": reproducibility,  # the most accurate setting's (its repeats')
+                "f_ratio": f_ratio,
+                "p_same": p_same,
                 "verdict": "most accurate" if group[0]["most_accurate"] else (
                     "bias" if bias else ("within noise" if math.isfinite(dev_sem) else "one realization")),
                 "cost_particle_steps": work_mean,
