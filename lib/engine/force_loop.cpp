@@ -1,5 +1,6 @@
 #include "engine/force_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -441,6 +442,28 @@ class ComposedForceLoop final : public ForceLoop {
     ContactList out = pair_->contacts(input, particles);
     if (tangential_) tangential_->add_to(out, input, particles);
     return out;
+  }
+  double largest_overlap_ratio(const ForceInput& input,
+                               const ParticleArrays& particles) const override {
+    const NeighborList& list = input.list;
+    const double* __restrict x = particles.position.data();
+    const double* __restrict radius = particles.radius.data();
+    const std::int32_t* __restrict first = list.first().data();
+    const std::int32_t* __restrict partner = list.partner().data();
+    const std::uint8_t* __restrict image = list.image().data();
+    const double* shift = input.image_shift.data();
+    return max_over_particles(static_cast<std::int64_t>(particles.size()), [=](std::size_t i) {
+      double largest = 0.0;
+      for (std::int32_t k = first[i]; k < first[i + 1]; ++k) {
+        const std::size_t p = static_cast<std::size_t>(k);
+        const std::size_t j = static_cast<std::size_t>(partner[p]);
+        double l[3], distance;
+        if (!touching_branch(x, radius, i, j, shift + 3 * image[p], l, distance)) continue;
+        const double overlap = radius[i] + radius[j] - distance;
+        largest = std::max(largest, overlap / std::min(radius[i], radius[j]));
+      }
+      return largest;
+    });
   }
   bool frictional() const override { return tangential_ != nullptr; }
   const std::string& description() const override { return description_; }

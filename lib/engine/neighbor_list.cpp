@@ -110,33 +110,37 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
   }
   const std::size_t cell_count = static_cast<std::size_t>(cells[0]) * cells[1] * cells[2];
 
-  // Wrap and bin (counting sort by cell index, x slowest).
+  // Wrap and bin (counting sort by cell index, x slowest). The scratch arrays are members, so
+  // that a build allocates nothing once the sizes have settled.
   cell_of_.resize(n);
-  std::vector<std::int32_t> count(cell_count + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    int c[3];
-    for (int a = 0; a < 3; ++a) {
-      double& x = particles.position[3 * i + a];
-      x -= lengths[a] * std::floor(x / lengths[a]);
-      if (x >= lengths[a]) x = 0.0;  // floor round-off at the upper face
-      c[a] = std::min(cells[a] - 1, static_cast<int>(x / lengths[a] * cells[a]));
-    }
-    cell_of_[i] = (c[0] * cells[1] + c[1]) * cells[2] + c[2];
-    ++count[static_cast<std::size_t>(cell_of_[i]) + 1];
+  {
+    double* __restrict position = particles.position.data();
+    std::int32_t* __restrict cell_of = cell_of_.data();
+    const double length[3] = {lengths[0], lengths[1], lengths[2]};
+    const int cell_counts[3] = {cells[0], cells[1], cells[2]};
+    for_each_particle(static_cast<std::int64_t>(n), [=](std::size_t i) {
+      int c[3];
+      for (int a = 0; a < 3; ++a) {
+        double& x = position[3 * i + a];
+        x -= length[a] * std::floor(x / length[a]);
+        if (x >= length[a]) x = 0.0;  // floor round-off at the upper face
+        c[a] = std::min(cell_counts[a] - 1, static_cast<int>(x / length[a] * cell_counts[a]));
+      }
+      cell_of[i] = (c[0] * cell_counts[1] + c[1]) * cell_counts[2] + c[2];
+    });
   }
   cell_start_.assign(cell_count + 1, 0);
-  for (std::size_t c = 0; c < cell_count; ++c) cell_start_[c + 1] = cell_start_[c] + count[c + 1];
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[static_cast<std::size_t>(cell_of_[i]) + 1];
+  for (std::size_t c = 0; c < cell_count; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_members_.resize(n);
-  {
-    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      cell_members_[static_cast<std::size_t>(fill[cell_of_[i]]++)] = static_cast<std::int32_t>(i);
-  }
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    cell_members_[static_cast<std::size_t>(fill_[cell_of_[i]]++)] = static_cast<std::int32_t>(i);
   if (reorder) {
     particles.permute(cell_members_);
-    std::vector<std::int32_t> cell_of(n);
-    for (std::size_t k = 0; k < n; ++k) cell_of[k] = cell_of_[cell_members_[k]];
-    cell_of_.swap(cell_of);
+    fill_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) fill_[k] = cell_of_[cell_members_[k]];
+    cell_of_.swap(fill_);
     for (std::size_t k = 0; k < n; ++k) cell_members_[k] = static_cast<std::int32_t>(k);
   }
   reference_position_ = particles.position;
@@ -172,16 +176,18 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
   // depend on the number of threads.
   first_.assign(n + 1, 0);
   const int threads = n > kParallelMinimum ? omp_get_max_threads() : 1;
-  std::vector<std::vector<std::int32_t>> local_partner(static_cast<std::size_t>(threads));
-  std::vector<std::vector<std::uint8_t>> local_image(static_cast<std::size_t>(threads));
+  local_partner_.resize(static_cast<std::size_t>(threads));
+  local_image_.resize(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
     const int team = omp_get_num_threads();
     const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
     const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(team);
-    auto& my_partner = local_partner[static_cast<std::size_t>(t)];
-    auto& my_image = local_image[static_cast<std::size_t>(t)];
+    auto& my_partner = local_partner_[static_cast<std::size_t>(t)];
+    auto& my_image = local_image_[static_cast<std::size_t>(t)];
+    my_partner.clear();
+    my_image.clear();
     for (std::size_t i = begin; i < end; ++i) {
       const int ci = cell_of_[i];
       const int c[3] = {ci / (cells[1] * cells[2]), (ci / cells[2]) % cells[1], ci % cells[2]};
@@ -243,8 +249,8 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
   {
     std::size_t at = 0;
     for (int t = 0; t < threads; ++t) {
-      const auto& lp = local_partner[static_cast<std::size_t>(t)];
-      const auto& li = local_image[static_cast<std::size_t>(t)];
+      const auto& lp = local_partner_[static_cast<std::size_t>(t)];
+      const auto& li = local_image_[static_cast<std::size_t>(t)];
       std::copy(lp.begin(), lp.end(), partner_.begin() + static_cast<std::ptrdiff_t>(at));
       std::copy(li.begin(), li.end(), image_.begin() + static_cast<std::ptrdiff_t>(at));
       at += lp.size();
@@ -256,11 +262,9 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
   for (std::int32_t j : partner_) ++partner_first_[static_cast<std::size_t>(j) + 1];
   for (std::size_t j = 0; j < n; ++j) partner_first_[j + 1] += partner_first_[j];
   partner_pairs_.resize(partner_.size());
-  {
-    std::vector<std::int32_t> fill(partner_first_.begin(), partner_first_.end() - 1);
-    for (std::size_t k = 0; k < partner_.size(); ++k)
-      partner_pairs_[static_cast<std::size_t>(fill[partner_[k]]++)] = static_cast<std::int32_t>(k);
-  }
+  fill_.assign(partner_first_.begin(), partner_first_.end() - 1);
+  for (std::size_t k = 0; k < partner_.size(); ++k)
+    partner_pairs_[static_cast<std::size_t>(fill_[partner_[k]]++)] = static_cast<std::int32_t>(k);
   ++builds_;
 }
 

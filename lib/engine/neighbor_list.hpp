@@ -84,6 +84,11 @@ class NeighborList {
   std::vector<std::int32_t> partner_first_, partner_pairs_;
   // Cell list of the last build.
   std::vector<std::int32_t> cell_start_, cell_members_, cell_of_;
+  // Scratch of build(), kept so that a build reuses its memory: fill positions of the counting
+  // sorts, and each thread's pairs before they are concatenated.
+  std::vector<std::int32_t> fill_;
+  std::vector<std::vector<std::int32_t>> local_partner_;
+  std::vector<std::vector<std::uint8_t>> local_image_;
 };
 
 }  // namespace anisogran

@@ -4,6 +4,8 @@
 #include <limits>
 #include <string>
 
+#include "engine/parallel.hpp"
+
 namespace anisogran {
 
 std::vector<double> flat_vectors(const std::vector<Vec3>& vectors) {
@@ -85,35 +87,35 @@ void ParticleArrays::enable_rotation(const std::vector<double>& initial) {
 }
 
 namespace {
+// values = values reordered by order (new k = old order[k]), written into `spare` (whose memory
+// is reused), which then holds the old values.
 template <class T>
-void permute_scalar(std::vector<T>& values, const std::vector<std::int32_t>& order) {
-  std::vector<T> out(values.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
-  values.swap(out);
-}
-void permute_vector(std::vector<double>& values, const std::vector<std::int32_t>& order) {
-  std::vector<double> out(values.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    for (int a = 0; a < 3; ++a) out[3 * k + a] = values[3 * static_cast<std::size_t>(order[k]) + a];
-  values.swap(out);
+void permute_into(std::vector<T>& values, const std::vector<std::int32_t>& order,
+                  std::vector<T>& spare, int per_particle) {
+  spare.resize(values.size());
+  const T* __restrict in = values.data();
+  T* __restrict out = spare.data();
+  const std::int32_t* __restrict from = order.data();
+  for_each_particle(static_cast<std::int64_t>(order.size()), [=](std::size_t k) {
+    const std::size_t source = static_cast<std::size_t>(from[k]);
+    for (int a = 0; a < per_particle; ++a)
+      out[per_particle * k + a] = in[per_particle * source + a];
+  });
+  values.swap(spare);
 }
 }  // namespace
 
 void ParticleArrays::permute(const std::vector<std::int32_t>& order) {
-  permute_vector(position, order);
-  permute_vector(velocity, order);
-  permute_vector(predicted_velocity, order);
-  permute_vector(force, order);
-  permute_scalar(radius, order);
-  permute_scalar(mass, order);
-  permute_scalar(inverse_mass, order);
-  permute_scalar(id, order);
-  permute_scalar(input_index, order);
+  for (std::vector<double>* vector : {&position, &velocity, &predicted_velocity, &force})
+    permute_into(*vector, order, spare_vectors_, 3);
+  for (std::vector<double>* scalar : {&radius, &mass, &inverse_mass})
+    permute_into(*scalar, order, spare_scalars_, 1);
+  permute_into(id, order, spare_ids_, 1);
+  permute_into(input_index, order, spare_indices_, 1);
   if (!rotates()) return;
-  permute_vector(angular_velocity, order);
-  permute_vector(predicted_angular_velocity, order);
-  permute_vector(torque, order);
-  permute_scalar(inverse_inertia, order);
+  for (std::vector<double>* vector : {&angular_velocity, &predicted_angular_velocity, &torque})
+    permute_into(*vector, order, spare_vectors_, 3);
+  permute_into(inverse_inertia, order, spare_scalars_, 1);
 }
 
 }  // namespace anisogran

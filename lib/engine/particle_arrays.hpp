@@ -45,6 +45,13 @@ struct ParticleArrays {
   void to(Particles& particles) const;
   // Reorders every array: new particle k is old particle order[k].
   void permute(const std::vector<std::int32_t>& order);
+
+ private:
+  // The last arrays permute() replaced, kept so that the next reorder (at every neighbour-list
+  // build) reuses their memory instead of allocating, zeroing and page-faulting new arrays.
+  std::vector<double> spare_vectors_, spare_scalars_;  // 3N and N
+  std::vector<std::int64_t> spare_ids_;
+  std::vector<std::int32_t> spare_indices_;
 };
 
 }  // namespace anisogran

@@ -1,9 +1,13 @@
 // Unstable runs stop with an Error that names the step, the particle and the value.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
+#include <memory>
 #include <string>
 
+#include "engine/force_loop.hpp"
+#include "engine/neighbor_list.hpp"
 #include "engine/simulation.hpp"
 #include "engine_fixtures.hpp"
 
@@ -51,6 +55,44 @@ TEST(BlowUp, EnergyGrowthWithoutDrivingIsDetected) {
   Simulation simulation(state, scene, options);
   const std::string message = failure_of(simulation, 100000);
   EXPECT_NE(message.find("energy grew"), std::string::npos) << message;
+}
+
+TEST(BlowUp, LargestOverlapIsThatOfTheContactList) {
+  // The check's parallel pass against the contact list it replaces, on a packing large enough
+  // (600 > kParallelMinimum) for the parallel path and compressed past jamming.
+  const PackingState state = dense_packing(600, 3.0, 0.72, 43);
+  ParticleArrays particles = ParticleArrays::from(state.particles);
+  double mean_radius = 0.0;
+  for (double r : particles.radius) mean_radius += r / static_cast<double>(particles.size());
+  NeighborList list(0.15 * mean_radius);
+  list.build(particles, state.box.lengths, /*reorder=*/true);
+  const std::unique_ptr<ForceLoop> loop = make_force_loop(paper_scene());
+  const ForceInput input{list, NeighborList::image_shifts(state.box.lengths), Vec3::Zero()};
+  double largest = 0.0;
+  const ContactList contacts = loop->contacts(input, particles);
+  for (const Contact& contact : contacts)
+    largest = std::max(largest, contact.overlap / std::min(particles.radius[contact.i],
+                                                           particles.radius[contact.j]));
+  ASSERT_GT(contacts.size(), 600u);
+  ASSERT_GT(largest, 0.0);
+  EXPECT_EQ(loop->largest_overlap_ratio(input, particles), largest);
+}
+
+TEST(BlowUp, OverlapAboveTheLimitNamesThePair) {
+  // A limit below the packing's own largest overlap: the first check names a pair.
+  const PackingState state = dense_packing(600, 3.0, 0.72, 43);
+  SimulationOptions options;
+  options.max_overlap_fraction = 1e-6;
+  options.check_interval = 1;
+  Simulation simulation(state, paper_scene(), options);
+  const std::string message = failure_of(simulation, 1);
+  EXPECT_NE(message.find("of the smaller radius (limit 1e-06)"), std::string::npos) << message;
+  EXPECT_NE(message.find("at step " + std::to_string(state.step + 1) + " "), std::string::npos)
+      << message;
+  const std::size_t first = message.find("particle id");
+  ASSERT_NE(first, std::string::npos) << message;
+  EXPECT_NE(message.find("particle id", first + 1), std::string::npos)
+      << "the message names one particle of the pair: " << message;
 }
 
 }  // namespace
