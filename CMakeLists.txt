@@ -40,6 +40,11 @@ if(CMAKE_LIBRARY_ARCHITECTURE AND EXISTS ${ANISOGRAN_RUNTIME_BLAS})
   endif()
 endif()
 
+# Floating point: no contraction of a * b + c into a fused multiply-add, so that a build with
+# -march=native computes the same IEEE operations, and the same numbers, as the portable one (GCC
+# contracts by default in C++ wherever the target has FMA); and no errno from the math
+# functions, which nothing reads and whose check keeps sqrt out of vectorised loops.
+add_compile_options(-ffp-contract=off -fno-math-errno)
 set(ANISOGRAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ANISOGRAN_NATIVE)
   add_compile_options(-march=native)
