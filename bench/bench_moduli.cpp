@@ -8,7 +8,8 @@
 // factorisation with other fill-reducing orderings (BM_CholmodOrdering), and the iterative
 // solvers measured against linear response's supernodal Cholesky, conjugate gradients with an
 // incomplete-Cholesky, a 3x3 block-Jacobi and a Jacobi preconditioner (the last the solver linear
-// response used before).
+// response used before), and, where hypre is installed (Debian libhypre-dev, optional, not
+// installed by scripts/setup.sh), an algebraic-multigrid (BoomerAMG) preconditioner.
 //   OMP_NUM_THREADS=1 bench_moduli --state relaxed.h5 [--amplitude 1e-6] [benchmark options]
 #include <benchmark/benchmark.h>
 #include <cholmod.h>
@@ -24,6 +25,12 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#ifdef ANISOGRAN_HAVE_HYPRE
+#include <HYPRE.h>
+#include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
+#endif
 
 #include "core/state_io.hpp"
 #include "probes/cholmod.hpp"
@@ -312,6 +319,94 @@ void BM_JacobiCG(benchmark::State& state) {
   solve_iteratively<Solver>(state, w.hessian, -w.affine_force);
 }
 
+#ifdef ANISOGRAN_HAVE_HYPRE
+// Conjugate gradients preconditioned by one V-cycle of hypre's BoomerAMG (the systems form: each
+// particle's three unknowns one node, HMIS coarsening, extended+i interpolation, symmetric l1
+// Gauss-Seidel smoothing), on the pinned Hessian, to the relative residual 10^-range(0); the
+// strength threshold is range(1) / 100. AMG setup and the six solves timed.
+void BM_BoomerAmgCG(benchmark::State& state) {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(nullptr, nullptr);
+  const Workload& w = workload();
+  const Eigen::Index free = w.hessian.rows() - 3;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> pinned =
+      w.hessian.bottomRightCorner(free, free);
+  const HYPRE_BigInt last = static_cast<HYPRE_BigInt>(free - 1);
+  HYPRE_IJMatrix matrix;
+  HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, last, 0, last, &matrix);
+  HYPRE_IJMatrixSetObjectType(matrix, HYPRE_PARCSR);
+  HYPRE_IJMatrixInitialize(matrix);
+  for (Eigen::Index r = 0; r < free; ++r) {
+    HYPRE_Int count = pinned.outerIndexPtr()[r + 1] - pinned.outerIndexPtr()[r];
+    HYPRE_BigInt row = static_cast<HYPRE_BigInt>(r);
+    std::vector<HYPRE_BigInt> columns(pinned.innerIndexPtr() + pinned.outerIndexPtr()[r],
+                                      pinned.innerIndexPtr() + pinned.outerIndexPtr()[r + 1]);
+    HYPRE_IJMatrixSetValues(matrix, 1, &count, &row, columns.data(),
+                            pinned.valuePtr() + pinned.outerIndexPtr()[r]);
+  }
+  HYPRE_IJMatrixAssemble(matrix);
+  HYPRE_ParCSRMatrix parcsr;
+  HYPRE_IJMatrixGetObject(matrix, reinterpret_cast<void**>(&parcsr));
+  std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(free));
+  for (Eigen::Index r = 0; r < free; ++r)
+    rows[static_cast<std::size_t>(r)] = static_cast<HYPRE_BigInt>(r);
+  const auto vector = [&](const double* values) {
+    HYPRE_IJVector v;
+    HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, last, &v);
+    HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(v);
+    HYPRE_IJVectorSetValues(v, static_cast<HYPRE_Int>(free), rows.data(), values);
+    HYPRE_IJVectorAssemble(v);
+    return v;
+  };
+  const Eigen::MatrixXd rhs = -w.affine_force.bottomRows(free);
+  const std::vector<double> zeros(static_cast<std::size_t>(free), 0.0);
+  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(w.affine_force.rows(), 6);
+  std::int64_t iterations = 0;
+  for (auto _ : state) {
+    HYPRE_Solver amg, pcg;
+    HYPRE_BoomerAMGCreate(&amg);
+    HYPRE_BoomerAMGSetNumFunctions(amg, 3);
+    HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
+    HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
+    HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+    HYPRE_BoomerAMGSetRelaxType(amg, 8);  // symmetric l1 Gauss-Seidel
+    HYPRE_BoomerAMGSetStrongThreshold(amg, static_cast<double>(state.range(1)) / 100.0);
+    HYPRE_BoomerAMGSetMaxIter(amg, 1);
+    HYPRE_BoomerAMGSetTol(amg, 0.0);
+    HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg);
+    HYPRE_PCGSetTol(pcg, std::pow(10.0, -static_cast<double>(state.range(0))));
+    HYPRE_PCGSetTwoNorm(pcg, 1);
+    HYPRE_PCGSetMaxIter(pcg, 10000);
+    HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
+    iterations = 0;
+    for (Eigen::Index m = 0; m < 6; ++m) {
+      HYPRE_IJVector b = vector(rhs.col(m).data()), x = vector(zeros.data());
+      HYPRE_ParVector bp, xp;
+      HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&bp));
+      HYPRE_IJVectorGetObject(x, reinterpret_cast<void**>(&xp));
+      if (m == 0) HYPRE_ParCSRPCGSetup(pcg, parcsr, bp, xp);
+      HYPRE_ParCSRPCGSolve(pcg, parcsr, bp, xp);
+      HYPRE_Int done = 0;
+      HYPRE_PCGGetNumIterations(pcg, &done);
+      iterations = std::max<std::int64_t>(iterations, done);
+      std::vector<double> solution(static_cast<std::size_t>(free));
+      HYPRE_IJVectorGetValues(x, static_cast<HYPRE_Int>(free), rows.data(), solution.data());
+      u.col(m).tail(free) = Eigen::Map<const Eigen::VectorXd>(solution.data(), free);
+      HYPRE_IJVectorDestroy(b);
+      HYPRE_IJVectorDestroy(x);
+    }
+    HYPRE_ParCSRPCGDestroy(pcg);
+    HYPRE_BoomerAMGDestroy(amg);
+  }
+  HYPRE_IJMatrixDestroy(matrix);
+  state.counters["iterations"] = static_cast<double>(iterations);
+  state.counters["vs_cholesky"] = moduli_difference(moduli_of_displacement(u), w.linear);
+}
+#endif
+
 BENCHMARK(BM_DemProbes)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LinearResponse)->Unit(benchmark::kMillisecond)->UseRealTime();
 // Argument: -log10 of the relative residual.
@@ -335,6 +430,12 @@ BENCHMARK(BM_CholmodOrdering)
 BENCHMARK(BM_BlockJacobiCG)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LockstepBlockJacobiCG)->Arg(4)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_JacobiCG)->Arg(12)->Unit(benchmark::kMillisecond)->UseRealTime();
+#ifdef ANISOGRAN_HAVE_HYPRE
+BENCHMARK(BM_BoomerAmgCG)
+    ->ArgsProduct({{4, 6}, {25, 50, 80}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+#endif
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
