@@ -7,6 +7,7 @@
 #include "engine/effects/background_damping.hpp"
 #include "engine/effects/gravity.hpp"
 #include "engine/parallel.hpp"
+#include "measures/packing.hpp"
 #include "scene/laws/hertz.hpp"
 #include "scene/laws/linear_spring_dashpot.hpp"
 #include "scene/laws/linear_spring_dashpot_coulomb.hpp"
@@ -459,8 +460,8 @@ class ComposedForceLoop final : public ForceLoop {
         const std::size_t j = static_cast<std::size_t>(partner[p]);
         double l[3], distance;
         if (!touching_branch(x, radius, i, j, shift + 3 * image[p], l, distance)) continue;
-        const double overlap = radius[i] + radius[j] - distance;
-        largest = std::max(largest, overlap / std::min(radius[i], radius[j]));
+        largest = std::max(
+            largest, relative_overlap(radius[i] + radius[j] - distance, radius[i], radius[j]));
       }
       return largest;
     });

@@ -69,8 +69,8 @@ class ForceLoop {
   // through the stored image, overlap, and the contact law's normal force; with a tangential
   // law the tangential force and spring energy of the stored history (input's).
   virtual ContactList contacts(const ForceInput& input, const ParticleArrays& particles) const = 0;
-  // max over the touching pairs of the list of overlap / min(r_i, r_j) (0 with none), the
-  // overlap as contacts() gives it; in parallel, without building the list (the blow-up check).
+  // max over the touching pairs of the list of relative_overlap (measures/packing.hpp; 0 with
+  // none), the overlap as contacts() gives it; in parallel, without building the list.
   virtual double largest_overlap_ratio(const ForceInput& input,
                                        const ParticleArrays& particles) const = 0;
   // Whether the scene has a tangential law: the engine then integrates angular velocities and

@@ -9,6 +9,7 @@
 #include "engine/contacts.hpp"
 #include "engine/parallel.hpp"
 #include "measures/energy.hpp"
+#include "measures/packing.hpp"
 
 namespace anisogran {
 
@@ -269,27 +270,32 @@ void Simulation::check_blow_up() {
         throw Error("simulation: non-finite position, velocity or force of " + describe(i) +
                     advice.str());
     }
-  // The largest overlap in one parallel pass; the contact list (an allocation and a serial pass
-  // over the pairs) only to name the pair that exceeds it, or for the energy of an undriven run.
-  if (force_loop_->largest_overlap_ratio(force_input(), particles_) > options_.max_overlap_fraction)
-    for (const Contact& contact : force_loop_->contacts(force_input(), particles_)) {
-      const std::size_t i = static_cast<std::size_t>(contact.i);
-      const std::size_t j = static_cast<std::size_t>(contact.j);
-      const double ratio = contact.overlap / std::min(particles_.radius[i], particles_.radius[j]);
-      if (ratio > options_.max_overlap_fraction) {
-        std::ostringstream out;
-        out << "simulation: overlap " << contact.overlap << " m of " << describe(i) << " and "
-            << describe(j) << " is " << ratio << " of the smaller radius (limit "
-            << options_.max_overlap_fraction << ")" << advice.str();
-        throw Error(out.str());
-      }
-    }
+  // An undriven run needs the contact list for its energy, and takes the largest overlap from
+  // it; a driven one takes the largest overlap in one parallel pass (no allocation, no serial
+  // pass over the pairs) and builds the list only to name a pair over the limit.
   const bool driven = rate_ != Vec3::Zero() || scene_.gravity.has_value();
+  const bool list_needed =
+      !driven ||
+      force_loop_->largest_overlap_ratio(force_input(), particles_) > options_.max_overlap_fraction;
+  const ContactList touching =
+      list_needed ? force_loop_->contacts(force_input(), particles_) : ContactList{};
+  for (const Contact& contact : touching) {
+    const std::size_t i = static_cast<std::size_t>(contact.i);
+    const std::size_t j = static_cast<std::size_t>(contact.j);
+    const double ratio =
+        relative_overlap(contact.overlap, particles_.radius[i], particles_.radius[j]);
+    if (ratio > options_.max_overlap_fraction) {
+      std::ostringstream out;
+      out << "simulation: overlap " << contact.overlap << " m of " << describe(i) << " and "
+          << describe(j) << " is " << ratio << " of the smaller radius (limit "
+          << options_.max_overlap_fraction << ")" << advice.str();
+      throw Error(out.str());
+    }
+  }
   if (driven) {
     lowest_undriven_energy_.reset();
     return;
   }
-  const ContactList touching = force_loop_->contacts(force_input(), particles_);
   const double energy =
       kinetic_energy() + anisogran::elastic_energy(touching, particles_.radius, *scene_.normal);
   if (lowest_undriven_energy_ &&

@@ -33,12 +33,12 @@ OverlapStatistics overlap_statistics(const Particles& particles, const ContactLi
     if (!std::isfinite(contact.overlap))
       throw Error("contact " + std::to_string(c) + " has overlap " +
                   std::to_string(contact.overlap) + " m; expected a finite value");
-    const double smaller_radius = std::min(particles.radius[static_cast<std::size_t>(contact.i)],
-                                           particles.radius[static_cast<std::size_t>(contact.j)]);
     sum += contact.overlap;
     result.max_overlap = std::max(result.max_overlap, contact.overlap);
-    result.max_relative_overlap =
-        std::max(result.max_relative_overlap, contact.overlap / smaller_radius);
+    result.max_relative_overlap = std::max(
+        result.max_relative_overlap,
+        relative_overlap(contact.overlap, particles.radius[static_cast<std::size_t>(contact.i)],
+                         particles.radius[static_cast<std::size_t>(contact.j)]));
   }
   if (!contacts.empty()) result.mean_overlap = sum / static_cast<double>(contacts.size());
   return result;

@@ -2,6 +2,7 @@
 // (section 2.1 of the paper).
 #pragma once
 
+#include <algorithm>
 #include <numbers>
 
 #include "core/state.hpp"
@@ -19,6 +20,11 @@ double volume_fraction(const Particles& particles, const PeriodicBox& box);
 
 // <r>, m. Throws Error if there are no particles.
 double mean_radius(const Particles& particles);
+
+// delta / min(r_i, r_j): a contact's overlap relative to the smaller sphere, 1.
+inline double relative_overlap(double overlap, double radius_i, double radius_j) {
+  return overlap / std::min(radius_i, radius_j);
+}
 
 struct OverlapStatistics {
   double mean_overlap = 0;          // m, over contacts (pairs); 0 without contacts

@@ -17,8 +17,8 @@
 namespace anisogran {
 
 struct ShearOptions {
-  double strain_rate =
-      28.39;  // eps_dot, 1/s (the paper's "28.39", read as 1/s: docs/paper_notes.md)
+  // eps_dot, 1/s (the paper's "28.39", read as 1/s: docs/paper_notes.md)
+  double strain_rate = 28.39;
   // eps_dev at the end of each leg, measured from the start state's box strain; a sign change
   // of the direction between legs is a strain reversal. E.g. {0.4} or {0.4, -0.4, 0.0}.
   std::vector<double> turning_points{0.4};

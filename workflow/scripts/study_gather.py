@@ -211,6 +211,9 @@ for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config
     repeats = smk.params.repeats.get(knob, []) if paired else []
     repeat_runs = [r for r in knob_runs if r["value"] in repeats]
     repeat_deviations = {key: relative_deviations(repeat_runs, best, key) for key in QUANTITIES}
+    # the most accurate setting's reproducibility: its repeats' rms deviation (NaN without)
+    reproducibility = {key: math.sqrt(np.mean(np.square(d))) if d else math.nan
+                       for key, d in repeat_deviations.items()}
     for value in values_in_order(knob):
         group = [r for r in knob_runs if r["value"] == value]
         cost_mean, _ = mean_sem([r["q"]["cost_s"] for r in group])
@@ -234,8 +237,6 @@ for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config
             # (all NaN without repeats)
             rms, f_ratio, p_same = same_state_test(relative_deviations(group, best, key),
                                                    repeat_deviations[key])
-            reproducibility = (math.sqrt(np.mean(np.square(repeat_deviations[key])))
-                               if repeat_deviations[key] else math.nan)
             rows.append({
                 "knob": knob, "value": value, "realizations": len(group),
                 "reference": group[0]["reference"], "most_accurate": group[0]["most_accurate"],
@@ -245,7 +246,7 @@ for knob in dict.fromkeys(r["knob"] for r in runs):  # the sweeps, in the config
                 "relative_deviation_sem": dev_sem / scale if scale else math.nan,
                 "scatter": scatter,
                 "relative_rms_deviation": rms,
-                "reproducibility": reproducibility,  # the most accurate setting's (its repeats')
+                "reproducibility": reproducibility[key],
                 "f_ratio": f_ratio,
                 "p_same": p_same,
                 "verdict": "most accurate" if group[0]["most_accurate"] else (
