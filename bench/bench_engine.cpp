@@ -20,6 +20,7 @@
 #include <string_view>
 
 #include "dense_packing.hpp"
+#include "engine/neighbor_list.hpp"
 #include "interchange/lammps.hpp"
 #include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 
@@ -75,6 +76,22 @@ void BM_PaperShearSkin(benchmark::State& bench) {
   shear(bench, paper_scene(true, false), options);
 }
 
+// One neighbour-list build of the dense packing at the default skin, in cell order (the first
+// build reorders, the timed ones find the particles already sorted, as most builds of a run do).
+void BM_NeighborListBuild(benchmark::State& bench) {
+  omp_set_num_threads(static_cast<int>(bench.range(0)));
+  const PackingState& state = dense_state();
+  ParticleArrays particles = ParticleArrays::from(state.particles);
+  double mean_radius = 0.0;
+  for (double r : particles.radius) mean_radius += r / static_cast<double>(particles.size());
+  NeighborList list(SimulationOptions{}.skin_in_mean_radii * mean_radius);
+  list.build(particles, state.box.lengths, /*reorder=*/true);
+  for (auto _ : bench) list.build(particles, state.box.lengths, /*reorder=*/false);
+  bench.counters["pairs_per_particle"] =
+      static_cast<double>(list.pair_count()) / static_cast<double>(particles.size());
+}
+
+BENCHMARK(BM_NeighborListBuild)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperShear)
     ->Arg(1)
     ->Arg(2)

@@ -170,6 +170,8 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
   const double* x = particles.position.data();
   const double* r = particles.radius.data();
   const double half_length[3] = {0.5 * lengths[0], 0.5 * lengths[1], 0.5 * lengths[2]};
+  const double cell_width[3] = {lengths[0] / cells[0], lengths[1] / cells[1],
+                                lengths[2] / cells[2]};
 
   // Half list, built in parallel: each thread takes a contiguous block of particles and keeps
   // its pairs locally; blocks are then concatenated in particle order, so the list does not
@@ -184,8 +186,10 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
     const int team = omp_get_num_threads();
     const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
     const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(team);
-    auto& my_partner = local_partner_[static_cast<std::size_t>(t)];
-    auto& my_image = local_image_[static_cast<std::size_t>(t)];
+    // Moved out of the members for the loop: the threads' vector headers share a cache line
+    // there, and every push_back would bounce it between the cores.
+    std::vector<std::int32_t> my_partner = std::move(local_partner_[static_cast<std::size_t>(t)]);
+    std::vector<std::uint8_t> my_image = std::move(local_image_[static_cast<std::size_t>(t)]);
     my_partner.clear();
     my_image.clear();
     for (std::size_t i = begin; i < end; ++i) {
@@ -193,7 +197,28 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
       const int c[3] = {ci / (cells[1] * cells[2]), (ci / cells[2]) % cells[1], ci % cells[2]};
       const std::size_t before = my_partner.size();
       const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+      // gap2[a][o + 1]: the squared distance along a from x_i to the face of its cell on the
+      // side of offset o (0 for o = 0), less a margin for the round-off of the binning. Every
+      // particle of the cell at offset o is at least that far along each axis, so a cell whose
+      // summed gaps reach r_i + r_max + skin holds no partner of i and is not visited (with
+      // half stencils only; ~40 % of the candidates at w = 3: the list is the same, pair by
+      // pair in the same order).
+      double gap2[3][3];
+      for (int a = 0; a < 3; ++a) {
+        const double margin = 1e-12 * lengths[a];
+        const double below = std::max(0.0, xi[a] - c[a] * cell_width[a] - margin);
+        const double above = std::max(0.0, (c[a] + 1) * cell_width[a] - xi[a] - margin);
+        gap2[a][0] = below * below;
+        gap2[a][1] = 0.0;
+        gap2[a][2] = above * above;
+      }
+      const double reach_max = r[i] + max_radius + skin_;
+      const double reach_max2 = reach_max * reach_max;
       for (const StencilCell& visit : stencil) {
+        if (half && gap2[0][visit.offset[0] + 1] + gap2[1][visit.offset[1] + 1] +
+                            gap2[2][visit.offset[2] + 1] >=
+                        reach_max2)
+          continue;
         int cv[3], image[3];
         for (int a = 0; a < 3; ++a) {
           const int unwrapped = c[a] + visit.offset[a];
@@ -241,6 +266,8 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
       }
       first_[i + 1] = static_cast<std::int32_t>(my_partner.size() - before);
     }
+    local_partner_[static_cast<std::size_t>(t)] = std::move(my_partner);
+    local_image_[static_cast<std::size_t>(t)] = std::move(my_image);
   }
   for (std::size_t i = 0; i < n; ++i) first_[i + 1] += first_[i];
   if (first_[n] < 0) throw Error("neighbour list: more than 2^31 pairs");

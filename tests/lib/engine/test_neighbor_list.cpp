@@ -3,6 +3,7 @@
 // the particles cross the periodic faces many times.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -31,13 +32,9 @@ void expect_same_contacts(const ContactList& found, const PackingState& state, d
   }
 }
 
-class NeighborSearch : public ::testing::TestWithParam<double> {};
-
-TEST_P(NeighborSearch, ListHoldsExactlyThePairsWithinTheSkin) {
-  const double w = GetParam();
-  PackingState state = random_packing(400, w, 0.2, 11, /*separated=*/false);
+// The list holds every pair within r_i + r_j + skin, once, and no other.
+void expect_exact_list(const PackingState& state, double skin) {
   ParticleArrays particles = ParticleArrays::from(state.particles);
-  const double skin = 0.3e-3;
   NeighborList list(skin);
   list.build(particles, state.box.lengths, /*reorder=*/true);
   std::set<std::pair<std::int64_t, std::int64_t>> listed;  // by id
@@ -57,6 +54,32 @@ TEST_P(NeighborSearch, ListHoldsExactlyThePairsWithinTheSkin) {
         EXPECT_TRUE(listed.count({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])}));
       }
   EXPECT_EQ(listed.size(), expected);
+}
+
+class NeighborSearch : public ::testing::TestWithParam<double> {};
+
+TEST_P(NeighborSearch, ListHoldsExactlyThePairsWithinTheSkin) {
+  expect_exact_list(random_packing(400, GetParam(), 0.2, 11, /*separated=*/false), 0.3e-3);
+}
+
+// Dense and large enough for at least three cells per axis at w = 3 (the half stencil, whose
+// cells out of a particle's reach are skipped), with particles placed on cell faces and
+// corners: a skipped cell must never hold a partner.
+TEST_P(NeighborSearch, DenseListHoldsExactlyThePairsWithinTheSkin) {
+  const double w = GetParam();
+  PackingState state = random_packing(3000, w, 0.6, 14, /*separated=*/false);
+  const double skin = 0.15e-3;
+  const auto& radius = state.particles.radius;
+  const double range = 2.0 * *std::max_element(radius.begin(), radius.end()) + skin;
+  for (int a = 0; a < 3; ++a) {
+    const int cells = static_cast<int>(state.box.lengths[a] / range);  // as the list cuts them
+    ASSERT_GE(cells, 3) << "w = " << w << ": the full stencil, nothing skipped";
+    for (std::size_t i = 0; i < 300; ++i)  // every third particle on a face along a
+      if ((i + static_cast<std::size_t>(a)) % 3 == 0)
+        state.particles.position[i][a] =
+            state.box.lengths[a] * static_cast<double>(i % static_cast<std::size_t>(cells)) / cells;
+  }
+  expect_exact_list(state, skin);
 }
 
 TEST_P(NeighborSearch, ContactsMatchBruteForceBeforeAndAfterLargeShear) {
