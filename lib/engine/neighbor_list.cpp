@@ -200,9 +200,9 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
       // gap2[a][o + 1]: the squared distance along a from x_i to the face of its cell on the
       // side of offset o (0 for o = 0), less a margin for the round-off of the binning. Every
       // particle of the cell at offset o is at least that far along each axis, so a cell whose
-      // summed gaps reach r_i + r_max + skin holds no partner of i and is not visited (with
-      // half stencils only; ~40 % of the candidates at w = 3: the list is the same, pair by
-      // pair in the same order).
+      // summed gaps reach r_i + r_max + skin holds no partner of i and is not visited (half
+      // stencils only). The list is the same, pair by pair in the same order; the build is
+      // 1.08x faster at w = 3 (docs/performance.md).
       double gap2[3][3];
       for (int a = 0; a < 3; ++a) {
         const double margin = 1e-12 * lengths[a];
