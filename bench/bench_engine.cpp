@@ -22,6 +22,7 @@
 #include "dense_packing.hpp"
 #include "engine/neighbor_list.hpp"
 #include "interchange/lammps.hpp"
+#include "measures/packing.hpp"
 #include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 
 namespace anisogran {
@@ -82,9 +83,7 @@ void BM_NeighborListBuild(benchmark::State& bench) {
   omp_set_num_threads(static_cast<int>(bench.range(0)));
   const PackingState& state = dense_state();
   ParticleArrays particles = ParticleArrays::from(state.particles);
-  double mean_radius = 0.0;
-  for (double r : particles.radius) mean_radius += r / static_cast<double>(particles.size());
-  NeighborList list(SimulationOptions{}.skin_in_mean_radii * mean_radius);
+  NeighborList list(SimulationOptions{}.skin_in_mean_radii * mean_radius(state.particles));
   list.build(particles, state.box.lengths, /*reorder=*/true);
   for (auto _ : bench) list.build(particles, state.box.lengths, /*reorder=*/false);
   bench.counters["pairs_per_particle"] =

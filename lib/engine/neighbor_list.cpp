@@ -172,6 +172,7 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
   const double half_length[3] = {0.5 * lengths[0], 0.5 * lengths[1], 0.5 * lengths[2]};
   const double cell_width[3] = {lengths[0] / cells[0], lengths[1] / cells[1],
                                 lengths[2] / cells[2]};
+  const double face_margin[3] = {1e-12 * lengths[0], 1e-12 * lengths[1], 1e-12 * lengths[2]};
 
   // Half list, built in parallel: each thread takes a contiguous block of particles and keeps
   // its pairs locally; blocks are then concatenated in particle order, so the list does not
@@ -205,9 +206,8 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
       // 1.08x faster at w = 3 (docs/performance.md).
       double gap2[3][3];
       for (int a = 0; a < 3; ++a) {
-        const double margin = 1e-12 * lengths[a];
-        const double below = std::max(0.0, xi[a] - c[a] * cell_width[a] - margin);
-        const double above = std::max(0.0, (c[a] + 1) * cell_width[a] - xi[a] - margin);
+        const double below = std::max(0.0, xi[a] - c[a] * cell_width[a] - face_margin[a]);
+        const double above = std::max(0.0, (c[a] + 1) * cell_width[a] - xi[a] - face_margin[a]);
         gap2[a][0] = below * below;
         gap2[a][1] = 0.0;
         gap2[a][2] = above * above;

@@ -62,9 +62,9 @@ TEST_P(NeighborSearch, ListHoldsExactlyThePairsWithinTheSkin) {
   expect_exact_list(random_packing(400, GetParam(), 0.2, 11, /*separated=*/false), 0.3e-3);
 }
 
-// Dense and large enough for at least three cells per axis at w = 3 (the half stencil, whose
-// cells out of a particle's reach are skipped), with particles placed on cell faces and
-// corners: a skipped cell must never hold a partner.
+// Dense and large enough for at least three cells per axis (the half stencil, whose cells out
+// of a particle's reach are skipped), with a hundred particles on a cell face along each axis:
+// a skipped cell must never hold a partner.
 TEST_P(NeighborSearch, DenseListHoldsExactlyThePairsWithinTheSkin) {
   const double w = GetParam();
   PackingState state = random_packing(3000, w, 0.6, 14, /*separated=*/false);
