@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ANISOGRAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ANISOGRAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(ANISOGRAN_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
+option(ANISOGRAN_WITH_HYPRE "bench_moduli's BM_BoomerAmgCG (needs Debian libhypre-dev)" OFF)
 
 # All dependencies are Debian packages installed by scripts/setup.sh.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -8,15 +8,6 @@ foreach(source ${ANISOGRAN_BENCH_SOURCES})
   target_compile_options(${name} PRIVATE ${ANISOGRAN_WARNINGS})
 endforeach()
 
-# Optional: hypre's BoomerAMG as one more preconditioner in bench_moduli (Debian libhypre-dev; not
-# installed by scripts/setup.sh, since nothing but this measurement uses it).
-find_package(MPI QUIET COMPONENTS CXX)
-find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
-find_library(HYPRE_LIBRARY HYPRE)
-if(MPI_CXX_FOUND AND HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY)
-  target_compile_definitions(bench_moduli PRIVATE ANISOGRAN_HAVE_HYPRE)
-  target_include_directories(bench_moduli SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
-  target_link_libraries(bench_moduli PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)
-else()
-  message(STATUS "bench_moduli without BM_BoomerAmgCG (no hypre: apt-get install libhypre-dev)")
-endif()
+# Optional, off by default (cmake/optional_hypre.cmake): hypre's BoomerAMG in bench_moduli.
+include(${PROJECT_SOURCE_DIR}/cmake/optional_hypre.cmake)
+anisogran_optional_hypre(bench_moduli)
