@@ -46,7 +46,7 @@ anisogran_module(interchange anisogran_engine)
 anisogran_module(packing anisogran_measures)
 anisogran_module(protocols anisogran_interchange anisogran_packing)
 anisogran_module(probes anisogran_protocols CHOLMOD::CHOLMOD)
-anisogran_module(model anisogran_core)
+anisogran_module(model anisogran_measures)  # path components: measures/invariants
 # The paper's stated values are compiled in from config/paper_values.yaml (one source of truth,
 # also read by the workflow's figures).
 file(READ ${PROJECT_SOURCE_DIR}/config/paper_values.yaml ANISOGRAN_PAPER_VALUES)

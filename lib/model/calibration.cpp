@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "core/types.hpp"
+#include "measures/invariants.hpp"
+#include "model/paper_values.hpp"
 
 namespace anisogran::model {
 
@@ -22,7 +25,34 @@ std::string format_number(double value) {
   return out.str();
 }
 
-std::vector<double> checked_column(const SourcedSeries& s, const std::string& name) {
+std::string to_string(CalibrationMode mode) {
+  switch (mode) {
+    case CalibrationMode::paper:
+      return "paper";
+    case CalibrationMode::ours:
+      return "ours";
+    case CalibrationMode::free:
+      return "free";
+  }
+  return "free";
+}
+
+CalibrationMode calibration_mode(const std::string& name) {
+  for (CalibrationMode mode :
+       {CalibrationMode::paper, CalibrationMode::ours, CalibrationMode::free})
+    if (to_string(mode) == name) return mode;
+  throw Error("unknown calibration '" + name + "': expected paper, ours or free");
+}
+
+std::string selection_text(const RowSelection& selection) {
+  std::string text = std::to_string(selection.used) + " rows used";
+  for (const auto& [reason, rows] : selection.dropped)
+    if (rows > 0) text += ", " + std::to_string(rows) + " left out (" + reason + ")";
+  return text;
+}
+
+std::vector<double> checked_column(const SourcedSeries& s, const std::string& name,
+                                   const std::string& expected_unit) {
   const Series& series = s.series;
   const auto it = std::find(series.names.begin(), series.names.end(), name);
   if (it == series.names.end()) {
@@ -32,9 +62,10 @@ std::vector<double> checked_column(const SourcedSeries& s, const std::string& na
   }
   const auto index = static_cast<std::size_t>(it - series.names.begin());
   const std::string unit = index < series.units.size() ? series.units[index] : "";
-  if (unit != "1")
-    throw Error(s.source + ": column '" + name + "' has unit '" + unit +
-                "', expected '1' (non-dimensional; stresses and moduli scaled by k*)");
+  if (unit != expected_unit)
+    throw Error(
+        s.source + ": column '" + name + "' has unit '" + unit + "', expected '" + expected_unit +
+        "'" + (expected_unit == "1" ? " (non-dimensional; stresses and moduli scaled by k*)" : ""));
   const std::vector<double>& values = series.columns[index];
   for (std::size_t row = 0; row < values.size(); ++row)
     if (!std::isfinite(values[row]))
@@ -87,6 +118,28 @@ std::vector<double> log_grid(double low, double high, int n) {
   return grid;
 }
 
+// The problem with the parameters named in `held` kept at their initial values: a fit of the
+// others, whose result names only them. The calibrations that take an input from the paper or
+// from another relation (nu_c of Eq. (B), F_v^min of Eq. (iso_GB)) fit the same model this way.
+FitResult fit_holding(const FitProblem& full, const std::set<std::string>& held) {
+  std::vector<Eigen::Index> free_index;
+  FitProblem reduced{full.what, {}, {}, full.y, full.weights, {}};
+  for (std::size_t i = 0; i < full.names.size(); ++i)
+    if (!held.count(full.names[i])) {
+      free_index.push_back(static_cast<Eigen::Index>(i));
+      reduced.names.push_back(full.names[i]);
+    }
+  reduced.initial = full.initial(free_index);
+  reduced.model = [free_index, base = VectorXd(full.initial),
+                   model = full.model](const VectorXd& p) {
+    VectorXd q = base;
+    for (std::size_t k = 0; k < free_index.size(); ++k)
+      q[free_index[k]] = p[static_cast<Eigen::Index>(k)];
+    return model(q);
+  };
+  return fit_nonlinear(reduced);
+}
+
 // Returns rows from the unloading branch when the series holds one: the
 // "branch" attribute says so, or the volume fraction rises to a maximum and
 // falls after it (a loading and an unloading branch in one file).
@@ -113,23 +166,37 @@ struct CompressionData {
   std::string description;
 };
 
-CompressionData read_compression(const SourcedSeries& s) {
+CompressionData read_compression(const SourcedSeries& s, const CalibrationOptions& options,
+                                 Calibration& calibration) {
   const auto nu = checked_column(s, column::volume_fraction);
   const auto pressure = checked_column(s, column::scaled_pressure);
   const auto coordination = checked_column(s, column::corrected_coordination_number);
   const auto rattlers = checked_column(s, column::rattler_fraction);
   const auto fabric = checked_column(s, column::isotropic_fabric);
+  const auto kinetic = checked_column(s, column::kinetic_energy, "J");
+  const auto elastic = checked_column(s, column::elastic_energy, "J");
   std::string description;
   std::vector<std::size_t> rows;
-  // Only jammed states carry the relations: P* > 0 and a load-bearing network.
-  for (std::size_t i : unloading_rows(s, nu, description))
-    if (pressure[i] > 0 && coordination[i] > 0 && rattlers[i] < 1) rows.push_back(i);
-  CompressionData data{pick(nu, rows),
-                       pick(pressure, rows),
-                       pick(coordination, rows),
-                       pick(rattlers, rows),
-                       pick(fabric, rows),
-                       description + ", " + std::to_string(rows.size()) + " jammed rows (P* > 0)"};
+  RowSelection selection{"compression branch", s.source, 0, {}};
+  std::size_t unjammed = 0, moving = 0;
+  // Only jammed states carry the relations (P* > 0 and a load-bearing network), and only
+  // equilibrium states: the one criterion of every calibration (CalibrationOptions).
+  for (std::size_t i : unloading_rows(s, nu, description)) {
+    if (!(pressure[i] > 0 && coordination[i] > 0 && rattlers[i] < 1))
+      ++unjammed;
+    else if (!(kinetic[i] <= options.max_kinetic_ratio * elastic[i]))
+      ++moving;
+    else
+      rows.push_back(i);
+  }
+  selection.used = rows.size();
+  selection.dropped = {
+      {"not jammed: P* <= 0, C* = 0 or phi_r = 1", unjammed},
+      {"not in equilibrium: E_kin/E_el > " + format_number(options.max_kinetic_ratio), moving}};
+  calibration.selections.push_back(selection);
+  CompressionData data{pick(nu, rows),           pick(pressure, rows),
+                       pick(coordination, rows), pick(rattlers, rows),
+                       pick(fabric, rows),       description + ", " + selection_text(selection)};
   require_several_volume_fractions(data.nu, s.source + " (compression)");
   return data;
 }
@@ -155,11 +222,15 @@ VectorXd relative_weights(const VectorXd& y, const FitResult& alone) {
 
 CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOptions& options,
                                      Calibration& calibration) {
-  CompressionData d = read_compression(s);
+  CompressionData d = read_compression(s, options, calibration);
   CompressionRelations relations;
 
   // Eq. (Fveqn) is linear in g3.
-  if (options.g3) {
+  if (options.mode == CalibrationMode::paper) {
+    relations.g3 = paper_value("g3").value;
+    calibration.notes.push_back("g3 = " + format_number(relations.g3) +
+                                " the paper's (section 4.3, w = 3), not fitted");
+  } else if (options.g3) {
     relations.g3 = *options.g3;
     calibration.notes.push_back("g3 = " + format_number(*options.g3) + " given (--g3), not fitted");
   } else {
@@ -323,13 +394,44 @@ CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOp
 }
 struct ModuliData {
   VectorXd strain, nu, fabric, deviatoric_fabric, deviatoric_stress, bulk, first, second, shear;
+  // The components along the shear path, dev(Q):H0/|H0| (measures/invariants), of the fabric and
+  // of sigma* = sigma/k*; present where every table holds the tensors (the workflow's path tables
+  // carry the probed state's measurement), empty otherwise.
+  VectorXd path_fabric, path_stress;
   std::string description;
 };
 
+// dev(Q):H0/|H0| of every row, Q from the six tensor columns `prefix`_xx ... (divided by the
+// column `scale`, if given). Empty when a column is missing.
+std::vector<double> path_components(const SourcedSeries& table, const std::string& prefix,
+                                    const std::string& unit, const std::string& scale) {
+  const auto& names = table.series.names;
+  const char* components[] = {"xx", "yy", "zz", "xy", "yz", "zx"};
+  std::vector<std::vector<double>> q;
+  for (const char* c : components) {
+    const std::string name = prefix + "_" + c;
+    if (std::find(names.begin(), names.end(), name) == names.end()) return {};
+    q.push_back(checked_column(table, name, unit));
+  }
+  std::vector<double> divisor(q[0].size(), 1.0);
+  if (!scale.empty()) {
+    if (std::find(names.begin(), names.end(), scale) == names.end()) return {};
+    divisor = checked_column(table, scale, unit);
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < q[0].size(); ++i) {
+    Mat3 tensor;
+    tensor << q[0][i], q[3][i], q[5][i], q[3][i], q[1][i], q[4][i], q[5][i], q[4][i], q[2][i];
+    out.push_back(path_component(tensor) / divisor[i]);
+  }
+  return out;
+}
+
 ModuliData read_moduli(const std::vector<SourcedSeries>& tables) {
   std::vector<double> strain, nu, fabric, deviatoric_fabric, deviatoric_stress, bulk, first, second,
-      shear;
+      shear, path_fabric, path_stress;
   std::string description;
+  bool with_path = true;
   for (const auto& table : tables) {
     const auto append = [&](std::vector<double>& to, const std::string& name) {
       const auto values = checked_column(table, name);
@@ -344,8 +446,14 @@ ModuliData read_moduli(const std::vector<SourcedSeries>& tables) {
     append(first, column::first_anisotropy_modulus);
     append(second, column::second_anisotropy_modulus);
     append(shear, column::octahedral_shear_modulus);
+    const auto fabric_path = path_components(table, "fabric", "1", "");
+    const auto stress_path = path_components(table, "stress", "Pa", column::stiffness_scale);
+    with_path = with_path && !fabric_path.empty() && !stress_path.empty();
+    path_fabric.insert(path_fabric.end(), fabric_path.begin(), fabric_path.end());
+    path_stress.insert(path_stress.end(), stress_path.begin(), stress_path.end());
     description += (description.empty() ? "" : ", ") + table.source;
   }
+  if (!with_path) path_fabric.clear(), path_stress.clear();
   for (std::size_t i = 0; i < bulk.size(); ++i)
     if (!(bulk[i] > 0))
       throw Error("moduli tables (" + description + "): row " + std::to_string(i) + " has " +
@@ -363,7 +471,16 @@ ModuliData read_moduli(const std::vector<SourcedSeries>& tables) {
           v(first),
           v(second),
           v(shear),
+          v(path_fabric),
+          v(path_stress),
           description + " (" + std::to_string(bulk.size()) + " rows)"};
+}
+
+// F_v^min of Eq. (iso_GB) in modes paper and ours: "the volumetric fabric at the jamming
+// transition" (section 4.3), Eq. (Fveqn) at nu_c, g3 nu_c C0 (1 - phi_c), with the calibration's
+// g3 and nu_c (the paper's in mode paper) and C0, phi_c of the compression branch.
+double jamming_fabric(const CompressionRelations& c, double jamming_volume_fraction) {
+  return c.g3 * jamming_volume_fraction * c.coordination_at_jamming * (1 - c.rattlers_at_jamming);
 }
 
 void fit_moduli(const std::vector<SourcedSeries>& tables,
@@ -372,6 +489,14 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
   const ModuliData d = read_moduli(tables);
   const std::string what = "moduli tables (" + d.description + ")";
   ModelParameters& model = calibration.model;
+  const bool fixed_inputs = options.mode != CalibrationMode::free;
+  // nu_c of Eq. (B): the paper's (footnote 5: "We use a similar nu_c = 0.658 here"), ours (the
+  // compression branch's), or fitted.
+  std::optional<double> bulk_jamming;
+  if (compression && options.mode == CalibrationMode::paper)
+    bulk_jamming = paper_value("nu_c").value;
+  else if (compression && options.mode == CalibrationMode::ours)
+    bulk_jamming = compression->jamming_volume_fraction;
 
   if (compression) {
     require_several_volume_fractions(d.nu, what + ", bulk modulus Eq. (B)");
@@ -394,34 +519,51 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
         out[i] = bulk_modulus(b, d.fabric[i], d.nu[i], slope[i]);
       return out;
     };
+    // Linear in p0 and p0 gamma_p once nu_c is set: the start of the fit, from the best nu_c on a
+    // grid below the rows when nu_c is free.
+    const auto linear_start = [&](double nu_c) {
+      Eigen::MatrixXd design(d.nu.size(), 2);
+      for (Eigen::Index i = 0; i < d.nu.size(); ++i) {
+        const double x = strain_from_jamming(d.nu[i], nu_c);
+        const double scale = d.fabric[i] / (g3 * nu_c);
+        const double growth = strain_power(x, beta) / x;  // x^(beta - 1)
+        design(i, 0) = scale * growth * (beta + x * slope[i]);
+        design(i, 1) = -scale * growth * ((beta + 1) * x + x * x * slope[i]);
+      }
+      const LinearSolution linear = solve_linear(design, d.bulk);
+      const double p0 = linear.coefficients[0];
+      return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
+                       linear.rss};
+    };
+    if (bulk_jamming && !(d.nu.minCoeff() > *bulk_jamming))
+      throw Error(what +
+                  ": the probed states reach down to nu = " + format_number(d.nu.minCoeff()) +
+                  ", not above nu_c = " + format_number(*bulk_jamming) + " of Eq. (B)");
     const VectorXd initial =
-        best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), [&](double nu_c) {
-          Eigen::MatrixXd design(d.nu.size(), 2);
-          for (Eigen::Index i = 0; i < d.nu.size(); ++i) {
-            const double x = strain_from_jamming(d.nu[i], nu_c);
-            const double scale = d.fabric[i] / (g3 * nu_c);
-            const double growth = strain_power(x, beta) / x;  // x^(beta - 1)
-            design(i, 0) = scale * growth * (beta + x * slope[i]);
-            design(i, 1) = -scale * growth * ((beta + 1) * x + x * x * slope[i]);
-          }
-          const LinearSolution linear = solve_linear(design, d.bulk);
-          const double p0 = linear.coefficients[0];
-          return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
-                           linear.rss};
-        });
+        bulk_jamming
+            ? linear_start(*bulk_jamming).first
+            : best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), linear_start);
+    const FitProblem problem{what + ": B vs F_v, nu (Eq. (B))",
+                             {"p0", "gamma_p", "nu_c"},
+                             initial,
+                             d.bulk,
+                             {},
+                             bulk_model};
+    std::string equation = beta == 1.0
+                               ? std::string("Eq. (B)")
+                               : "Eq. (B) for P* ~ x^" + format_number(beta) + " (--scene's law)";
+    if (bulk_jamming)
+      equation += std::string(", nu_c = ") + format_number(*bulk_jamming) +
+                  (options.mode == CalibrationMode::paper ? " (the paper's)"
+                                                          : " (the compression branch's)") +
+                  " and g3 = " + format_number(g3) + " held";
     NamedFit fit{column::bulk_modulus,
-                 beta == 1.0 ? std::string("Eq. (B)")
-                             : "Eq. (B) for P* ~ x^" + format_number(beta) + " (--scene's law)",
+                 equation,
                  d.description,
-                 fit_nonlinear({what + ": B vs F_v, nu (Eq. (B))",
-                                {"p0", "gamma_p", "nu_c"},
-                                initial,
-                                d.bulk,
-                                {},
-                                bulk_model}),
+                 bulk_jamming ? fit_holding(problem, {"nu_c"}) : fit_nonlinear(problem),
                  {}};
-    model.bulk =
-        BulkParameters{fit.result["p0"], fit.result["gamma_p"], fit.result["nu_c"], g3, beta};
+    model.bulk = BulkParameters{fit.result["p0"], fit.result["gamma_p"],
+                                bulk_jamming ? *bulk_jamming : fit.result["nu_c"], g3, beta};
     calibration.fits.push_back(fit);
   } else {
     calibration.notes.push_back(
@@ -430,34 +572,59 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
         "(--compression)");
   }
 
-  const VectorXd bulk_times_fabric = d.bulk.array() * d.deviatoric_fabric.array();
-  {
-    NamedFit fit{
-        column::first_anisotropy_modulus,
-        "Eq. (A_1)",
-        d.description,
-        fit_proportional(what + ": A_1 vs B F_dev (Eq. (A_1))", "a_I", bulk_times_fabric, d.first),
-        {}};
-    model.a_I = fit.result["a_I"];
-    calibration.fits.push_back(fit);
-  }
-  {
-    NamedFit fit{column::second_anisotropy_modulus,
-                 "Eq. (A_2)",
+  // F_dev and sigma*_dev of Eqs. (A_1), (A_2), (G): in modes paper and ours their components
+  // along the shear path, the reading of the probes' delta sigma*_dev, where the tables hold the
+  // tensors; the magnitude Fsgn sqrt(2 J2) otherwise (and in mode free). At small N the
+  // magnitude carries the preparation's random anisotropy off the path (docs/model.md).
+  const bool path = fixed_inputs && d.path_fabric.size() == d.bulk.size();
+  if (fixed_inputs && !path)
+    calibration.notes.push_back(what +
+                                ": the tables hold no fabric and stress tensors (fabric_xx ..., "
+                                "stress_xx ..., stiffness_scale); a_I, a_II and g_I read the "
+                                "magnitudes F_dev and sigma*_dev instead of the path components");
+  const VectorXd& fabric_dev = path ? d.path_fabric : d.deviatoric_fabric;
+  const VectorXd& stress_dev = path ? d.path_stress : d.deviatoric_stress;
+  const std::string reading = path ? " along the path" : "";
+  const auto fit_anisotropy = [&](const Column& name, const std::string& coefficient,
+                                  const std::string& equation, const VectorXd& modulus,
+                                  bool magnitude) {
+    const VectorXd& fabric = magnitude ? d.deviatoric_fabric : fabric_dev;
+    const std::string how = magnitude || !path ? " with F_dev = Fsgn sqrt(2 J2)"
+                                               : " with F_dev along the path, dev(F):H0/|H0|";
+    NamedFit fit{std::string(name.name) + (magnitude ? kMagnitudeSuffix : ""),
+                 equation + how,
                  d.description,
-                 fit_proportional(what + ": A_2 vs B F_dev (Eq. (A_2))", "a_II", bulk_times_fabric,
-                                  d.second),
+                 fit_proportional(what + ": " + std::string(name.name) + " vs B F_dev" + how +
+                                      " (" + equation + ")",
+                                  coefficient, VectorXd(d.bulk.array() * fabric.array()), modulus),
                  {}};
-    model.a_II = fit.result["a_II"];
     calibration.fits.push_back(fit);
+    return fit.result[coefficient];
+  };
+  model.a_I = fit_anisotropy(column::first_anisotropy_modulus, "a_I", "Eq. (A_1)", d.first, false);
+  model.a_II =
+      fit_anisotropy(column::second_anisotropy_modulus, "a_II", "Eq. (A_2)", d.second, false);
+  if (path) {  // the magnitude reading beside it, for the table only
+    fit_anisotropy(column::first_anisotropy_modulus, "a_I", "Eq. (A_1)", d.first, true);
+    fit_anisotropy(column::second_anisotropy_modulus, "a_II", "Eq. (A_2)", d.second, true);
   }
 
   // The paper fits Eq. (iso_GB) to the near-isotropic states, then g_I of
   // Eq. (G) with (G/B)_ini fixed (Fig. shear_all c, d). Those two steps start a
   // joint fit of Eq. (G) over all states: states with eps_dev <= 0.0065 already
-  // carry a small sigma*_dev F_dev, which biases the first step otherwise.
+  // carry a small sigma*_dev F_dev, which biases the first step otherwise. In modes paper and
+  // ours F_v^min is the jamming fabric, held: five nearly isotropic states determine the curve
+  // of Eq. (iso_GB), not its three parameters each.
+  std::optional<double> fabric_min;
+  if (fixed_inputs && compression)
+    fabric_min =
+        jamming_fabric(*compression, bulk_jamming.value_or(compression->jamming_volume_fraction));
+  else if (fixed_inputs)
+    calibration.notes.push_back(what +
+                                ": F_v^min of Eq. (iso_GB) fitted, not the jamming fabric: that "
+                                "needs the compression branch (--compression)");
   const VectorXd ratio = d.shear.array() / d.bulk.array();
-  const VectorXd product = d.deviatoric_stress.array() * d.deviatoric_fabric.array();
+  const VectorXd product = stress_dev.array() * fabric_dev.array();
   std::vector<bool> initial_rows(static_cast<std::size_t>(d.strain.size()));
   for (Eigen::Index i = 0; i < d.strain.size(); ++i)
     initial_rows[static_cast<std::size_t>(i)] =
@@ -468,6 +635,9 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
       what + ", " + std::to_string(fabric0.size()) +
       " states with |eps_dev| <= " + format_number(options.initial_strain_limit);
   require_several_volume_fractions(rows_where(d.nu, initial_rows), what0 + ", Eq. (iso_GB)");
+  if (fabric_min && !(fabric0.minCoeff() > *fabric_min))
+    throw Error(what0 + ": F_v reaches down to " + format_number(fabric0.minCoeff()) +
+                ", not above the jamming fabric F_v^min = " + format_number(*fabric_min));
   const auto ratio_model = [](const VectorXd& p, const VectorXd& fabric,
                               const VectorXd& stress_fabric) {
     const ShearModulusParameters g{p[0], p[1], p[2], p.size() > 3 ? p[3] : 0.0};
@@ -477,7 +647,10 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
     return out;
   };
   std::vector<std::pair<double, double>> candidates;
-  for (double low : linear_grid(fabric0.minCoeff() - 5.0, fabric0.minCoeff() - 1e-3, 40))
+  const std::vector<double> lows =
+      fabric_min ? std::vector<double>{*fabric_min}
+                 : linear_grid(fabric0.minCoeff() - 5.0, fabric0.minCoeff() - 1e-3, 40);
+  for (double low : lows)
     for (double scale : log_grid(0.05, 50.0, 40)) candidates.emplace_back(low, scale);
   const VectorXd initial = best_candidate(candidates, [&](const std::pair<double, double>& c) {
     Eigen::MatrixXd design(fabric0.size(), 1);
@@ -487,61 +660,79 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
                      linear.rss};
   });
   const VectorXd no_product = VectorXd::Zero(fabric0.size());
+  std::set<std::string> held;
+  if (fabric_min) held.insert("fabric_min");
+  const std::string held_text =
+      fabric_min ? "; F_v^min = " + format_number(*fabric_min) + " held (the jamming fabric)" : "";
+  const auto shear_modulus_of = [&](const FitResult& r, const VectorXd& start) {
+    const auto get = [&](const std::string& name, Eigen::Index index) {
+      const auto& names = r.names;
+      return std::find(names.begin(), names.end(), name) != names.end() ? r[name] : start[index];
+    };
+    return ShearModulusParameters{get("ratio_max", 0), get("fabric_min", 1), get("fabric_scale", 2),
+                                  get("g_I", 3)};
+  };
   FitResult iso;
   try {
-    iso = fit_nonlinear({what0 + ": (G/B)_ini vs F_v (Eq. (iso_GB))",
-                         {"ratio_max", "fabric_min", "fabric_scale"},
-                         initial,
-                         ratio0,
-                         {},
-                         [&](const VectorXd& p) { return ratio_model(p, fabric0, no_product); }});
+    iso = fit_holding({what0 + ": (G/B)_ini vs F_v (Eq. (iso_GB))",
+                       {"ratio_max", "fabric_min", "fabric_scale"},
+                       initial,
+                       ratio0,
+                       {},
+                       [&](const VectorXd& p) { return ratio_model(p, fabric0, no_product); }},
+                      held);
   } catch (const Error& degenerate) {
     // Few, scattered initial states (small N) need not show the saturation of Eq. (iso_GB):
     // F_v^min and F_v^alpha are then held at the best values of the grid search and only
     // (G/B)_max and g_I are fitted, with a note, instead of no shear modulus at all.
-    const double fabric_min = initial[1], fabric_scale = initial[2];
+    const double fabric_scale = initial[2];
     calibration.notes.push_back(std::string(degenerate.what()) +
-                                "; reduced Eq. (G) fit: F_v^min = " + format_number(fabric_min) +
+                                "; reduced Eq. (G) fit: F_v^min = " + format_number(initial[1]) +
                                 " and F_v^alpha = " + format_number(fabric_scale) +
                                 " held at the grid-search values, only (G/B)_max and g_I fitted");
-    NamedFit fit{column::octahedral_shear_modulus,
-                 "Eq. (G) with (G/B)_ini from Eq. (iso_GB); F_v^min, F_v^alpha held (see notes)",
-                 d.description,
-                 fit_nonlinear({what + ": G/B vs sigma*_dev F_dev, F_v^min and F_v^alpha held",
-                                {"ratio_max", "g_I"},
-                                Eigen::Vector2d(initial[0], 0.0),
-                                ratio,
-                                {},
-                                [&](const VectorXd& p) {
-                                  const Eigen::Vector4d full(p[0], fabric_min, fabric_scale, p[1]);
-                                  return ratio_model(full, d.fabric, product);
-                                }}),
-                 {}};
-    model.shear_modulus = ShearModulusParameters{fit.result["ratio_max"], fabric_min, fabric_scale,
-                                                 fit.result["g_I"]};
-    calibration.fits.push_back(fit);
-    return;
-  }
-  const VectorXd reduction =
-      ratio_model(iso.value, d.fabric, VectorXd::Zero(d.fabric.size())) - ratio;
-  const FitResult g_I = fit_proportional(what + ": (G/B)_ini - G/B vs sigma*_dev F_dev (Eq. (G))",
-                                         "g_I", product, reduction);
-  VectorXd start(4);
-  start << iso.value, g_I.value;
-  NamedFit fit{
-      column::octahedral_shear_modulus,
-      "Eq. (G) with (G/B)_ini from Eq. (iso_GB)",
-      d.description,
-      fit_nonlinear({what + ": G/B vs F_v and sigma*_dev F_dev (Eqs. (iso_GB), (G))",
+    VectorXd start(4);
+    start << initial, 0.0;
+    NamedFit fit{
+        column::octahedral_shear_modulus,
+        "Eq. (G) with (G/B)_ini from Eq. (iso_GB); F_v^min, F_v^alpha held (see notes)",
+        d.description,
+        fit_holding({what + ": G/B vs sigma*_dev F_dev" + reading + ", F_v^min and F_v^alpha held",
                      {"ratio_max", "fabric_min", "fabric_scale", "g_I"},
                      start,
                      ratio,
                      {},
-                     [&](const VectorXd& p) { return ratio_model(p, d.fabric, product); }}),
+                     [&](const VectorXd& p) { return ratio_model(p, d.fabric, product); }},
+                    {"fabric_min", "fabric_scale"}),
+        {}};
+    model.shear_modulus = shear_modulus_of(fit.result, start);
+    calibration.fits.push_back(fit);
+    return;
+  }
+  VectorXd iso_full = initial;
+  for (std::size_t i = 0; i < iso.names.size(); ++i)
+    iso_full[iso.names[i] == "ratio_max"    ? 0
+             : iso.names[i] == "fabric_min" ? 1
+                                            : 2] = iso.value[static_cast<Eigen::Index>(i)];
+  const VectorXd reduction =
+      ratio_model(iso_full, d.fabric, VectorXd::Zero(d.fabric.size())) - ratio;
+  const FitResult g_I =
+      fit_proportional(what + ": (G/B)_ini - G/B vs sigma*_dev F_dev" + reading + " (Eq. (G))",
+                       "g_I", product, reduction);
+  VectorXd start(4);
+  start << iso_full, g_I.value;
+  NamedFit fit{
+      column::octahedral_shear_modulus,
+      "Eq. (G) with (G/B)_ini from Eq. (iso_GB)" + held_text,
+      d.description,
+      fit_holding({what + ": G/B vs F_v and sigma*_dev F_dev" + reading + " (Eqs. (iso_GB), (G))",
+                   {"ratio_max", "fabric_min", "fabric_scale", "g_I"},
+                   start,
+                   ratio,
+                   {},
+                   [&](const VectorXd& p) { return ratio_model(p, d.fabric, product); }},
+                  held),
       {}};
-  const FitResult& r = fit.result;
-  model.shear_modulus =
-      ShearModulusParameters{r["ratio_max"], r["fabric_min"], r["fabric_scale"], r["g_I"]};
+  model.shear_modulus = shear_modulus_of(fit.result, start);
   calibration.fits.push_back(fit);
 }
 
@@ -565,51 +756,158 @@ FitResult fit_growth(const VectorXd& strain, const VectorXd& values, const std::
   return fit_nonlinear({what, names, initial, values, {}, model});
 }
 
+// One monotonic shear series, checked: strictly increasing eps_dev, one volume fraction.
+struct ShearCurve {
+  std::string source;
+  double volume_fraction = 0;
+  VectorXd strain, ratio, fabric;
+};
+
+ShearCurve read_shear(const SourcedSeries& s) {
+  const auto strain = checked_column(s, column::deviatoric_strain);
+  const auto nu = checked_column(s, column::volume_fraction);
+  const auto ratio = checked_column(s, column::stress_ratio);
+  const auto fabric = checked_column(s, column::deviatoric_fabric);
+  for (std::size_t i = 1; i < strain.size(); ++i)
+    if (!(strain[i] > strain[i - 1]))
+      throw Error(s.source + ": column '" + column::deviatoric_strain.name +
+                  "' must increase strictly along a monotonic shear series, but row " +
+                  std::to_string(i) + " has " + format_number(strain[i]) + " after " +
+                  format_number(strain[i - 1]));
+  const auto [low, high] = std::minmax_element(nu.begin(), nu.end());
+  if (nu.empty() || *high - *low > 1e-6 * *high)
+    throw Error(s.source + ": column '" + column::volume_fraction.name + "' varies from " +
+                format_number(*low) + " to " + format_number(*high) +
+                "; expected one isochoric shear series");
+  const auto v = [](const std::vector<double>& values) {
+    return VectorXd(
+        Eigen::Map<const VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+  };
+  return {s.source, nu.front(), v(strain), v(ratio), v(fabric)};
+}
+
+// y(x) at x_at by linear interpolation; x strictly increasing and x_at within its range.
+double interpolate(const VectorXd& x, const VectorXd& y, double x_at) {
+  const auto* upper = std::lower_bound(x.data(), x.data() + x.size(), x_at);
+  const Eigen::Index j = std::clamp<Eigen::Index>(upper - x.data(), 1, x.size() - 1);
+  const double t = (x_at - x[j - 1]) / (x[j] - x[j - 1]);
+  return y[j - 1] + t * (y[j] - y[j - 1]);
+}
+
+// The realizations' series at one volume fraction as one curve: their mean at the strains of
+// the first that every series reaches (the others interpolated linearly). Averaging before the
+// fit, not the fits after, keeps one realization's noisy rise from setting its own rate.
+ShearCurve mean_curve(const std::vector<ShearCurve>& curves) {
+  if (curves.size() == 1) return curves.front();
+  double reach = std::numeric_limits<double>::infinity();
+  for (const auto& c : curves) reach = std::min(reach, c.strain[c.strain.size() - 1]);
+  ShearCurve mean{curves.front().source, curves.front().volume_fraction, {}, {}, {}};
+  for (std::size_t k = 1; k < curves.size(); ++k) mean.source += ", " + curves[k].source;
+  std::vector<double> strain, ratio, fabric;
+  for (Eigen::Index i = 0; i < curves.front().strain.size(); ++i) {
+    const double e = curves.front().strain[i];
+    bool inside = true;
+    for (const auto& c : curves) inside = inside && e >= c.strain[0] && e <= reach;
+    if (!inside) continue;
+    double r = 0, f = 0;
+    for (const auto& c : curves) {
+      r += interpolate(c.strain, c.ratio, e);
+      f += interpolate(c.strain, c.fabric, e);
+    }
+    strain.push_back(e);
+    ratio.push_back(r / double(curves.size()));
+    fabric.push_back(f / double(curves.size()));
+  }
+  const auto v = [](const std::vector<double>& values) {
+    return VectorXd(
+        Eigen::Map<const VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+  };
+  mean.strain = v(strain);
+  mean.ratio = v(ratio);
+  mean.fabric = v(fabric);
+  return mean;
+}
+
+CurveShape curve_shape(const ShearCurve& c, const VectorXd& values, double plateau_from,
+                       const std::string& what) {
+  CurveShape shape;
+  Eigen::Index peak = 0;
+  shape.peak = values.maxCoeff(&peak);
+  shape.peak_strain = c.strain[peak];
+  std::vector<double> plateau;
+  for (Eigen::Index i = 0; i < c.strain.size(); ++i)
+    if (c.strain[i] >= plateau_from) plateau.push_back(values[i]);
+  if (plateau.size() < 2)
+    throw Error(c.source + ": " + std::to_string(plateau.size()) + " rows of " + what +
+                " at eps_dev >= " + format_number(plateau_from) +
+                " (the plateau), at least 2 needed; the series ends at eps_dev = " +
+                format_number(c.strain[c.strain.size() - 1]));
+  const VectorXd p = Eigen::Map<const VectorXd>(plateau.data(), Eigen::Index(plateau.size()));
+  shape.plateau = p.mean();
+  shape.plateau_standard_error = std::sqrt((p.array() - shape.plateau).square().sum() /
+                                           double(p.size() - 1) / double(p.size()));
+  return shape;
+}
+
 void fit_shear(const std::vector<SourcedSeries>& series, const CalibrationOptions& options,
                Calibration& calibration) {
   ModelParameters& model = calibration.model;
+  const bool over_the_rise = options.mode != CalibrationMode::free;
+  // Mode free: each series alone. Otherwise the series of one volume fraction (within 5e-4, the
+  // realizations) together.
+  std::vector<std::vector<ShearCurve>> groups;
   for (const auto& s : series) {
-    const auto strain = checked_column(s, column::deviatoric_strain);
-    const auto nu = checked_column(s, column::volume_fraction);
-    const auto ratio = checked_column(s, column::stress_ratio);
-    const auto fabric = checked_column(s, column::deviatoric_fabric);
-    for (std::size_t i = 1; i < strain.size(); ++i)
-      if (!(strain[i] > strain[i - 1]))
-        throw Error(s.source + ": column '" + column::deviatoric_strain.name +
-                    "' must increase strictly along a monotonic shear series, but row " +
-                    std::to_string(i) + " has " + format_number(strain[i]) + " after " +
-                    format_number(strain[i - 1]));
-    const auto [low, high] = std::minmax_element(nu.begin(), nu.end());
-    if (nu.empty() || *high - *low > 1e-6 * *high)
-      throw Error(s.source + ": column '" + column::volume_fraction.name + "' varies from " +
-                  format_number(*low) + " to " + format_number(*high) +
-                  "; expected one isochoric shear series");
-    const double volume_fraction = nu.front();
-    const std::string description = s.source + " (" + std::to_string(strain.size()) + " rows)";
-    const auto v = [](const std::vector<double>& values) {
-      return VectorXd(
-          Eigen::Map<const VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
-    };
+    ShearCurve curve = read_shear(s);
+    auto same = std::find_if(groups.begin(), groups.end(), [&](const auto& group) {
+      return over_the_rise &&
+             std::abs(group.front().volume_fraction - curve.volume_fraction) <= 5e-4;
+    });
+    if (same == groups.end())
+      groups.push_back({std::move(curve)});
+    else
+      same->push_back(std::move(curve));
+  }
+  for (const auto& group : groups) {
+    const ShearCurve all = mean_curve(group);
+    std::vector<Eigen::Index> rise;
+    for (Eigen::Index i = 0; i < all.strain.size(); ++i)
+      if (!over_the_rise || all.strain[i] <= options.rise_strain_limit) rise.push_back(i);
+    const std::string description =
+        all.source +
+        (group.size() > 1 ? " (mean of " + std::to_string(group.size()) + " series)"
+                          : std::string()) +
+        ", " + std::to_string(rise.size()) + " of " + std::to_string(all.strain.size()) + " rows" +
+        (over_the_rise ? " (the rise, eps_dev <= " + format_number(options.rise_strain_limit) + ")"
+                       : std::string());
+    const VectorXd strain = all.strain(rise);
+    const std::string window = over_the_rise ? " over the rise" : "";
     NamedFit stress{"stress_ratio_evolution",
-                    "s_dev = s_dev^max - (s_dev^max - s_dev^0) exp(-beta_s eps_dev)", description,
-                    fit_growth(v(strain), v(ratio), s.source + ": s_dev vs eps_dev",
+                    "s_dev = s_dev^max - (s_dev^max - s_dev^0) exp(-beta_s eps_dev)" + window,
+                    description,
+                    fit_growth(strain, all.ratio(rise), all.source + ": s_dev vs eps_dev" + window,
                                {"s_dev_max", "s_dev_initial", "beta_s"}),
-                    volume_fraction};
-    NamedFit structure{"deviatoric_fabric_evolution",
-                       "F_dev = F_dev^max - (F_dev^max - F_dev^0) exp(-beta_F eps_dev)",
-                       description,
-                       fit_growth(v(strain), v(fabric), s.source + ": F_dev vs eps_dev",
-                                  {"F_dev_max", "F_dev_initial", "beta_F"}),
-                       volume_fraction};
-    model.evolution.push_back({volume_fraction, stress.result["s_dev_max"],
-                               structure.result["F_dev_max"], structure.result["beta_F"]});
+                    all.volume_fraction};
+    NamedFit structure{
+        "deviatoric_fabric_evolution",
+        "F_dev = F_dev^max - (F_dev^max - F_dev^0) exp(-beta_F eps_dev)" + window, description,
+        fit_growth(strain, all.fabric(rise), all.source + ": F_dev vs eps_dev" + window,
+                   {"F_dev_max", "F_dev_initial", "beta_F"}),
+        all.volume_fraction};
+    const ShearEvolution evolution{all.volume_fraction, stress.result["s_dev_max"],
+                                   structure.result["F_dev_max"], structure.result["beta_F"]};
+    if (over_the_rise)
+      calibration.curves.push_back(
+          {all.volume_fraction, group.size(),
+           curve_shape(all, all.ratio, options.plateau_strain_from, "s_dev"),
+           curve_shape(all, all.fabric, options.plateau_strain_from, "F_dev")});
+    model.evolution.push_back(evolution);
     calibration.fits.push_back(stress);
     calibration.fits.push_back(structure);
   }
-  if (series.empty()) return;
-  if (series.size() < options.min_series_for_volume_fraction_fit) {
+  if (groups.empty()) return;
+  if (groups.size() < options.min_series_for_volume_fraction_fit) {
     calibration.notes.push_back(
-        "s_dev^max, F_dev^max, beta_F vs nu not fitted: " + std::to_string(series.size()) +
+        "s_dev^max, F_dev^max, beta_F vs nu not fitted: " + std::to_string(groups.size()) +
         " shear series, at least " + std::to_string(options.min_series_for_volume_fraction_fit) +
         " needed; predict uses the per-series values");
     return;
@@ -676,6 +974,7 @@ Calibration calibrate(const std::optional<SourcedSeries>& compression,
   if (!compression && moduli.empty() && shear.empty())
     throw Error("nothing to fit: give a compression series, moduli tables or shear series");
   Calibration calibration;
+  calibration.mode = options.mode;
   if (compression)
     calibration.model.compression = fit_compression(*compression, options, calibration);
   if (!moduli.empty()) fit_moduli(moduli, calibration.model.compression, options, calibration);

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "core/types.hpp"
@@ -100,7 +102,9 @@ struct Reader {
 
 }  // namespace
 
-std::string calibration_yaml(const Calibration& calibration, const Provenance& provenance) {
+std::string calibration_yaml(const std::vector<Calibration>& calibrations,
+                             const Provenance& provenance) {
+  if (calibrations.empty()) throw Error("calibration_yaml: no calibration");
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
@@ -114,37 +118,78 @@ std::string calibration_yaml(const Calibration& calibration, const Provenance& p
   for (const auto& [input, sha] : provenance.parent_sha256)
     out << YAML::Key << input << YAML::Value << sha;
   out << YAML::EndMap;
+  // `model` is the first calibration's: the one predict reads.
+  out << YAML::Key << "calibration" << YAML::Value << to_string(calibrations.front().mode);
   out << YAML::Key << "model" << YAML::Value;
-  emit_model(out, calibration.model);
-  out << YAML::Key << "fits" << YAML::Value << YAML::BeginSeq;
-  for (const NamedFit& fit : calibration.fits) {
-    const FitResult& r = fit.result;
-    out << YAML::BeginMap;
-    out << YAML::Key << "name" << YAML::Value << fit.name;
-    out << YAML::Key << "equation" << YAML::Value << fit.equation;
-    out << YAML::Key << "data" << YAML::Value << fit.data;
-    if (fit.volume_fraction)
-      out << YAML::Key << "volume_fraction" << YAML::Value << *fit.volume_fraction;
-    out << YAML::Key << "condition_number" << YAML::Value << r.condition_number;
-    out << YAML::Key << "iterations" << YAML::Value << r.iterations;
-    out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
-    for (std::size_t i = 0; i < r.names.size(); ++i) {
-      const auto j = static_cast<Eigen::Index>(i);
-      out << YAML::Key << r.names[i] << YAML::Value << YAML::BeginMap;
-      out << YAML::Key << "value" << YAML::Value << r.value[j];
-      out << YAML::Key << "standard_error" << YAML::Value << r.standard_error[j];
-      out << YAML::Key << "n_points" << YAML::Value << r.n_points;
-      out << YAML::Key << "dof" << YAML::Value << r.dof;
-      out << YAML::Key << "r_squared" << YAML::Value << r.r_squared;
-      out << YAML::Key << "reduced_chi2" << YAML::Value << r.reduced_chi2;
-      out << YAML::Key << "flag" << YAML::Value << to_string(r.flag);
-      out << YAML::EndMap;
+  emit_model(out, calibrations.front().model);
+  out << YAML::Key << "calibrations" << YAML::Value << YAML::BeginMap;
+  for (const Calibration& calibration : calibrations) {
+    out << YAML::Key << to_string(calibration.mode) << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "model" << YAML::Value;
+    emit_model(out, calibration.model);
+    out << YAML::Key << "row_selections" << YAML::Value << YAML::BeginSeq;
+    for (const RowSelection& selection : calibration.selections) {
+      out << YAML::BeginMap << YAML::Key << "relation" << YAML::Value << selection.relation
+          << YAML::Key << "source" << YAML::Value << selection.source << YAML::Key << "used"
+          << YAML::Value << selection.used << YAML::Key << "dropped" << YAML::Value
+          << YAML::BeginMap;
+      for (const auto& [reason, rows] : selection.dropped)
+        out << YAML::Key << reason << YAML::Value << rows;
+      out << YAML::EndMap << YAML::EndMap;
     }
-    out << YAML::EndMap << YAML::EndMap;
+    out << YAML::EndSeq;
+    if (!calibration.curves.empty()) {
+      out << YAML::Key << "shear_curves" << YAML::Value << YAML::BeginSeq;
+      for (const ShearCurveReport& c : calibration.curves) {
+        out << YAML::BeginMap << YAML::Key << "volume_fraction" << YAML::Value << c.volume_fraction
+            << YAML::Key << "series" << YAML::Value << c.series;
+        for (const auto& [key, shape] :
+             {std::pair{"s_dev", &c.stress_ratio}, std::pair{"F_dev", &c.fabric}}) {
+          out << YAML::Key << key << YAML::Value;
+          emit_map(out, {{"peak", shape->peak},
+                         {"peak_strain", shape->peak_strain},
+                         {"plateau", shape->plateau},
+                         {"plateau_standard_error", shape->plateau_standard_error}});
+        }
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
   }
+  out << YAML::EndMap;
+  out << YAML::Key << "fits" << YAML::Value << YAML::BeginSeq;
+  for (const Calibration& calibration : calibrations)
+    for (const NamedFit& fit : calibration.fits) {
+      const FitResult& r = fit.result;
+      out << YAML::BeginMap;
+      out << YAML::Key << "calibration" << YAML::Value << to_string(calibration.mode);
+      out << YAML::Key << "name" << YAML::Value << fit.name;
+      out << YAML::Key << "equation" << YAML::Value << fit.equation;
+      out << YAML::Key << "data" << YAML::Value << fit.data;
+      if (fit.volume_fraction)
+        out << YAML::Key << "volume_fraction" << YAML::Value << *fit.volume_fraction;
+      out << YAML::Key << "condition_number" << YAML::Value << r.condition_number;
+      out << YAML::Key << "iterations" << YAML::Value << r.iterations;
+      out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
+      for (std::size_t i = 0; i < r.names.size(); ++i) {
+        const auto j = static_cast<Eigen::Index>(i);
+        out << YAML::Key << r.names[i] << YAML::Value << YAML::BeginMap;
+        out << YAML::Key << "value" << YAML::Value << r.value[j];
+        out << YAML::Key << "standard_error" << YAML::Value << r.standard_error[j];
+        out << YAML::Key << "n_points" << YAML::Value << r.n_points;
+        out << YAML::Key << "dof" << YAML::Value << r.dof;
+        out << YAML::Key << "r_squared" << YAML::Value << r.r_squared;
+        out << YAML::Key << "reduced_chi2" << YAML::Value << r.reduced_chi2;
+        out << YAML::Key << "flag" << YAML::Value << to_string(r.flag);
+        out << YAML::EndMap;
+      }
+      out << YAML::EndMap << YAML::EndMap;
+    }
   out << YAML::EndSeq;
   out << YAML::Key << "notes" << YAML::Value << YAML::BeginSeq;
-  for (const auto& note : calibration.notes) out << note;
+  for (const Calibration& calibration : calibrations)
+    for (const auto& note : calibration.notes) out << to_string(calibration.mode) + ": " + note;
   out << YAML::EndSeq;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
@@ -203,138 +248,351 @@ ModelParameters read_parameters_yaml(const std::string& path) {
   return m;
 }
 
-Series calibration_series(const Calibration& calibration, const std::string& yaml) {
+Series calibration_series(const std::vector<Calibration>& calibrations, const std::string& yaml) {
   Series series;
   for (const Column& c :
        {column::value, column::standard_error, column::n_points, column::dof, column::reduced_chi2,
         column::r_squared, column::condition_number, column::flag, column::volume_fraction})
     series.add_column(c);
   std::string rows;
-  for (const NamedFit& fit : calibration.fits) {
-    const FitResult& r = fit.result;
-    for (std::size_t i = 0; i < r.names.size(); ++i) {
-      const auto j = static_cast<Eigen::Index>(i);
-      // flag: 0 ok, 1 not_converged, 2 ill_conditioned; volume_fraction 0: not a per-series fit.
-      series.append_row({r.value[j], r.standard_error[j], double(r.n_points), double(r.dof),
-                         r.reduced_chi2, r.r_squared, r.condition_number,
-                         double(static_cast<int>(r.flag)), fit.volume_fraction.value_or(0.0)});
-      rows += (rows.empty() ? "" : ";") + fit.name + "/" + r.names[i];
+  for (const Calibration& calibration : calibrations)
+    for (const NamedFit& fit : calibration.fits) {
+      const FitResult& r = fit.result;
+      for (std::size_t i = 0; i < r.names.size(); ++i) {
+        const auto j = static_cast<Eigen::Index>(i);
+        // flag: 0 ok, 1 not_converged, 2 ill_conditioned; volume_fraction 0: not a per-series fit.
+        series.append_row({r.value[j], r.standard_error[j], double(r.n_points), double(r.dof),
+                           r.reduced_chi2, r.r_squared, r.condition_number,
+                           double(static_cast<int>(r.flag)), fit.volume_fraction.value_or(0.0)});
+        if (!rows.empty()) rows += ';';
+        rows += to_string(calibration.mode);
+        rows += ':';
+        rows += fit.name + "/" + r.names[i];
+      }
     }
-  }
   series.attributes["parameters_format"] = kFormat;
   series.attributes["rows"] = rows;
   series.attributes["parameters_yaml"] = yaml;
   return series;
 }
 
-std::vector<ComparisonRow> paper_comparison(const Calibration& calibration) {
-  const auto value = [&](const std::string& fit_name, const std::string& parameter,
-                         std::optional<double> nu = std::nullopt) -> std::string {
-    for (const NamedFit& fit : calibration.fits) {
-      if (fit.name != fit_name) continue;
-      if (nu && (!fit.volume_fraction || std::abs(*fit.volume_fraction - *nu) > 5e-4)) continue;
-      const auto& names = fit.result.names;
-      if (std::find(names.begin(), names.end(), parameter) == names.end())
-        return "held, not fitted (see notes)";  // a reduced fit of degenerate data
-      std::ostringstream out;
-      out << std::setprecision(4) << fit.result[parameter] << " ± " << std::setprecision(2)
-          << fit.result.error(parameter);
-      if (fit.result.flag != FitFlag::ok) out << " (" << to_string(fit.result.flag) << ")";
-      return out.str();
-    }
-    return "not fitted";
+std::string paper_verdict(double value, double standard_error, const PaperReference& reference) {
+  const double low = reference.value, high = reference.high.value_or(reference.value);
+  const double combined = std::hypot(standard_error, reference.error.value_or(0.0));
+  const double below = low - value, above = value - high;  // > 0: outside on that side
+  const double distance = std::max({below, above, 0.0});
+  const bool agrees = distance <= 2 * combined ||
+                      (reference.approximate && distance <= 0.1 * std::abs(reference.value));
+  if (agrees) return "yes";
+  const double nearest = above > 0 ? high : low;
+  std::ostringstream out;
+  out << "no (" << std::showpos << std::setprecision(2) << 100 * (value - nearest) / nearest
+      << " %)";
+  return out.str();
+}
+
+namespace {
+
+// One calibration's value of a Table-1 quantity.
+struct Cell {
+  std::optional<double> value, error;
+  std::string text;   // as shown
+  bool held = false;  // an input of the calibration, not a result
+};
+
+Cell shown_cell(double value, double error, const std::string& remark = "") {
+  std::ostringstream out;
+  out << std::setprecision(4) << value << " ± " << std::setprecision(2) << error << remark;
+  return {value, error, out.str(), false};
+}
+
+Cell held_cell(double value, const std::string& why) {
+  std::ostringstream out;
+  out << std::setprecision(4) << value << " (held: " << why << ")";
+  return {value, std::nullopt, out.str(), true};
+}
+
+const NamedFit* fit_of(const Calibration& c, const std::string& name,
+                       std::optional<double> nu = std::nullopt) {
+  for (const NamedFit& fit : c.fits) {
+    if (fit.name != name) continue;
+    if (nu && (!fit.volume_fraction || std::abs(*fit.volume_fraction - *nu) > 5e-4)) continue;
+    return &fit;
+  }
+  return nullptr;
+}
+
+bool has_parameter(const NamedFit* fit, const std::string& parameter) {
+  if (!fit) return false;
+  const auto& names = fit->result.names;
+  return std::find(names.begin(), names.end(), parameter) != names.end();
+}
+
+Cell fitted_cell(const Calibration& c, const std::string& name, const std::string& parameter,
+                 std::optional<double> nu = std::nullopt) {
+  const NamedFit* fit = fit_of(c, name, nu);
+  if (!fit) return {std::nullopt, std::nullopt, "not fitted", false};
+  if (!has_parameter(fit, parameter))
+    return {std::nullopt, std::nullopt, "held, not fitted (see notes)", true};
+  const FitResult& r = fit->result;
+  return shown_cell(r[parameter], r.error(parameter),
+                    r.flag != FitFlag::ok ? " (" + to_string(r.flag) + ")" : "");
+}
+
+// The relative standard error of a product of fitted factors (first order, uncorrelated); a
+// factor held by the calibration has no error of its own.
+struct ErrorFactor {
+  std::string fit, parameter;
+  bool complement;  // the factor is 1 - the parameter
+};
+double relative_error(const Calibration& c, const std::vector<ErrorFactor>& factors) {
+  double sum = 0;
+  for (const auto& [name, parameter, complement] : factors) {
+    const NamedFit* fit = fit_of(c, name);
+    if (!has_parameter(fit, parameter)) continue;  // held: no error of its own
+    const double value = fit->result[parameter], error = fit->result.error(parameter);
+    sum += std::pow(error / (complement ? 1 - value : value), 2);
+  }
+  return std::sqrt(sum);
+}
+
+std::string held_reason(CalibrationMode mode) {
+  return mode == CalibrationMode::paper ? "the paper's" : "the compression branch's";
+}
+
+}  // namespace
+
+std::vector<ComparisonRow> paper_comparison(const std::vector<Calibration>& calibrations) {
+  const auto paper = [](const char* name) { return shown(paper_value(name)); };
+  const auto reference = [](const char* name) {
+    const PaperValue& v = paper_value(name);
+    return PaperReference{v.value, v.error, v.approximate, std::nullopt};
+  };
+  struct Quantity {
+    std::string name, paper_table, paper_text;
+    std::optional<PaperReference> reference;
+    bool counted;
+    std::function<Cell(const Calibration&)> cell;
   };
   // s_dev^max, F_dev^max, beta_F at the paper's volume fractions: the series at nu, else the
   // nu-relations.
-  const auto at_nu = [&](double nu, const std::string& fit_name, const std::string& parameter,
-                         double ShearEvolution::*member) -> std::string {
-    const std::string direct = value(fit_name, parameter, nu);
-    if (direct != "not fitted") return direct + " (series at " + format_number(nu) + ")";
-    try {
-      std::ostringstream out;
-      out << std::setprecision(4) << evolution_at(calibration.model, nu).*member
-          << " (nu-relation)";
-      return out.str();
-    } catch (const Error&) {
-      return "not fitted";
-    }
+  const auto at_nu = [](double nu, const std::string& fit_name, const std::string& parameter,
+                        double ShearEvolution::*member) {
+    return [=](const Calibration& c) -> Cell {
+      Cell direct = fitted_cell(c, fit_name, parameter, nu);
+      if (direct.value) {
+        direct.text += " (series at " + format_number(nu) + ")";
+        return direct;
+      }
+      try {
+        const double value = evolution_at(c.model, nu).*member;
+        std::ostringstream out;
+        out << std::setprecision(4) << value << " (nu-relation)";
+        return {value, std::nullopt, out.str(), false};
+      } catch (const Error&) {
+        return {std::nullopt, std::nullopt, "not fitted", false};
+      }
+    };
   };
-  std::string jamming_fabric = "not fitted";
-  if (const auto& c = calibration.model.compression) {
-    std::ostringstream out;
-    out << std::setprecision(4)
-        << c->g3 * c->jamming_volume_fraction * c->coordination_at_jamming *
-               (1 - c->rattlers_at_jamming)
-        << " (Eq. (Fveqn) at nu_c)";
-    jamming_fabric = out.str();
-  }
-  std::string minimum_bulk = "not fitted";
-  if (const auto& b = calibration.model.bulk; b && calibration.model.compression) {
-    const auto& c = *calibration.model.compression;
-    std::ostringstream out;
-    out << std::setprecision(4)
-        << b->p0 * c.coordination_at_jamming * (1 - c.rattlers_at_jamming) *
-               c.jamming_volume_fraction / b->jamming_volume_fraction
-        << " (Eq. (B) at nu_c)";
-    minimum_bulk = out.str();
-  }
-  const auto paper = [](const char* name) { return shown(paper_value(name)); };
-  return {
-      {"p0 (Eq. (B))", value(column::bulk_modulus, "p0"), paper("p0"), ""},
-      {"gamma_p (Eq. (B))", value(column::bulk_modulus, "gamma_p"), paper("gamma_p"), ""},
-      {"nu_c (Eq. (B))", value(column::bulk_modulus, "nu_c"), paper("nu_c"), ""},
-      {"nu_c (compression branch)", value("compression_branch", "nu_c"), "",
+  const auto shape_at = [](double nu, bool fabric, bool peak) {
+    return [=](const Calibration& c) -> Cell {
+      for (const ShearCurveReport& r : c.curves) {
+        if (std::abs(r.volume_fraction - nu) > 5e-4) continue;
+        const CurveShape& s = fabric ? r.fabric : r.stress_ratio;
+        std::ostringstream out;
+        out << std::setprecision(4);
+        if (peak) {
+          out << s.peak << " at eps_dev = " << std::setprecision(3) << s.peak_strain;
+          return {s.peak, std::nullopt, out.str(), false};
+        }
+        out << s.plateau << " ± " << std::setprecision(2) << s.plateau_standard_error;
+        return {s.plateau, s.plateau_standard_error, out.str(), false};
+      }
+      return {std::nullopt, std::nullopt, "", false};
+    };
+  };
+  const auto bulk_jamming = [](const Calibration& c) -> Cell {
+    if (!c.model.bulk) return {std::nullopt, std::nullopt, "not fitted", false};
+    if (c.mode == CalibrationMode::free) return fitted_cell(c, column::bulk_modulus, "nu_c");
+    return held_cell(c.model.bulk->jamming_volume_fraction, held_reason(c.mode));
+  };
+  const auto fabric_min = [](const Calibration& c) -> Cell {
+    const Cell fitted = fitted_cell(c, column::octahedral_shear_modulus, "fabric_min");
+    if (fitted.value || !c.model.shear_modulus || c.mode == CalibrationMode::free) return fitted;
+    return held_cell(c.model.shear_modulus->fabric_min, "the jamming fabric");
+  };
+  const auto jamming_fabric_cell = [](const Calibration& c) -> Cell {
+    if (!c.model.compression) return {std::nullopt, std::nullopt, "not fitted", false};
+    const CompressionRelations& r = *c.model.compression;
+    const double nu_c = c.model.bulk && c.mode == CalibrationMode::paper
+                            ? c.model.bulk->jamming_volume_fraction
+                            : r.jamming_volume_fraction;
+    const double value = r.g3 * nu_c * r.coordination_at_jamming * (1 - r.rattlers_at_jamming);
+    std::vector<ErrorFactor> factors{{"isotropic_fabric_scale", "g3", false},
+                                     {"compression_branch", "C0", false},
+                                     {"compression_branch", "phi_c", true}};
+    if (c.mode != CalibrationMode::paper) factors.push_back({"compression_branch", "nu_c", false});
+    const double error = value * relative_error(c, factors);
+    return shown_cell(value, error, " (Eq. (Fveqn) at nu_c)");
+  };
+  const auto minimum_bulk = [](const Calibration& c) -> Cell {
+    if (!c.model.bulk || !c.model.compression)
+      return {std::nullopt, std::nullopt, "not fitted", false};
+    const auto& b = *c.model.bulk;
+    const auto& r = *c.model.compression;
+    const double value = b.p0 * r.coordination_at_jamming * (1 - r.rattlers_at_jamming) *
+                         r.jamming_volume_fraction / b.jamming_volume_fraction;
+    const double error = value * relative_error(c, {{column::bulk_modulus.name, "p0", false},
+                                                    {"compression_branch", "C0", false},
+                                                    {"compression_branch", "phi_c", true}});
+    return shown_cell(value, error, " (Eq. (B) at nu_c)");
+  };
+  const auto g3 = [](const Calibration& c) -> Cell {
+    const Cell fitted = fitted_cell(c, "isotropic_fabric_scale", "g3");
+    if (fitted.value || !c.model.compression) return fitted;
+    return held_cell(c.model.compression->g3, c.mode == CalibrationMode::paper
+                                                  ? "the paper's"
+                                                  : "given on the command line");
+  };
+  const auto fitted = [](const std::string& name, const std::string& parameter) {
+    return [=](const Calibration& c) { return fitted_cell(c, name, parameter); };
+  };
+  const std::string bulk = column::bulk_modulus.name;
+  const std::string first = column::first_anisotropy_modulus.name;
+  const std::string second = column::second_anisotropy_modulus.name;
+  const std::string shear = column::octahedral_shear_modulus.name;
+  const PaperReference branch{paper_value("jamming_volume_fraction_branch_low").value, std::nullopt,
+                              false, paper_value("jamming_volume_fraction_branch_high").value};
+  const std::vector<Quantity> quantities{
+      {"p0 (Eq. (B))", paper("p0"), "", reference("p0"), true, fitted(bulk, "p0")},
+      {"gamma_p (Eq. (B))", paper("gamma_p"), "", reference("gamma_p"), true,
+       fitted(bulk, "gamma_p")},
+      {"nu_c (Eq. (B))", paper("nu_c"), "", reference("nu_c"), true, bulk_jamming},
+      {"nu_c (compression branch)", "",
        paper("jamming_volume_fraction_branch_low") + "-" +
-           paper("jamming_volume_fraction_branch_high")},
-      {"a_I (Eq. (A_1))", value(column::first_anisotropy_modulus, "a_I"), paper("a_I"),
-       paper("a_I_text")},
-      {"a_II (Eq. (A_2))", value(column::second_anisotropy_modulus, "a_II"), paper("a_II"), ""},
-      {"g_I (Eq. (G))", value(column::octahedral_shear_modulus, "g_I"), paper("g_I"),
-       paper("g_I_text")},
-      {"(G/B)_max (Eq. (iso_GB))", value(column::octahedral_shear_modulus, "ratio_max"), "",
-       paper("shear_to_bulk_ratio_max")},
-      {"F_v^min (Eq. (iso_GB))", value(column::octahedral_shear_modulus, "fabric_min"), "",
-       paper("isotropic_fabric_min")},
-      {"F_v^alpha (Eq. (iso_GB))", value(column::octahedral_shear_modulus, "fabric_scale"), "",
-       paper("isotropic_fabric_scale")},
-      {"F_v at jamming", jamming_fabric, "",
+           paper("jamming_volume_fraction_branch_high"),
+       branch, true, fitted("compression_branch", "nu_c")},
+      {"a_I (Eq. (A_1))", paper("a_I"), paper("a_I_text"), reference("a_I"), true,
+       fitted(first, "a_I")},
+      {"a_I against the magnitude F_dev", paper("a_I"), paper("a_I_text"), reference("a_I"), false,
+       fitted(first + kMagnitudeSuffix, "a_I")},
+      {"a_II (Eq. (A_2))", paper("a_II"), "", reference("a_II"), true, fitted(second, "a_II")},
+      {"a_II against the magnitude F_dev", paper("a_II"), "", reference("a_II"), false,
+       fitted(second + kMagnitudeSuffix, "a_II")},
+      {"g_I (Eq. (G))", paper("g_I"), paper("g_I_text"), reference("g_I"), true,
+       fitted(shear, "g_I")},
+      {"(G/B)_max (Eq. (iso_GB))", "", paper("shear_to_bulk_ratio_max"),
+       reference("shear_to_bulk_ratio_max"), true, fitted(shear, "ratio_max")},
+      {"F_v^min (Eq. (iso_GB))", "", paper("isotropic_fabric_min"),
+       reference("isotropic_fabric_min"), true, fabric_min},
+      {"F_v^alpha (Eq. (iso_GB))", "", paper("isotropic_fabric_scale"),
+       reference("isotropic_fabric_scale"), true, fitted(shear, "fabric_scale")},
+      {"F_v at jamming", "",
        paper("isotropic_fabric_at_jamming") + " (C* = " + paper("coordination_at_jamming") +
-           ", phi_c = " + paper("rattlers_at_jamming") + ")"},
-      {"B^min (at jamming)", minimum_bulk, "", paper("bulk_modulus_min")},
-      {"g3 (Eq. (Fveqn))", value("isotropic_fabric_scale", "g3"), "", paper("g3")},
-      {"C0 = C* at jamming", value("compression_branch", "C0"), "",
-       paper("coordination_at_jamming")},
-      {"phi_c (rattlers at jamming)", value("compression_branch", "phi_c"), "",
-       paper("rattlers_at_jamming")},
-      {"s_dev^max at nu = 0.711",
-       at_nu(0.711, "stress_ratio_evolution", "s_dev_max", &ShearEvolution::stress_ratio_max), "",
-       paper("stress_ratio_max_0711")},
-      {"F_dev^max at nu = 0.711",
+           ", phi_c = " + paper("rattlers_at_jamming") + ")",
+       reference("isotropic_fabric_at_jamming"), true, jamming_fabric_cell},
+      {"B^min (at jamming)", "", paper("bulk_modulus_min"), reference("bulk_modulus_min"), true,
+       minimum_bulk},
+      {"g3 (Eq. (Fveqn))", "", paper("g3"), reference("g3"), true, g3},
+      {"C0 = C* at jamming", "", paper("coordination_at_jamming"),
+       reference("coordination_at_jamming"), true, fitted("compression_branch", "C0")},
+      {"phi_c (rattlers at jamming)", "", paper("rattlers_at_jamming"),
+       reference("rattlers_at_jamming"), true, fitted("compression_branch", "phi_c")},
+      {"s_dev^max at nu = 0.711", "", paper("stress_ratio_max_0711"),
+       reference("stress_ratio_max_0711"), true,
+       at_nu(0.711, "stress_ratio_evolution", "s_dev_max", &ShearEvolution::stress_ratio_max)},
+      {"s_dev peak at nu = 0.711 (measured)", "", "", std::nullopt, false,
+       shape_at(0.711, false, true)},
+      {"s_dev plateau at nu = 0.711 (measured)", "", "", std::nullopt, false,
+       shape_at(0.711, false, false)},
+      {"F_dev^max at nu = 0.711", "", paper("deviatoric_fabric_max_0711"),
+       reference("deviatoric_fabric_max_0711"), true,
        at_nu(0.711, "deviatoric_fabric_evolution", "F_dev_max",
-             &ShearEvolution::deviatoric_fabric_max),
-       "", paper("deviatoric_fabric_max_0711")},
-      // The paper's beta_F come from its Refs' relations, not from a fit it shows; ours is one
-      // exponential over a whole series. docs/paper_notes.md (beta_F) explains why the two differ.
-      {"beta_F at nu = 0.711 (exponential over the whole series)",
-       at_nu(0.711, "deviatoric_fabric_evolution", "beta_F", &ShearEvolution::fabric_rate), "",
-       paper("fabric_rate_0711") + " (Refs.' relations)"},
-      {"F_dev^max at nu = 0.706",
+             &ShearEvolution::deviatoric_fabric_max)},
+      {"F_dev^max at nu = 0.706", "", paper("deviatoric_fabric_max_0706") + " (Fig. LONG)",
+       reference("deviatoric_fabric_max_0706"), true,
        at_nu(0.706, "deviatoric_fabric_evolution", "F_dev_max",
-             &ShearEvolution::deviatoric_fabric_max),
-       "", paper("deviatoric_fabric_max_0706") + " (Fig. LONG)"},
-      {"beta_F at nu = 0.706 (exponential over the whole series)",
-       at_nu(0.706, "deviatoric_fabric_evolution", "beta_F", &ShearEvolution::fabric_rate), "",
-       paper("fabric_rate_0706") + " (Fig. LONG, Refs.' relations)"},
+             &ShearEvolution::deviatoric_fabric_max)},
+      {"F_dev peak at nu = 0.706 (measured)", "", "", std::nullopt, false,
+       shape_at(0.706, true, true)},
+      {"F_dev plateau at nu = 0.706 (measured)", "", "", std::nullopt, false,
+       shape_at(0.706, true, false)},
+      // The paper's beta_F come from its Refs' relations, not from a fit it shows
+      // (docs/paper_notes.md, beta_F).
+      {"beta_F at nu = 0.711", "", paper("fabric_rate_0711") + " (Refs.' relations)",
+       reference("fabric_rate_0711"), true,
+       at_nu(0.711, "deviatoric_fabric_evolution", "beta_F", &ShearEvolution::fabric_rate)},
+      {"beta_F at nu = 0.706", "", paper("fabric_rate_0706") + " (Fig. LONG, Refs.' relations)",
+       reference("fabric_rate_0706"), true,
+       at_nu(0.706, "deviatoric_fabric_evolution", "beta_F", &ShearEvolution::fabric_rate)},
   };
+  std::vector<ComparisonRow> rows;
+  for (const Quantity& q : quantities)
+    for (const Calibration& c : calibrations) {
+      const Cell cell = q.cell(c);
+      if (!cell.value && cell.text.empty()) continue;  // not reported by this calibration
+      ComparisonRow row{q.name,       to_string(c.mode), cell.value,   cell.error,
+                        cell.text,    cell.held,         q.counted,    q.paper_table,
+                        q.paper_text, q.reference,       std::string()};
+      if (cell.held)
+        row.verdict = "input";
+      else if (cell.value && q.reference)
+        row.verdict = paper_verdict(*cell.value, cell.error.value_or(0.0), *q.reference);
+      rows.push_back(row);
+    }
+  return rows;
+}
+
+std::string agreement_count(const std::vector<ComparisonRow>& rows) {
+  std::vector<std::string> order;
+  std::map<std::string, std::pair<int, int>> count;  // (agree, compared) per calibration
+  for (const ComparisonRow& r : rows) {
+    if (std::find(order.begin(), order.end(), r.calibration) == order.end())
+      order.push_back(r.calibration);
+    if (!r.counted || r.held || !r.value || !r.reference) continue;
+    ++count[r.calibration].second;
+    count[r.calibration].first += r.verdict == "yes";
+  }
+  std::ostringstream out;
+  out << "Agree with the paper (within twice the combined standard error, or 10 % where the "
+         "paper writes ≈; inputs not counted):";
+  for (const std::string& name : order)
+    out << " " << name << " " << count[name].first << " of " << count[name].second
+        << (name == order.back() ? "." : ";");
+  return out.str();
 }
 
 std::string comparison_markdown(const std::vector<ComparisonRow>& rows) {
+  std::vector<std::string> calibrations, quantities;
+  std::map<std::pair<std::string, std::string>, const ComparisonRow*> cell;
+  for (const ComparisonRow& r : rows) {
+    if (std::find(calibrations.begin(), calibrations.end(), r.calibration) == calibrations.end())
+      calibrations.push_back(r.calibration);
+    if (std::find(quantities.begin(), quantities.end(), r.quantity) == quantities.end())
+      quantities.push_back(r.quantity);
+    cell[{r.quantity, r.calibration}] = &r;
+  }
   std::ostringstream out;
-  out << "| quantity | fitted (± standard error) | paper, Table moduli_param | paper, text |\n"
-      << "|---|---|---|---|\n";
-  for (const auto& r : rows)
-    out << "| " << r.quantity << " | " << r.fitted << " | " << r.paper_table << " | "
-        << r.paper_text << " |\n";
+  out << "| quantity |";
+  for (const auto& c : calibrations) out << " " << c << " (± standard error) | agrees |";
+  out << " paper, Table moduli_param | paper, text |\n|---|";
+  for (std::size_t i = 0; i < calibrations.size(); ++i) out << "---|---|";
+  out << "---|---|\n";
+  for (const std::string& q : quantities) {
+    const ComparisonRow* any = nullptr;
+    out << "| " << q << " |";
+    for (const auto& c : calibrations) {
+      const auto it = cell.find({q, c});
+      if (it == cell.end()) {
+        out << " | |";
+        continue;
+      }
+      any = it->second;
+      out << " " << any->fitted << " | " << any->verdict << " |";
+    }
+    out << " " << (any ? any->paper_table : "") << " | " << (any ? any->paper_text : "") << " |\n";
+  }
+  out << "\n" << agreement_count(rows) << "\n";
   return out.str();
 }
 
@@ -344,11 +602,24 @@ std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
     for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
     return q + "\"";
   };
+  const auto number = [](std::optional<double> x) {
+    if (!x) return std::string();
+    std::ostringstream out;
+    out << std::setprecision(17) << *x;
+    return out.str();
+  };
   std::ostringstream out;
-  out << "quantity,fitted,paper_table,paper_text\n";
-  for (const auto& r : rows)
-    out << quote(r.quantity) << "," << quote(r.fitted) << "," << quote(r.paper_table) << ","
-        << quote(r.paper_text) << "\n";
+  out << "quantity,calibration,value,standard_error,fitted,held,counted,paper_table,paper_text,"
+         "paper_value,paper_error,paper_approximate,paper_high,verdict\n";
+  for (const auto& r : rows) {
+    const auto& p = r.reference;
+    out << quote(r.quantity) << "," << quote(r.calibration) << "," << number(r.value) << ","
+        << number(r.standard_error) << "," << quote(r.fitted) << "," << (r.held ? 1 : 0) << ","
+        << (r.counted ? 1 : 0) << "," << quote(r.paper_table) << "," << quote(r.paper_text) << ","
+        << (p ? number(p->value) : "") << "," << (p ? number(p->error) : "") << ","
+        << (p ? (p->approximate ? "1" : "0") : "") << "," << (p ? number(p->high) : "") << ","
+        << quote(r.verdict) << "\n";
+  }
   return out.str();
 }
 

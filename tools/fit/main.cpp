@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> moduli, shear;
   double g3 = 0;
   model::CalibrationOptions calibration_options;
+  std::vector<std::string> calibrations{"paper", "ours", "free"};
   app.add_option("--compression", compression, "compression series (compress), HDF5")
       ->check(CLI::ExistingFile);
   app.add_option("--moduli", moduli, "moduli tables (probe), one per volume fraction, HDF5")
@@ -37,6 +38,28 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   auto* g3_option = app.add_option("--g3", g3, "fix g3 of Eq. (Fveqn) instead of fitting it")
                         ->check(positive_number());
+  app.add_option("--calibrations", calibrations,
+                 "calibrations to run, each in Table 1; the first one's parameters are `model`, "
+                 "the ones predict uses: paper (the paper's nu_c and g3, F_v^min the jamming "
+                 "fabric, path components, fits over the rise), ours (the same with our own nu_c "
+                 "and g3), free (every parameter fitted; docs/model.md)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"paper", "ours", "free"}))
+      ->capture_default_str();
+  app.add_option("--max-kinetic-ratio", calibration_options.max_kinetic_ratio,
+                 "equilibrium criterion: compression rows with E_kin/E_el above this are left out")
+      ->check(positive_number())
+      ->capture_default_str();
+  app.add_option("--rise-strain-limit", calibration_options.rise_strain_limit,
+                 "calibrations paper, ours: s_dev^max, F_dev^max, beta_F fitted over "
+                 "0 <= eps_dev <= this")
+      ->check(positive_number())
+      ->capture_default_str();
+  app.add_option("--plateau-strain-from", calibration_options.plateau_strain_from,
+                 "calibrations paper, ours: the plateau of s_dev and F_dev is their mean over "
+                 "eps_dev >= this")
+      ->check(positive_number())
+      ->capture_default_str();
   app.add_option("--initial-strain-limit", calibration_options.initial_strain_limit,
                  "probed states with |eps_dev| up to this start the Eq. (iso_GB) fit")
       ->check(positive_number())
@@ -70,22 +93,36 @@ int main(int argc, char** argv) {
     for (const auto& path : moduli) moduli_series.push_back(read(path));
     for (const auto& path : shear) shear_series.push_back(read(path));
 
-    const model::Calibration calibration =
-        model::calibrate(compression_series, moduli_series, shear_series, calibration_options);
+    std::vector<model::Calibration> results;
+    for (const std::string& name : calibrations) {
+      model::CalibrationOptions o = calibration_options;
+      o.mode = model::calibration_mode(name);
+      try {
+        results.push_back(model::calibrate(compression_series, moduli_series, shear_series, o));
+      } catch (const Error& e) {
+        throw Error("calibration " + name + ": " + e.what());
+      }
+    }
     const Provenance provenance = make_provenance("fit", argc, argv, inputs);
-    const std::string yaml = model::calibration_yaml(calibration, provenance);
-    const auto rows = model::paper_comparison(calibration);
+    const std::string yaml = model::calibration_yaml(results, provenance);
+    const auto rows = model::paper_comparison(results);
 
     write_text_atomically(options.out, yaml);
     if (!out_h5.empty())
-      write_series_hdf5(out_h5, model::calibration_series(calibration, yaml), provenance);
+      write_series_hdf5(out_h5, model::calibration_series(results, yaml), provenance);
     if (!table.empty()) {
       write_text_atomically(table + ".md", model::comparison_markdown(rows));
       write_text_atomically(table + ".csv", model::comparison_csv(rows));
     }
     if (!options.quiet) {
       std::cout << model::comparison_markdown(rows);
-      for (const auto& note : calibration.notes) std::cout << "note: " << note << "\n";
+      for (const auto& calibration : results) {
+        for (const auto& selection : calibration.selections)
+          std::cout << to_string(calibration.mode) << ": " << selection.relation << " ("
+                    << selection.source << "): " << model::selection_text(selection) << "\n";
+        for (const auto& note : calibration.notes)
+          std::cout << to_string(calibration.mode) << ": note: " << note << "\n";
+      }
     }
     info(options, "fit: wrote " + options.out);
   });

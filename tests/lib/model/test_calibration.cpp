@@ -154,10 +154,13 @@ TEST(Calibration, CompressionRowsAtOrBelowJammingLeaveTheFitsWithANote) {
   Inputs in = make_inputs(truth, 1, 0.0);
   // volume_fraction, scaled_pressure, coordination_number, corrected_coordination_number,
   // rattler_fraction, isotropic_fabric (Eq. (Fveqn) with the true g3: it holds on every row,
-  // being a moment of the size distribution), deviatoric_fabric
+  // being a moment of the size distribution), deviatoric_fabric, kinetic and elastic energy (in
+  // equilibrium)
   const double g3 = truth.compression.g3;
-  in.compression->series.append_row({0.655, 1e-9, 2.0, 4.0, 0.5, g3 * 0.655 * 4.0 * 0.5, 0.0});
-  in.compression->series.append_row({0.650, 1e-9, 1.4, 3.5, 0.6, g3 * 0.650 * 3.5 * 0.4, 0.0});
+  in.compression->series.append_row(
+      {0.655, 1e-9, 2.0, 4.0, 0.5, g3 * 0.655 * 4.0 * 0.5, 0.0, 0.0, 1.0});
+  in.compression->series.append_row(
+      {0.650, 1e-9, 1.4, 3.5, 0.6, g3 * 0.650 * 3.5 * 0.4, 0.0, 0.0, 1.0});
   const Calibration c = calibrate(in.compression, {}, {});
   bool noted = false;
   for (const auto& note : c.notes)
@@ -285,6 +288,206 @@ TEST(Calibration, ConstantInitialShearRatioFallsBackToTheReducedEquationG) {
   EXPECT_TRUE(noted);
   ASSERT_TRUE(calibration.model.shear_modulus.has_value());
   EXPECT_NEAR(calibration.model.shear_modulus->ratio_max, ratio, 1e-6);
+}
+
+}  // namespace
+}  // namespace anisogran::model
+
+namespace anisogran::model {
+namespace {
+
+CalibrationOptions in_mode(CalibrationMode mode) {
+  CalibrationOptions options;
+  options.mode = mode;
+  return options;
+}
+
+// The unloading series is recorded during a continuous decompression; near nu_c its last rows
+// are far from equilibrium. Such rows (E_kin/E_el above the bound) leave every relation, and the
+// selection says how many and why.
+TEST(Calibration, NonEquilibriumRowsAreDroppedAndReported) {
+  const SyntheticTruth truth;
+  Inputs in = make_inputs(truth, 1, 0.0);
+  Series& s = in.compression->series;
+  const auto index = [&](const Column& c) {
+    return static_cast<std::size_t>(std::find(s.names.begin(), s.names.end(), c.name) -
+                                    s.names.begin());
+  };
+  // The last four unloading rows: moving (E_kin/E_el = 3) and spoiled (C* too low, P* too high),
+  // as a decompression leaves them.
+  for (std::size_t row = s.rows() - 4; row < s.rows(); ++row) {
+    s.columns[index(column::kinetic_energy)][row] = 3.0;
+    s.columns[index(column::corrected_coordination_number)][row] -= 0.3;
+    s.columns[index(column::scaled_pressure)][row] *= 1.2;
+  }
+  const Calibration c = calibrate(in.compression, in.moduli, in.shear);
+  ASSERT_EQ(c.selections.size(), 1u);
+  const RowSelection& selection = c.selections.front();
+  EXPECT_EQ(selection.relation, "compression branch");
+  EXPECT_EQ(selection.source, "comp.h5");
+  EXPECT_EQ(selection.used, 62u - 4u);  // the unloading branch: its 62 rows from the maximum
+  std::size_t moving = 0;
+  for (const auto& [reason, rows] : selection.dropped)
+    if (reason.find("not in equilibrium") != std::string::npos) moving = rows;
+  EXPECT_EQ(moving, 4u);
+  EXPECT_NE(c.find("compression_branch")->data.find("4 left out (not in equilibrium"),
+            std::string::npos)
+      << c.find("compression_branch")->data;
+  for (const auto& [fit, parameter, expected] : expectations(truth))
+    EXPECT_NEAR(c.find(fit)->result[parameter], expected, 1e-6 * std::abs(expected))
+        << fit << "/" << parameter;
+
+  // A looser bound lets them in: they move C0 or leave the joint fit degenerate (the test can
+  // fail).
+  CalibrationOptions loose;
+  loose.max_kinetic_ratio = 10.0;
+  bool spoiled = false;
+  try {
+    const Calibration biased = calibrate(in.compression, {}, {}, loose);
+    spoiled = std::abs(biased.find("compression_branch")->result["C0"] -
+                       truth.compression.coordination_at_jamming) > 1e-3;
+  } catch (const Error&) {
+    spoiled = true;
+  }
+  EXPECT_TRUE(spoiled);
+}
+
+// Mode paper holds the paper's nu_c = 0.658 of Eq. (B) and g3 = 1.22 (config/paper_values.yaml)
+// and F_v^min at the jamming fabric g3 nu_c C0 (1 - phi_c), whatever the data say; mode ours
+// holds our own compression branch's nu_c and our fitted g3 instead. Data made with other values
+// (nu_c = 0.6595, g3 = 1.25) show that each input is honoured, not refitted.
+TEST(Calibration, FixedInputsAreHonoured) {
+  SyntheticTruth truth;
+  truth.compression.jamming_volume_fraction = 0.6595;
+  truth.compression.g3 = 1.25;
+  truth.bulk.jamming_volume_fraction = 0.6595;
+  truth.bulk.g3 = 1.25;
+  const Inputs in = make_inputs(truth, 1, 0.0);
+
+  const Calibration paper =
+      calibrate(in.compression, in.moduli, in.shear, in_mode(CalibrationMode::paper));
+  EXPECT_EQ(paper.mode, CalibrationMode::paper);
+  ASSERT_TRUE(paper.model.bulk && paper.model.compression && paper.model.shear_modulus);
+  EXPECT_EQ(paper.model.bulk->jamming_volume_fraction, 0.658);
+  EXPECT_EQ(paper.model.bulk->g3, 1.22);
+  EXPECT_EQ(paper.model.compression->g3, 1.22);
+  EXPECT_EQ(paper.find("isotropic_fabric_scale"), nullptr);  // g3 not fitted
+  const FitResult& bulk = paper.find(column::bulk_modulus)->result;
+  EXPECT_EQ(bulk.names, (std::vector<std::string>{"p0", "gamma_p"}));
+  const CompressionRelations& branch = *paper.model.compression;
+  EXPECT_NEAR(branch.jamming_volume_fraction, 0.6595, 1e-6);  // the branch's is always measured
+  EXPECT_DOUBLE_EQ(
+      paper.model.shear_modulus->fabric_min,
+      1.22 * 0.658 * branch.coordination_at_jamming * (1 - branch.rattlers_at_jamming));
+  const auto& shear_names = paper.find(column::octahedral_shear_modulus)->result.names;
+  EXPECT_EQ(std::count(shear_names.begin(), shear_names.end(), "fabric_min"), 0);
+
+  const Calibration ours =
+      calibrate(in.compression, in.moduli, in.shear, in_mode(CalibrationMode::ours));
+  ASSERT_TRUE(ours.model.bulk && ours.model.compression && ours.model.shear_modulus);
+  EXPECT_DOUBLE_EQ(ours.model.bulk->jamming_volume_fraction,
+                   ours.model.compression->jamming_volume_fraction);
+  EXPECT_NEAR(ours.model.compression->g3, 1.25, 1e-9);
+  // With the data's own inputs the noise-free B is recovered exactly.
+  EXPECT_NEAR(ours.model.bulk->p0, truth.bulk.p0, 1e-6 * truth.bulk.p0);
+  EXPECT_NEAR(ours.model.bulk->gamma_p, truth.bulk.gamma_p, 1e-6 * truth.bulk.gamma_p);
+  EXPECT_DOUBLE_EQ(ours.model.shear_modulus->fabric_min,
+                   1.25 * ours.model.compression->jamming_volume_fraction *
+                       ours.model.compression->coordination_at_jamming *
+                       (1 - ours.model.compression->rattlers_at_jamming));
+  // The paper's held nu_c is not the data's: its p0 differs from the truth (the test can fail).
+  EXPECT_GT(std::abs(paper.model.bulk->p0 - truth.bulk.p0), 1e-3 * truth.bulk.p0);
+}
+
+// A random anisotropy off the shear path (the preparation's, at small N) enlarges the magnitude
+// F_dev but not the moduli A_1, A_2, which follow the path component: modes paper and ours read
+// the path component from the tables' tensors and recover a_I, a_II exactly; the magnitude
+// reading beside them (and mode free) reads them low.
+TEST(Calibration, AnisotropyCoefficientsFromThePathComponentOfTheFabric) {
+  SyntheticTruth truth;
+  truth.off_path_fabric = 0.03;
+  // F_v^min at the jamming fabric, which mode ours holds it at
+  const CompressionRelations& c = truth.compression;
+  truth.shear.fabric_min =
+      c.g3 * c.jamming_volume_fraction * c.coordination_at_jamming * (1 - c.rattlers_at_jamming);
+  const Inputs in = make_inputs(truth, 1, 0.0);
+  const Calibration ours = calibrate(in.compression, in.moduli, {}, in_mode(CalibrationMode::ours));
+  EXPECT_NEAR(*ours.model.a_I, truth.a_I, 1e-9);
+  EXPECT_NEAR(*ours.model.a_II, truth.a_II, 1e-9);
+  const NamedFit* magnitude =
+      ours.find(std::string(column::first_anisotropy_modulus) + kMagnitudeSuffix);
+  ASSERT_NE(magnitude, nullptr);
+  EXPECT_LT(magnitude->result["a_I"], 0.95 * truth.a_I);
+  EXPECT_NEAR(ours.model.shear_modulus->g_I, truth.shear.g_I, 1e-6 * truth.shear.g_I);
+
+  CalibrationOptions free_options;
+  free_options.g3 = truth.compression.g3;
+  const Calibration free = calibrate(in.compression, in.moduli, {}, free_options);
+  EXPECT_NEAR(*free.model.a_I, magnitude->result["a_I"], 1e-12);
+}
+
+// F_dev rises with a known rate, overshoots and settles on a lower plateau (as a sheared packing
+// does): the fit over the rise recovers the rate and the saturation exactly, the peak and the
+// plateau are reported as measured; one exponential over the whole series (mode free) does not
+// recover the rate.
+TEST(Calibration, RiseWindowRecoversTheRateOfACurveWithAnOvershoot) {
+  const double saturation = 0.12, rate = 40.0, start = 0.01, drop = 0.015, turn = 0.11;
+  const double nu = 0.706;
+  Series s;
+  for (const Column& c : {column::deviatoric_strain, column::volume_fraction, column::stress_ratio,
+                          column::deviatoric_fabric})
+    s.add_column(c);
+  const auto rise = [&](double e) {
+    return saturation - (saturation - start) * std::exp(-rate * e);
+  };
+  for (int i = 0; i <= 400; ++i) {
+    const double e = 0.4 * i / 400.0;
+    const double value = e <= turn ? rise(e) : rise(e) - drop * (1 - std::exp(-(e - turn) / 0.04));
+    s.append_row({e, nu, 1.4 * value, value});
+  }
+  const SourcedSeries series{"shear.h5", s};
+  const Calibration ours = calibrate({}, {}, {series}, in_mode(CalibrationMode::ours));
+  ASSERT_EQ(ours.model.evolution.size(), 1u);
+  EXPECT_NEAR(ours.model.evolution[0].fabric_rate, rate, 1e-6 * rate);
+  EXPECT_NEAR(ours.model.evolution[0].deviatoric_fabric_max, saturation, 1e-9);
+  EXPECT_NEAR(ours.model.evolution[0].stress_ratio_max, 1.4 * saturation, 1e-9);
+  ASSERT_EQ(ours.curves.size(), 1u);
+  const CurveShape& shape = ours.curves[0].fabric;
+  EXPECT_GT(shape.peak, shape.plateau + 0.8 * drop);
+  EXPECT_GT(shape.peak_strain, turn - 0.005);
+  EXPECT_LT(shape.peak_strain, turn + 0.03);
+  EXPECT_NEAR(shape.plateau, saturation - drop, 0.1 * drop);
+  EXPECT_NE(ours.find("deviatoric_fabric_evolution")->data.find("the rise, eps_dev <= 0.1"),
+            std::string::npos);
+
+  const Calibration free = calibrate({}, {}, {series});
+  EXPECT_GT(std::abs(free.model.evolution[0].fabric_rate - rate), 0.05 * rate);
+  EXPECT_TRUE(free.curves.empty());
+}
+
+// The realizations' series at one volume fraction are averaged before the fit (one entry, the
+// count recorded); mode free fits each series alone.
+TEST(Calibration, SeriesAtOneVolumeFractionAreAveragedBeforeTheRiseFit) {
+  const SyntheticTruth truth;
+  SyntheticData first(1, 0.02), second(2, 0.02);
+  const std::vector<SourcedSeries> shear{{"r1/shear.h5", first.shear(truth, 0.711)},
+                                         {"r2/shear.h5", second.shear(truth, 0.711)}};
+  const Calibration ours = calibrate({}, {}, shear, in_mode(CalibrationMode::ours));
+  ASSERT_EQ(ours.model.evolution.size(), 1u);
+  ASSERT_EQ(ours.curves.size(), 1u);
+  EXPECT_EQ(ours.curves[0].series, 2u);
+  EXPECT_NE(ours.find("deviatoric_fabric_evolution")->data.find("mean of 2 series"),
+            std::string::npos);
+  EXPECT_NEAR(ours.model.evolution[0].deviatoric_fabric_max, 0.124, 0.01);
+  const Calibration free = calibrate({}, {}, shear);
+  EXPECT_EQ(free.model.evolution.size(), 2u);
+}
+
+TEST(Calibration, ModesByName) {
+  for (CalibrationMode mode :
+       {CalibrationMode::paper, CalibrationMode::ours, CalibrationMode::free})
+    EXPECT_EQ(calibration_mode(to_string(mode)), mode);
+  expect_error([] { calibration_mode("mine"); }, {"'mine'", "paper, ours or free"});
 }
 
 }  // namespace

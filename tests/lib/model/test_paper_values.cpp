@@ -49,7 +49,7 @@ TEST(PaperValues, TableParametersComeFromTheNamedEntries) {
 
 TEST(PaperValues, ComparisonTableNamesOnlyExistingValues) {
   // paper_comparison looks every paper value up by name; an unknown name throws.
-  const std::vector<ComparisonRow> rows = paper_comparison(Calibration{});
+  const std::vector<ComparisonRow> rows = paper_comparison({Calibration{}});
   ASSERT_FALSE(rows.empty());
   bool table_with_error = false;
   for (const ComparisonRow& r : rows) {
