@@ -59,9 +59,9 @@ struct CalibrationOptions {
   double max_kinetic_ratio = 1e-2;
   // Modes paper and ours: s_dev^max, F_dev^max and beta_F are fitted over the rise,
   // 0 <= eps_dev <= rise_strain_limit ("at smaller strains", section 5), and the later plateau is
-  // the mean over eps_dev >= plateau_strain_from.
+  // the mean over eps_dev >= plateau_strain_from (the workflow's steady state, states.steady_from).
   double rise_strain_limit = 0.1;
-  double plateau_strain_from = 0.25;
+  double plateau_strain_from = 0.2;
   // Probed states with eps_dev at most this are "initial" (near isotropic) and
   // fit Eq. (iso_GB); the paper averages over eps_dev <= 0.0065.
   double initial_strain_limit = 0.0065;

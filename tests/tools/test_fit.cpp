@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/series.hpp"
@@ -54,6 +55,22 @@ TEST(FitTool, WritesParametersSeriesAndComparisonTable) {
   EXPECT_TRUE(fs::exists(dir.file("table.csv")));
   EXPECT_NE(r.out.find("130 ± 3"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0.0425"), std::string::npos);
+  // Every calibration, `model` the first's (the paper's inputs held), the count printed.
+  EXPECT_EQ(root["calibration"].as<std::string>(), "paper");
+  for (const char* name : {"paper", "ours", "free"})
+    EXPECT_TRUE(root["calibrations"][name]["model"]) << name;
+  EXPECT_EQ(root["model"]["bulk_modulus"]["nu_c"].as<double>(), 0.658);
+  EXPECT_NE(r.out.find("| paper (± standard error) | agrees | ours (± standard error) | agrees | "
+                       "free (± standard error) | agrees |"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("Agree with the paper"), std::string::npos);
+  EXPECT_NE(r.out.find("paper: compression branch ("), std::string::npos) << r.out;
+  // The workflow's copy of the verdict rule gives fit's verdicts
+  // (tests/workflow/check_verdicts.py).
+  const std::string check = "/usr/bin/python3 " + source_path("tests/workflow/check_verdicts.py") +
+                            " '" + dir.file("table.csv") + "'";
+  EXPECT_EQ(WEXITSTATUS(std::system(check.c_str())), 0);
 }
 
 void expect_failure(const std::vector<std::string>& args, const std::string& out,
@@ -110,6 +127,25 @@ TEST(FitTool, UsageErrors) {
   const ModelToolInputs inputs(dir);
   expect_failure({"--shear", inputs.shear[0], "--out", inputs.shear[0]}, "/nonexistent",
                  {"is the input"}, 2);
+}
+
+TEST(FitTool, CalibrationsAndTheirOptionsAreChecked) {
+  ScratchDir dir;
+  const ModelToolInputs inputs(dir);
+  auto args = inputs.fit_arguments(dir.file("p.yaml"));
+  for (const char* extra : {"--calibrations", "ours", "--rise-strain-limit", "0.2"})
+    args.push_back(extra);
+  const ToolResult ok = run_tool("fit", args);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const YAML::Node root = YAML::LoadFile(dir.file("p.yaml"));
+  EXPECT_EQ(root["calibration"].as<std::string>(), "ours");
+  EXPECT_FALSE(root["calibrations"]["paper"]);
+  auto bad = inputs.fit_arguments(dir.file("q.yaml"));
+  for (const char* extra : {"--calibrations", "paper,mine"}) bad.push_back(extra);
+  expect_failure(bad, dir.file("q.yaml"), {"--calibrations", "mine"}, 2);
+  auto negative = inputs.fit_arguments(dir.file("q.yaml"));
+  for (const char* extra : {"--max-kinetic-ratio", "-1"}) negative.push_back(extra);
+  expect_failure(negative, dir.file("q.yaml"), {"--max-kinetic-ratio"}, 2);
 }
 
 }  // namespace

@@ -166,8 +166,9 @@ def ensemble_problems(res, count, need, params, table_csv):
     def pooled_table(path):
         with open(path) as f:
             rows = list(csv.DictReader(f))
-        columns = {"quantity", "fitted", "pooled_fit", "realizations", "paper_table", "paper_text"}
-        if not rows or set(rows[0]) != columns:
+        columns = {"quantity", "calibration", "value", "standard_error", "fitted", "verdict",
+                   "pooled_fit", "realizations", "paper_table", "paper_text"}
+        if not rows or not columns <= set(rows[0]):
             return f"columns {sorted(rows[0]) if rows else []}, expected {sorted(columns)}"
         pooled = [r for r in rows if "±" in r["fitted"]]
         if len(pooled) < 10:

@@ -320,11 +320,13 @@ def fit_inputs(real):
 
 
 # the command of rule fit and, on every realization's files, of rule fit_pooled; the scene's
-# contact law sets the exponent of P* ~ x^beta (docs/model.md)
+# contact law sets the exponent of P* ~ x^beta (docs/model.md); the plateau of s_dev and F_dev
+# that Table 1 reports starts where the run's steady state does (states.steady_from)
 FIT_SCENE = f"--scene {SCENE}" if SCENE else ""
 FIT_SHELL = (
     "{params.bin}/fit --compression {input.compression} --moduli {input.moduli}"
-    " --shear {input.shear} {params.scene} {params.extra} --out {output.params}"
+    f" --shear {{input.shear}} --plateau-strain-from {STEADY_FROM}"
+    " {params.scene} {params.extra} --out {output.params}"
     " --out-h5 {output.h5}"
     " --table {params.prefix} > {log} 2>&1"
 )

@@ -9,6 +9,7 @@ column name expected and the columns present; nothing is ever made up.
 
 import datetime
 import hashlib
+import math
 import os
 import re
 import sys
@@ -54,6 +55,24 @@ def table_cell(text):
     if not match:
         return None, None
     return float(match.group(2)), (float(match.group(3)) if match.group(3) else None)
+
+
+def paper_verdict(value, error, row):
+    """The verdict of fit's Table 1 (lib/model/parameters.cpp, paper_verdict, whose rule this
+    mirrors for the realizations' standard errors; tests/workflow/check_verdicts.py holds the two
+    equal on a table fit wrote): "yes" within twice the combined standard error of `value` and
+    the paper's reference of the table.csv `row` (paper_value, paper_error, paper_approximate,
+    paper_high), or within 10 % where the paper writes "≈"; else "no (+5.2 %)"."""
+    low = float(row["paper_value"])
+    high = float(row["paper_high"]) if row["paper_high"] else low
+    combined = math.hypot(error or 0.0, float(row["paper_error"] or 0.0))
+    below, above = low - value, value - high
+    distance = max(below, above, 0.0)
+    if distance <= 2 * combined or (row["paper_approximate"] == "1"
+                                    and distance <= 0.1 * abs(low)):
+        return "yes"
+    nearest = high if above > 0 else low
+    return "no (%+.2g %%)" % (100 * (value - nearest) / nearest)
 
 
 # --- column names ------------------------------------------------------------------------------

@@ -4,14 +4,17 @@
     /usr/bin/python3 workflow/scripts/presets.py results/default results/fidelity \
         --out results/presets
 
-Reads each run's fit/table.csv (the column `fitted`: value ± standard error; with several
-realizations the pooled value ± the realizations' standard error) and its benchmarks.csv (the
-jobs' CPU seconds), and writes to --out:
-  presets.csv   every Table-1 quantity of every run: value, error, the paper's value, the
-                relative deviation from the paper and from the costliest run, with errors;
-  presets.md    the same as a table, one column per run;
-  presets.png|pdf  (a) each quantity's deviation from the paper against cost, (b) the median
-                |deviation| over the quantities from the paper and from the costliest run.
+Reads each run's fit/table.csv (one row per quantity and calibration: value, standard_error, the
+paper's reference and fit's verdict; with several realizations the pooled value ± the
+realizations' standard error) and its benchmarks.csv (the jobs' CPU seconds), and writes to --out:
+  presets.csv   every Table-1 quantity of every run and calibration: value, error, the paper's
+                value, the verdict, the relative deviation from the paper and from the costliest
+                run, with errors;
+  presets.md    per calibration a table (one column per run, ✓/✗ the verdict against the paper)
+                and the count of agreements of every run and calibration;
+  presets.png|pdf  small multiples: one panel per Table-1 quantity, its value in every run (by
+                cost) and calibration with its error bar, the paper's value as a line and its
+                tolerance (± or 10 % where it writes ≈) as a band.
 The costliest run is the reference of "converged": a cheaper run's value is within its
 uncertainty of it when |value - reference| <= 2 sqrt(error^2 + error_reference^2).
 """
@@ -26,6 +29,11 @@ import common  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+
+def number(text):
+    return float(text) if text not in ("", None) else None
+
+
 def read_run(directory):
     table_path = os.path.join(directory, "fit", "table.csv")
     bench_path = os.path.join(directory, "benchmarks.csv")
@@ -36,6 +44,11 @@ def read_run(directory):
         rows = list(csv.DictReader(f))
     with open(bench_path, newline="") as f:
         jobs = list(csv.DictReader(f))
+    needed = {"quantity", "calibration", "value", "standard_error", "held", "counted",
+              "paper_value", "paper_error", "paper_approximate", "paper_high", "verdict"}
+    if rows and not needed <= set(rows[0]):
+        raise common.WorkflowDataError(f"{table_path}: columns {sorted(rows[0])} lack "
+                                       f"{sorted(needed - set(rows[0]))} (an older fit's table)")
 
     def seconds(job):
         cpu = job.get("cpu_time_s", "NA")
@@ -43,14 +56,15 @@ def read_run(directory):
 
     quantities = {}
     for row in rows:
-        value, error = common.table_cell(row["fitted"])
-        paper, paper_error = common.table_cell(row["paper_table"])
-        if paper is None:
-            paper, paper_error = common.table_cell(row["paper_text"])
-        if value is None or paper is None or not math.isfinite(value):
+        value = number(row["value"])
+        if (value is None or not math.isfinite(value) or row["held"] == "1"
+                or row["counted"] != "1" or not row["paper_value"]):
             continue
-        quantities[row["quantity"]] = {"value": value, "error": error, "paper": paper,
-                                       "paper_error": paper_error}
+        quantities[(row["quantity"], row["calibration"])] = {
+            "value": value, "error": number(row["standard_error"]),
+            "paper": number(row["paper_value"]), "paper_error": number(row["paper_error"]),
+            "paper_high": number(row["paper_high"]),
+            "approximate": row["paper_approximate"] == "1", "verdict": row["verdict"]}
     return {"name": os.path.basename(os.path.normpath(directory)), "quantities": quantities,
             "cpu_s": sum(seconds(j) for j in jobs), "jobs": len(jobs)}
 
@@ -62,6 +76,13 @@ def relative(value, error, reference, reference_error):
     return deviation, math.sqrt(variance) / abs(reference)
 
 
+def write(path, text):
+    temporary = f"{path}.tmp{os.getpid()}"
+    with open(temporary, "w", newline="") as f:
+        f.write(text)
+    os.replace(temporary, path)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("runs", nargs="+", help="results/<name> directories of finished runs")
@@ -69,81 +90,101 @@ def main():
     args = parser.parse_args()
     runs = sorted((read_run(d) for d in args.runs), key=lambda r: r["cpu_s"])
     reference = runs[-1]
-    names = [q for q in reference["quantities"] if all(q in r["quantities"] for r in runs)]
-    if not names:
+    keys = [k for k in reference["quantities"] if all(k in r["quantities"] for r in runs)]
+    if not keys:
         raise common.WorkflowDataError("no Table-1 quantity is fitted in every run: "
                                        + ", ".join(args.runs))
+    quantities = list(dict.fromkeys(q for q, _ in keys))
+    calibrations = list(dict.fromkeys(c for _, c in keys))
     records = []
     for run in runs:
-        for name in names:
-            q = run["quantities"][name]
-            ref = reference["quantities"][name]
+        for key in keys:
+            q = run["quantities"][key]
+            ref = reference["quantities"][key]
             from_paper = relative(q["value"], q["error"], q["paper"], q["paper_error"])
             from_reference = relative(q["value"], q["error"], ref["value"], ref["error"])
             converged = abs(q["value"] - ref["value"]) <= 2 * math.hypot(q["error"] or 0.0,
                                                                       ref["error"] or 0.0)
-            records.append({"run": run["name"], "cpu_s": "%.0f" % run["cpu_s"], "quantity": name,
+            records.append({"run": run["name"], "cpu_s": "%.0f" % run["cpu_s"],
+                            "quantity": key[0], "calibration": key[1],
                             "value": "%.6g" % q["value"],
                             "error": "" if q["error"] is None else "%.3g" % q["error"],
-                            "paper": "%.6g" % q["paper"],
+                            "paper": "%.6g" % q["paper"], "agrees_with_paper": q["verdict"],
                             "deviation_from_paper": "%.4f" % from_paper[0],
                             "deviation_from_paper_error": "%.4f" % from_paper[1],
                             "deviation_from_reference": "%.4f" % from_reference[0],
                             "deviation_from_reference_error": "%.4f" % from_reference[1],
                             "within_uncertainty_of_reference": "yes" if converged else "no"})
     os.makedirs(args.out, exist_ok=True)
-
-    def write(path, text):
-        temporary = f"{path}.tmp{os.getpid()}"
-        with open(temporary, "w", newline="") as f:
-            f.write(text)
-        os.replace(temporary, path)
-
     lines = [",".join(records[0])] + [",".join(f'"{v}"' for v in r.values()) for r in records]
     write(os.path.join(args.out, "presets.csv"), "\n".join(lines) + "\n")
 
-    by = {(r["run"], r["quantity"]): r for r in records}
-    header = ("| quantity | paper | " + " | ".join(
-        f"{r['name']} ({r['cpu_s'] / 3600:.2f} CPU h)" for r in runs) + " |\n")
-    header += "|---|---|" + "---|" * len(runs) + "\n"
-    body = ""
-    for name in names:
-        cells = []
-        for run in runs:
-            r = by[(run["name"], name)]
-            cell = r["value"] + (f" ± {r['error']}" if r["error"] else "")
-            mark = "" if run is reference else (
-                " ✓" if r["within_uncertainty_of_reference"] == "yes" else " ✗")
-            cells.append(cell + mark)
-        body += f"| {name} | {by[(reference['name'], name)]['paper']} | " + " | ".join(cells) + " |\n"
-    note = (f"\n✓: within twice the combined uncertainty of the costliest run ({reference['name']});"
-            " ✗: not.\n")
-    write(os.path.join(args.out, "presets.md"), header + body + note)
+    by = {(r["run"], r["quantity"], r["calibration"]): r for r in records}
+    text = ""
+    for calibration in calibrations:
+        text += (f"### Calibration {calibration}\n\n| quantity | paper | " + " | ".join(
+            f"{r['name']} ({r['cpu_s'] / 3600:.2f} CPU h)" for r in runs) + " |\n")
+        text += "|---|---|" + "---|" * len(runs) + "\n"
+        for name in quantities:
+            if (name, calibration) not in keys:
+                continue
+            cells = []
+            for run in runs:
+                r = by[(run["name"], name, calibration)]
+                cell = r["value"] + (f" ± {r['error']}" if r["error"] else "")
+                cell += " ✓" if r["agrees_with_paper"] == "yes" else " ✗"
+                if run is not reference:
+                    cell += " (≈ ref)" if r["within_uncertainty_of_reference"] == "yes" else ""
+                cells.append(cell)
+            paper = by[(reference["name"], name, calibration)]["paper"]
+            text += f"| {name} | {paper} | " + " | ".join(cells) + " |\n"
+        text += "\n"
+    text += ("✓/✗: agrees with the paper or not (fit's verdict: within twice the combined standard "
+             "error, or 10 % where the paper writes ≈); (≈ ref): within twice the combined "
+             f"uncertainty of the costliest run ({reference['name']}).\n\n"
+             "Agreements with the paper (quantities fitted in every run):\n\n")
+    for run in runs:
+        counts = []
+        for calibration in calibrations:
+            mine = [by[(run["name"], q, c)] for q, c in keys if c == calibration]
+            agree = sum(r["agrees_with_paper"] == "yes" for r in mine)
+            counts.append(f"{calibration} {agree} of {len(mine)}")
+        text += f"- {run['name']}: " + "; ".join(counts) + "\n"
+    write(os.path.join(args.out, "presets.md"), text)
 
     common.start(argparse.Namespace(log=None))
-    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2))
-    cost = np.array([r["cpu_s"] / 3600 for r in runs])
-    for i, (name, colour) in enumerate(zip(names, common.colours(len(names)))):
-        y = [float(by[(r["name"], name)]["deviation_from_paper"]) for r in runs]
-        e = [float(by[(r["name"], name)]["deviation_from_paper_error"]) for r in runs]
-        left.errorbar(cost * (1 + 0.01 * (i - len(names) / 2)), y, yerr=e, fmt="o-",
-                      color=colour, label=name, capsize=2)
-    left.axhline(0, color="k", lw=0.8)
-    left.set(xscale="log", xlabel="cost [CPU hours of the run's jobs]",
-             ylabel="(fitted − paper) / |paper|", title="(a) each Table-1 value against the paper")
-    left.set_ylim(-2, 2)
-    for key, label in (("deviation_from_paper", "from the paper"),
-                       ("deviation_from_reference", f"from {reference['name']}")):
-        median = [np.median([abs(float(by[(r["name"], n)][key])) for n in names]) for r in runs]
-        right.plot(cost, median, "o-", label=label)
-    for run, x in zip(runs, cost):
-        right.annotate(run["name"], (x, 0), xytext=(0, 4), textcoords="offset points",
-                       fontsize=7, rotation=90)
-    right.set(xscale="log", xlabel="cost [CPU hours of the run's jobs]",
-              ylabel="median |relative deviation|", title="(b) median over the Table-1 values")
-    right.legend()
-    fig.legend(*left.get_legend_handles_labels(), loc="lower center", ncol=4, fontsize=6)
-    fig.tight_layout(rect=(0, 0.22, 1, 1))
+    columns = 4
+    rows_of_panels = math.ceil(len(quantities) / columns)
+    fig, axes = plt.subplots(rows_of_panels, columns, figsize=(12, 2.3 * rows_of_panels),
+                             squeeze=False)
+    x = np.arange(len(runs))
+    colours = dict(zip(calibrations, common.colours(len(calibrations))))
+    for ax, name in zip(axes.flat, quantities):
+        shown = [c for c in calibrations if (name, c) in keys]
+        for k, calibration in enumerate(shown):
+            q = [runs[i]["quantities"][(name, calibration)] for i in x]
+            ax.errorbar(x + 0.12 * (k - (len(shown) - 1) / 2), [v["value"] for v in q],
+                        yerr=[v["error"] or 0.0 for v in q], fmt="o", color=colours[calibration],
+                        capsize=2, label=calibration)
+        ref = reference["quantities"][(name, shown[0])]
+        low, high = ref["paper"], ref["paper_high"] or ref["paper"]
+        tolerance = ref["paper_error"] or (0.1 * abs(low) if ref["approximate"] else 0.0)
+        ax.axhspan(low - 2 * tolerance if not ref["approximate"] else low - tolerance,
+                   high + 2 * tolerance if not ref["approximate"] else high + tolerance,
+                   color="0.85", zorder=0)
+        ax.axhline(low, color="k", lw=0.8)
+        if high != low:
+            ax.axhline(high, color="k", lw=0.8)
+        ax.set_title(name, fontsize=8)
+        ax.set_xticks(x, [f"{r['name']}\n{r['cpu_s'] / 3600:.1f} h" for r in runs], fontsize=6)
+        ax.tick_params(axis="y", labelsize=6)
+    for ax in list(axes.flat)[len(quantities):]:
+        ax.set_visible(False)
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(calibrations), fontsize=8)
+    fig.suptitle("Table 1 by preset (cost in CPU hours) and calibration; line: the paper, "
+                 "band: its tolerance", fontsize=9)
+    fig.tight_layout(rect=(0, 0.03, 1, 0.97))
     for key in ("png", "pdf"):
         path = os.path.join(args.out, f"presets.{key}")
         temporary = f"{path}.tmp{os.getpid()}.{key}"
