@@ -17,7 +17,8 @@ CONFIG = os.path.join(TOP, "config")
 # accuracy_tiny.yaml as the docs give it, over tiny.yaml and accuracy.yaml, and tiny_ensemble.yaml
 # over tiny.yaml.
 STUDY_TINY = ["tiny.yaml", "accuracy.yaml", "accuracy_tiny.yaml"]
-SHIPPED = [["config.yaml"], ["tiny.yaml"], ["paper.yaml"], ["fidelity.yaml"], ["accuracy.yaml"],
+SHIPPED = [["config.yaml"], ["tiny.yaml"], ["paper.yaml"], ["paper_table1.yaml"], ["fidelity.yaml"],
+           ["accuracy.yaml"],
            STUDY_TINY, ["tiny.yaml", "tiny_ensemble.yaml"]]
 # Not a workflow config: the paper's stated values (read by the tools and figures).
 NOT_WORKFLOW_CONFIGS = {"paper_values.yaml"}
