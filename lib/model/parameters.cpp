@@ -440,8 +440,12 @@ std::vector<ComparisonRow> paper_comparison(const std::vector<Calibration>& cali
       return {std::nullopt, std::nullopt, "not fitted", false};
     const auto& b = *c.model.bulk;
     const auto& r = *c.model.compression;
+    // Eq. (B) at x -> 0, p0 F_v / (g3 nu_c), with the calibration's jamming fabric (taken at its
+    // own nu_c of Eq. (B) in the paper's way, as F_v^min: then B^min = p0 C0 (1 - phi_c)).
+    const double fabric_nu_c =
+        c.mode == CalibrationMode::paper ? b.jamming_volume_fraction : r.jamming_volume_fraction;
     const double value = b.p0 * r.coordination_at_jamming * (1 - r.rattlers_at_jamming) *
-                         r.jamming_volume_fraction / b.jamming_volume_fraction;
+                         fabric_nu_c / b.jamming_volume_fraction;
     const double error = value * relative_error(c, {{column::bulk_modulus.name, "p0", false},
                                                     {"compression_branch", "C0", false},
                                                     {"compression_branch", "phi_c", true}});
