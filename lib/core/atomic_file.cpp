@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -87,22 +88,35 @@ void flush_to_disk(const std::string& path) {
     throw Error("cannot flush '" + path + "' to disk: " + std::strerror(saved_errno));
 }
 
+// Whether path exists and is neither a regular file nor a folder (through links: /dev/stdout).
+bool is_special_file(const std::string& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  return fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status);
+}
+
 }  // namespace
 
 void write_file_atomically(const std::string& path,
                            const std::function<void(const std::string& temporary_path)>& write) {
-  const fs::path folder = fs::path(path).parent_path();
+  if (is_special_file(path))
+    throw Error(path +
+                ": cannot write: it is not a regular file (a device, FIFO or socket), and it is "
+                "not replaced");
+  // A link is kept: the temporary is renamed over the file it names, in that file's folder.
+  const std::string target = written_path(path);
+  const fs::path folder = fs::path(target).parent_path();
   if (!folder.empty() && !fs::is_directory(folder))
     throw Error(path + ": cannot write: folder '" + folder.string() + "' does not exist");
-  if (fs::is_directory(path)) throw Error(path + ": cannot write: it is a folder");
+  if (fs::is_directory(target)) throw Error(path + ": cannot write: it is a folder");
 
-  const std::string temporary = temporary_path_for(path);
+  const std::string temporary = temporary_path_for(target);
   const TemporaryGuard guard(temporary);
   try {
     write(temporary);
     flush_to_disk(temporary);
     std::error_code error;
-    fs::rename(temporary, path, error);
+    fs::rename(temporary, target, error);
     if (error)
       throw Error(path + ": cannot rename the temporary '" + temporary +
                   "' to it: " + error.message());
@@ -120,7 +134,31 @@ void write_file_atomically(const std::string& path,
   }
 }
 
-void remove_stale_temporaries(const std::string& path) {
+std::string written_path(const std::string& path) {
+  fs::path target(path);
+  std::error_code error;
+  for (int depth = 0; depth < 40 && fs::is_symlink(target, error); ++depth) {  // 40: ELOOP's
+    const fs::path next = fs::read_symlink(target, error);
+    if (error) break;
+    target = next.is_absolute() ? next : target.parent_path() / next;
+  }
+  return target.string();
+}
+
+void write_text_output(const std::string& path,
+                       const std::function<void(const std::string& target_path)>& write) {
+  if (is_special_file(path))
+    write(path);
+  else
+    write_file_atomically(path, write);
+}
+
+std::string last_system_error() {
+  const int number = errno;
+  return number != 0 ? std::strerror(number) : "unknown reason";
+}
+
+void remove_stale_temporaries(const std::string& path, const std::vector<std::string>& keep) {
   const fs::path target(path);
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   const std::string prefix = target.filename().string() + ".tmp-";
@@ -137,6 +175,10 @@ void remove_stale_temporaries(const std::string& path) {
     if (status != std::errc() || end_of_pid != rest.data() + dash || pid <= 0) continue;
     if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
     std::error_code ignored;
+    if (std::any_of(keep.begin(), keep.end(), [&](const std::string& kept) {
+          return fs::equivalent(it->path(), kept, ignored);
+        }))
+      continue;
     fs::remove(it->path(), ignored);
   }
 }

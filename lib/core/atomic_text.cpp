@@ -1,5 +1,6 @@
 #include "core/atomic_text.hpp"
 
+#include <cerrno>
 #include <fstream>
 
 #include "core/atomic_file.hpp"
@@ -8,11 +9,12 @@
 namespace anisogran {
 
 void write_text_atomically(const std::string& path, const std::string& text) {
-  write_file_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
+  write_text_output(path, [&](const std::string& target) {
+    errno = 0;
+    std::ofstream out(target, std::ios::binary);
     out << text;
     out.close();
-    if (!out) throw Error("cannot write '" + path + "' (via '" + temporary + "')");
+    if (!out) throw Error(path + ": cannot write: " + last_system_error());
   });
 }
 

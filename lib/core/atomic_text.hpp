@@ -5,7 +5,8 @@
 
 namespace anisogran {
 
-// Writes text to path atomically; Error naming the path on failure.
+// Writes text to path atomically (or through a FIFO or device: write_text_output); Error naming
+// the path and the system's reason on failure.
 void write_text_atomically(const std::string& path, const std::string& text);
 
 }  // namespace anisogran

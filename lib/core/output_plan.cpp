@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 
 namespace anisogran {
@@ -27,6 +28,29 @@ bool same_file(const std::string& a, const std::string& b) {
   return fs::exists(a, error) && fs::exists(b, error) && fs::equivalent(a, b, error) && !error;
 }
 
+// "a character device", for messages on an existing output that is not a regular file.
+std::string kind_of(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::fifo:
+      return "a FIFO (named pipe)";
+    case fs::file_type::socket:
+      return "a socket";
+    default:
+      return "not a regular file";
+  }
+}
+
+// The folder a new file at path is created in: that of the file a symbolic link names, since the
+// writers write there and keep the link (write_file_atomically).
+std::string folder_of(const std::string& path) {
+  const fs::path parent = fs::path(written_path(path)).parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
 }  // namespace
 
 OutputPlan& OutputPlan::input(const std::string& option, const std::string& path) {
@@ -39,25 +63,40 @@ OutputPlan& OutputPlan::output(const std::string& option, const std::string& pat
   return *this;
 }
 
+OutputPlan& OutputPlan::text_output(const std::string& option, const std::string& path) {
+  if (!path.empty()) outputs_.push_back({option, path, true});
+  return *this;
+}
+
 void OutputPlan::check() const {
   std::error_code error;
-  for (const auto& [option, path] : inputs_) {
-    if (!fs::exists(path, error)) throw UsageError(named(option, path) + ": no such file");
-    if (fs::is_directory(path, error))
-      throw UsageError(named(option, path) + ": is a folder, expected a file");
+  for (const Entry& input : inputs_) {
+    if (!fs::exists(input.path, error))
+      throw UsageError(named(input.option, input.path) + ": no such file");
+    if (fs::is_directory(input.path, error))
+      throw UsageError(named(input.option, input.path) + ": is a folder, expected a file");
   }
   for (std::size_t i = 0; i < outputs_.size(); ++i) {
-    const auto& [option, path] = outputs_[i];
-    if (fs::is_directory(path, error))
+    const auto& [option, path, written_through] = outputs_[i];
+    const fs::file_status status = fs::status(path, error);  // through links: /dev/stdout
+    if (fs::is_directory(status))
       throw UsageError(named(option, path) + ": is a folder, expected a file name");
-    const fs::path parent = fs::path(path).parent_path();
-    const std::string folder = parent.empty() ? "." : parent.string();
-    if (!fs::is_directory(folder, error))
-      throw UsageError(named(option, path) + ": cannot write: folder '" + folder +
-                       "' does not exist");
-    if (::access(folder.c_str(), W_OK | X_OK) != 0)
-      throw UsageError(named(option, path) + ": cannot write: folder '" + folder +
-                       "' is not writable");
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+      // Renaming a temporary over it would replace the device or pipe by a regular file.
+      if (!written_through)
+        throw UsageError(named(option, path) + ": is " + kind_of(status.type()) +
+                         ", not a regular file; this output is written only to a regular file "
+                         "(choose a file name)");
+      // Written through: nothing is created in its folder.
+    } else {
+      const std::string folder = folder_of(path);
+      if (!fs::is_directory(folder, error))
+        throw UsageError(named(option, path) + ": cannot write: folder '" + folder +
+                         "' does not exist");
+      if (::access(folder.c_str(), W_OK | X_OK) != 0)
+        throw UsageError(named(option, path) + ": cannot write: folder '" + folder +
+                         "' is not writable");
+    }
     for (const auto& input : inputs_)
       if (same_file(path, input.path))
         throw UsageError(named(option, path) + ": is the input " + named(input.option, input.path) +
@@ -70,10 +109,25 @@ void OutputPlan::check() const {
   }
 }
 
-std::vector<std::string> OutputPlan::outputs() const {
+namespace {
+
+template <typename Entries>
+std::vector<std::string> paths_of(const Entries& entries) {
   std::vector<std::string> paths;
-  for (const Entry& entry : outputs_) paths.push_back(entry.path);
+  for (const auto& entry : entries) paths.push_back(entry.path);
   return paths;
+}
+
+}  // namespace
+
+std::vector<std::string> OutputPlan::outputs() const { return paths_of(outputs_); }
+
+std::vector<std::string> OutputPlan::inputs() const { return paths_of(inputs_); }
+
+bool OutputPlan::is_input(const std::string& path) const {
+  for (const auto& input : inputs_)
+    if (same_file(path, input.path)) return true;
+  return false;
 }
 
 }  // namespace anisogran

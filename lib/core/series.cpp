@@ -1,6 +1,7 @@
 #include "core/series.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -171,9 +172,10 @@ Series read_series_group(const hdf5::FileReader& reader, const std::string& grou
 
 void write_series_csv(const std::string& path, const Series& series) {
   check_series(series, path);
-  write_file_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw Error(path + ": cannot create the CSV file");
+  write_text_output(path, [&](const std::string& target) {
+    errno = 0;
+    std::ofstream out(target, std::ios::binary);
+    if (!out) throw Error(path + ": cannot create the CSV file: " + last_system_error());
     for (std::size_t c = 0; c < series.names.size(); ++c)
       out << (c ? "," : "") << series.names[c] << " [" << series.units[c] << "]";
     out << "\n";
@@ -187,7 +189,7 @@ void write_series_csv(const std::string& path, const Series& series) {
       out << "\n";
     }
     out.close();
-    if (!out) throw Error(path + ": cannot write the CSV file (disk full?)");
+    if (!out) throw Error(path + ": cannot write the CSV file: " + last_system_error());
   });
 }
 

@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/cli.hpp"
 #include "core/hdf5_file.hpp"
+#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 
 namespace anisogran {
@@ -234,12 +235,19 @@ Checkpoints CheckpointCommandLine::start(const CLI::App& app, const std::string&
   return checkpoints;
 }
 
-void CheckpointCommandLine::finish(const std::string& out,
-                                   const std::vector<std::string>& outputs) const {
-  std::error_code ignored;
-  std::filesystem::remove(checkpoint_path(out), ignored);
-  remove_stale_temporaries(checkpoint_path(out));
-  for (const std::string& output : outputs) remove_stale_temporaries(output);
+void CheckpointCommandLine::plan(OutputPlan& plan, const std::string& out) const {
+  plan.output("--out (its checkpoint)", checkpoint_path(out));
+}
+
+void CheckpointCommandLine::finish(const std::string& out, const OutputPlan& plan) const {
+  const std::string checkpoint = checkpoint_path(out);
+  // check() refused a checkpoint path on an input; this guards the clean-up all the same.
+  if (!plan.is_input(checkpoint)) {
+    std::error_code ignored;
+    std::filesystem::remove(checkpoint, ignored);
+  }
+  for (const std::string& output : plan.outputs())  // the checkpoint among them
+    remove_stale_temporaries(output, plan.inputs());
 }
 
 }  // namespace anisogran

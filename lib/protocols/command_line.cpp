@@ -113,7 +113,7 @@ std::map<double, std::string> RunOutputs::snapshots() const {
 
 void RunOutputs::plan(OutputPlan& plan) const {
   plan_state_output(plan, "--out", state);
-  plan.output("--series", series).output("--csv", csv);
+  plan.output("--series", series).text_output("--csv", csv);
   for (const auto& word : snapshot_words)
     plan_state_output(plan, "--snapshot " + word,
                       parse_value_equals_file(word, "--snapshot").second);

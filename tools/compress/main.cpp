@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     OutputPlan plan;
     plan.input("--in", common.in).input("--scene", common.scene);
     outputs.plan(plan);
+    checkpoint_line.plan(plan, common.out);
     plan.check();  // before anything is read or computed
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
         },
         &checkpoints);
     outputs.write(result.state, result.series, provenance);
-    checkpoint_line.finish(common.out, plan.outputs());
+    checkpoint_line.finish(common.out, plan);
     std::ostringstream summary;
     summary << "compress: wrote " << common.out << " at nu = " << compression.target_volume_fraction
             << " (" << result.series.rows() << " series rows)";

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   return run_tool_main(app, argc, argv, [&] {
     OutputPlan plan;
     plan.input("--in", common.in).input("--scene", common.scene);
-    plan.output("--out", common.out).output("--csv", csv);
+    plan.output("--out", common.out).text_output("--csv", csv);
     plan.check();  // before anything is read or computed
     const PackingState state = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, state, common.in);

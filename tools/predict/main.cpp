@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     OutputPlan plan;
     plan.input("--params", parameters_path).input("--in", options.in);
     plan.input("--moduli-at", moduli_at);
-    plan.output("--out", options.out).output("--csv", csv);
+    plan.output("--out", options.out).text_output("--csv", csv);
     plan.check();  // before anything is read or integrated
     // The path is a command-line value: a malformed one is a usage error (exit 2).
     const auto path = [&] {

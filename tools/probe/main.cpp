@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   return run_tool_main(app, argc, argv, [&] {
     OutputPlan plan;
     plan.input("--in", common.in).input("--scene", common.scene);
-    plan.output("--out", common.out).output("--csv", csv_path).output("--series", series_path);
+    plan.output("--out", common.out).text_output("--csv", csv_path).output("--series", series_path);
     plan.check();  // before anything is read, relaxed or probed
     const PackingState initial = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, initial, common.in);

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     OutputPlan plan;
     plan.input("--in", common.in).input("--scene", common.scene);
     plan_state_output(plan, "--out", common.out);
+    checkpoint_line.plan(plan, common.out);
     plan.check();  // before anything is read or computed
     PackingState initial = read_state(common.in);
     perturbation.apply(initial, common.in);
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
     relaxed.provenance = make_provenance("relax", argc, argv, inputs);
     relaxed.provenance.run_record = relax_run_record(result);
     write_state_and_sidecar(common.out, relaxed);
-    checkpoint_line.finish(common.out, plan.outputs());
+    checkpoint_line.finish(common.out, plan);
     // The outcome on stdout (one machine-readable line), unless --quiet.
     if (!common.quiet)
       std::cout << "relax: " << to_string(relax_line.method()) << ": " << describe(result) << "\n";

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
     OutputPlan plan;
     plan.input("--in", common.in).input("--scene", common.scene);
     outputs.plan(plan);
+    checkpoint_line.plan(plan, common.out);
     plan.check();  // before anything is read or computed
     for (const auto& [strain, file] : outputs.snapshots()) shear.snapshot_strains.push_back(strain);
     shear.quiet = common.quiet;
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
       }
     }();
     outputs.write(result.state, result.series, provenance);
-    checkpoint_line.finish(common.out, plan.outputs());
+    checkpoint_line.finish(common.out, plan);
     std::ostringstream summary;
     summary << "shear: wrote " << common.out << " (" << result.series.rows() << " series rows)";
     info(common, summary.str());
