@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "core/atomic_file.hpp"
 #include "core/provenance.hpp"
@@ -128,6 +129,31 @@ bool is_sha256_hex(const std::string& text) {
   return text.size() == 64 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
 }
 
+// Deflate, the filter HDF5 files carry, compresses at best about 1032:1 (runs of one byte).
+constexpr double kMaximumCompressionRatio = 1100;
+
+// The values a dataset declares must fit in its file before they are allocated: stored as is
+// (as anisogran writes them), their bytes are in the file; compressed, at most
+// kMaximumCompressionRatio times the file's size. A damaged or forged extent (N = 1e12 in a
+// 47 kB file) is refused naming the dataset, instead of an allocation of terabytes
+// (std::bad_alloc) or a long read of fill values.
+void check_declared_size(const FileReader& reader, hid_t dataset, const std::string& name,
+                         const std::vector<hsize_t>& shape, std::size_t value_size) {
+  double bytes = static_cast<double>(value_size);  // in double: a forged shape may overflow
+  for (const hsize_t extent : shape) bytes *= static_cast<double>(extent);
+  const Handle creation = property_list_handle(H5Dget_create_plist(dataset));
+  const bool filtered = creation.valid() && H5Pget_nfilters(creation.get()) > 0;
+  const double room =
+      static_cast<double>(reader.file_size()) * (filtered ? kMaximumCompressionRatio : 1.0);
+  if (bytes > room) {
+    std::ostringstream problem;
+    problem << "declares shape " << describe_shape(shape) << " (" << bytes
+            << " bytes), more than the file's " << reader.file_size() << " bytes can hold"
+            << (filtered ? " compressed" : "") << " (damaged or forged?)";
+    reader.fail(dataset_label(name), problem.str());
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- reading
@@ -149,7 +175,8 @@ FileReader::FileReader(const std::string& path, const std::string& expected_form
   std::error_code error;
   if (!fs::exists(path, error)) throw Error(path + ": no such file");
   if (fs::is_directory(path, error)) throw Error(path + ": is a folder, expected an HDF5 file");
-  if (fs::file_size(path, error) == 0) throw Error(path + ": file is empty, expected an HDF5 file");
+  file_size_ = fs::file_size(path, error);
+  if (error || file_size_ == 0) throw Error(path + ": file is empty, expected an HDF5 file");
   if (!std::ifstream(path, std::ios::binary))
     throw Error(path + ": cannot be read (permission denied?)");
   if (H5Fis_hdf5(path.c_str()) <= 0)
@@ -281,6 +308,7 @@ std::string FileReader::string_dataset(const std::string& dataset) const {
   if (H5Tget_class(type.get()) != H5T_STRING)
     fail(dataset_label(dataset), "expected a string, found " + describe_type(type.get()));
   Handle space = dataspace_handle(H5Dget_space(handle.get()));
+  check_declared_size(*this, handle.get(), dataset, shape_of(space.get()), H5Tget_size(type.get()));
   std::vector<std::string> strings;
   const auto read = [&](hid_t memory_type, void* buffer) {
     return H5Dread(handle.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
@@ -306,6 +334,7 @@ Array<T> read_numeric(const FileReader& reader, hid_t dataset, const std::string
     reader.fail(dataset_label(name), "has no values (null dataspace)");
   Array<T> array;
   array.shape = shape_of(space.get());
+  check_declared_size(reader, dataset, name, array.shape, sizeof(T));
   const hsize_t count =
       std::accumulate(array.shape.begin(), array.shape.end(), hsize_t{1}, std::multiplies<>());
   array.values.resize(count);

@@ -34,7 +34,8 @@ class FileReader {
              int oldest_version = 0);
 
   const std::string& path() const { return path_; }
-  std::int64_t version() const { return version_; }  // the file's format_version
+  std::uintmax_t file_size() const { return file_size_; }  // bytes
+  std::int64_t version() const { return version_; }        // the file's format_version
   // Whether a group or dataset exists at an absolute path such as "/particles/radius".
   bool exists(const std::string& object) const;
   std::vector<std::string> attribute_names(const std::string& object) const;
@@ -61,6 +62,7 @@ class FileReader {
   std::string path_;
   Handle file_;
   std::int64_t version_ = 0;
+  std::uintmax_t file_size_ = 0;
 };
 
 class FileWriter {
