@@ -135,6 +135,19 @@ void RunOutputs::write(PackingState final_state, const Series& run_series,
   if (!csv.empty()) write_series_csv(csv, run_series);
 }
 
+std::int64_t bounded_path_steps(double duration, double time_step, const std::string& option,
+                                double value, const std::string& goal) {
+  const double steps = std::ceil(duration / time_step);
+  if (!(steps <= kMaximumPathSteps)) {
+    std::ostringstream message;
+    message << option << " " << exact_number(value) << ": reaching " << goal << " would take "
+            << steps << " time steps of " << time_step << " s, more than the " << kMaximumPathSteps
+            << " a run may take; choose a larger " << option;
+    throw UsageError(message.str());
+  }
+  return static_cast<std::int64_t>(steps);
+}
+
 std::string describe(const RelaxResult& result) {
   std::ostringstream text;
   text << (result.stopped_by == RelaxStop::equilibrium ? "equilibrium" : "step limit reached")

@@ -47,8 +47,11 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
   // (compression positive); the engine meets that strain exactly at the end of the segment.
   const double axis_rate = (loading ? 1.0 : -1.0) * options.volumetric_strain_rate / 3.0;
   const double total_axis_strain = std::log(target / start) / 3.0;
-  const auto total_steps = static_cast<std::int64_t>(
-      std::ceil(std::abs(total_axis_strain / axis_rate) / simulation.time_step()));
+  std::ostringstream goal;
+  goal << "nu = " << target << " from nu = " << start;
+  const std::int64_t total_steps =
+      bounded_path_steps(std::abs(total_axis_strain / axis_rate), simulation.time_step(), "--rate",
+                         options.volumetric_strain_rate, goal.str());
   const std::int64_t interval = options.series_interval > 0
                                     ? options.series_interval
                                     : std::max<std::int64_t>(1, total_steps / 200);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "measures/invariants.hpp"
+#include "protocols/command_line.hpp"
 #include "protocols/progress.hpp"
 #include "protocols/recorder.hpp"
 
@@ -126,8 +127,11 @@ ShearResult shear_undrained(const PackingState& initial, const Scene& scene,
   }
   // d eps_dev/dt = sqrt(2) eps_dot on this path.
   const double deviatoric_rate = std::sqrt(2.0) * options.strain_rate;
-  const auto total_steps =
-      static_cast<std::int64_t>(std::ceil(path_length / deviatoric_rate / simulation.time_step()));
+  std::ostringstream goal;
+  goal << "the end of the path (" << path_length << " of eps_dev)";
+  const std::int64_t total_steps =
+      bounded_path_steps(path_length / deviatoric_rate, simulation.time_step(), "--rate",
+                         options.strain_rate, goal.str());
   const std::int64_t interval = options.series_interval > 0
                                     ? options.series_interval
                                     : std::max<std::int64_t>(1, total_steps / 400);

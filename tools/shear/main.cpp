@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
             &checkpoints);
       } catch (const Interrupted&) {
         throw;
+      } catch (const UsageError&) {
+        throw;  // a command-line problem found with the input (an unreachable --rate): exit 2
       } catch (const Error& e) {
         throw Error(common.in + ": " + e.what());  // every run-time failure names the input
       }
