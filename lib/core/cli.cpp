@@ -76,11 +76,30 @@ const CLI::Validator& non_negative_number() {
   return validator;
 }
 
+namespace {
+
+// An empty word (--out "$UNSET") is no file name; the output plan would take it for an option
+// not given.
+const CLI::Validator& file_name() {
+  static const CLI::Validator validator(
+      [](std::string& word) -> std::string {
+        return word.empty() ? "expected a file name, got ''" : std::string();
+      },
+      "");
+  return validator;
+}
+
+}  // namespace
+
 void add_common_options(CLI::App& app, CommonOptions& options, int needs) {
   if (needs & static_cast<int>(Needs::in))
-    app.add_option("--in", options.in, "input packing-state file (HDF5)")->required();
+    app.add_option("--in", options.in, "input packing-state file (HDF5)")
+        ->required()
+        ->check(file_name());
   if (needs & static_cast<int>(Needs::out))
-    app.add_option("--out", options.out, "output file, written atomically")->required();
+    app.add_option("--out", options.out, "output file, written atomically")
+        ->required()
+        ->check(file_name());
   if (needs & static_cast<int>(Needs::scene))
     app.add_option("--scene", options.scene,
                    "scene YAML (contact law and effects); default: the scene stored in --in");
