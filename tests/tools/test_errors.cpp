@@ -3,6 +3,9 @@
 // exit-code contract (2: the command line, 1: the run), faults (full disk, kill during a write).
 // Inputs are a gas of 50 spheres and the model tools' synthetic files: a few seconds in all.
 #include <gtest/gtest.h>
+#include <hdf5.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -186,6 +189,87 @@ TEST_F(Errors, O7_AnOutputThatIsAFolderIsRefused) {
   fs::remove(file("folder"));
 }
 
+// The checkpoint "<out>.checkpoint.h5" is an output: the run writes it and its clean-up removes
+// it, so an input or another output on that path was lost (docs/errors.md O10).
+TEST_F(Errors, O10_TheCheckpointPathIsAnOutput) {
+  const std::string k27 = file("k27.h5");
+  fs::copy_file(gas, k27 + ".checkpoint.h5");
+  expect_refused("relax", {"--in", k27 + ".checkpoint.h5", "--out", k27}, 2,
+                 {"--out (its checkpoint) '" + k27 + ".checkpoint.h5': is the input --in"});
+  EXPECT_TRUE(file_bytes(k27 + ".checkpoint.h5") == gas_bytes);
+  fs::remove(k27 + ".checkpoint.h5");
+  const std::string k21 = file("k21.h5");
+  expect_refused("compress",
+                 {"--in", gas, "--nu", "0.5", "--series", k21 + ".checkpoint.h5", "--out", k21}, 2,
+                 {"--out (its checkpoint)", "--series '" + k21 + ".checkpoint.h5'", "same file"});
+  const std::string x = file("X.h5");
+  expect_refused("shear",
+                 {"--in", gas, "--to", "0.1", "--series", x + ".checkpoint.h5", "--out", x}, 2,
+                 {"--out (its checkpoint)", "--series", "same file"});
+  const std::string k22 = file("k22.h5");
+  expect_refused(
+      "shear",
+      {"--in", gas, "--to", "0.1", "--snapshot", "0.01=" + k22 + ".checkpoint.h5", "--out", k22}, 2,
+      {"--out (its checkpoint)", "--snapshot 0.01=", "same file"});
+}
+
+// The clean-up of a successful run removes the temporaries "<output>.tmp-<pid>-<hex>" of killed
+// writers; an input of that name is kept (O11).
+TEST_F(Errors, O11_TheCleanUpNeverRemovesAnInput) {
+  const std::string out = file("o.h5");
+  const std::string input = out + ".tmp-999999999-ab";  // no such process
+  fs::copy_file(gas, input);
+  run_ok("relax", {"--in", input, "--out", out, "--max-relax-steps", "10", "--quiet"});
+  EXPECT_TRUE(file_bytes(input) == gas_bytes) << "the input was removed or changed";
+}
+
+// An output that exists and is not a regular file is never replaced (O12): a state, series or
+// checkpoint (HDF5) is refused; a CSV is written through a FIFO or a device.
+TEST_F(Errors, O12_DevicesAndPipesAreNeverReplaced) {
+  expect_refused("generate", {"--n", "50", "--out", "/dev/full"}, 2,
+                 {"--out '/dev/full': is a character device, not a regular file"});
+  expect_refused("measure", {"--in", gas, "--out", "/dev/null"}, 2,
+                 {"--out '/dev/null': is a character device"});
+  const std::string fifo = file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_refused("compress", {"--in", gas, "--nu", "0.5", "--series", fifo, "--out", file("o.h5")},
+                 2, {"--series", "is a FIFO (named pipe)"});
+  // The CSV goes through the FIFO to its reader.
+  const std::string received = file("received.csv");
+  ASSERT_EQ(std::system(("cat '" + fifo + "' > '" + received + "' &").c_str()), 0);
+  run_ok("measure", {"--in", gas, "--csv", fifo, "--quiet"});
+  for (int wait = 0; wait < 100 && file_bytes(received).empty(); ++wait) ::usleep(20000);
+  EXPECT_EQ(file_bytes(received).rfind("time [s],", 0), 0u) << file_bytes(received);
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  run_ok("measure", {"--in", gas, "--csv", "/dev/null", "--quiet"});
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  // /dev/stdout names the tests' capture file: the CSV replaces it, the link stays.
+  const ToolResult r = run_ok("measure", {"--in", gas, "--csv", "/dev/stdout", "--quiet"});
+  EXPECT_EQ(r.out.rfind("time [s],", 0), 0u) << r.out;
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+  // A device made with mknod (as root) is refused like /dev/full.
+  const std::string node = file("node");
+  if (::mknod(node.c_str(), S_IFCHR | 0600, makedev(1, 3)) == 0) {
+    expect_refused("generate", {"--n", "50", "--out", node}, 2, {"is a character device"});
+    EXPECT_TRUE(fs::is_character_file(node));
+  }
+  // A link to a regular file is written at the file it names and stays a link.
+  const std::string target = file("target.h5"), link = file("link.h5");
+  fs::create_symlink(target, link);
+  run_ok("relax", {"--in", gas, "--out", link, "--max-relax-steps", "10", "--quiet"});
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_TRUE(fs::is_regular_file(target));
+}
+
+// Text writers give the system's reason: a CSV through /dev/full (F4).
+TEST_F(Errors, F4_TextWritersGiveTheSystemsReason) {
+  const ToolResult r = run_tool("measure", {"--in", gas, "--csv", "/dev/full", "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
+  EXPECT_TRUE(contains(r.err, "/dev/full: cannot write the CSV file: No space left on device"))
+      << r.err;
+}
+
 // The HDF5 writers on a full file system: exit 1, one line, no temporary, no crash. Needs a
 // tiny tmpfs (root); skipped where it cannot be mounted.
 TEST_F(Errors, F1_AFullDiskIsARunTimeErrorWithOneLine) {
@@ -288,6 +372,67 @@ TEST_F(Errors, C5_NegativeValuesOfCountsAreRefused) {
                  {"--series-interval", "-1"});
   expect_refused("relax", {"--in", gas, "--max-relax-steps", "-3", "--out", file("o.h5")}, 2,
                  {"--max-relax-steps"});
+}
+
+// A rate whose path would need more than 1e10 time steps (kMaximumPathSteps): the step count
+// overflowed and the run "reached" its target in no steps (C11).
+TEST_F(Errors, C11_ARateThatCannotReachTheTargetIsRefused) {
+  for (const std::string rate : {"1e-13", "1e-300"})
+    expect_refused("compress", {"--in", gas, "--nu", "0.71", "--rate", rate, "--out", file("o.h5")},
+                   2, {"--rate " + rate + ": reaching nu = 0.71", "time steps", "larger --rate"});
+  expect_refused("shear", {"--in", gas, "--rate", "1e-300", "--to", "0.02", "--out", file("o.h5")},
+                 2, {"--rate 1e-300: reaching the end of the path", "time steps"});
+}
+
+// An empty file name is not an option left out (C12).
+TEST_F(Errors, C12_AnEmptyFileNameIsAUsageError) {
+  expect_refused("generate", {"--n", "50", "--out", ""}, 2, {"--out", "expected a file name"});
+  expect_refused("relax", {"--in", "", "--out", file("o.h5")}, 2, {"--in", "expected a file name"});
+}
+
+// A state whose datasets declare more values than its file can hold (N = 1e12 or 1e9 in a
+// 47 kB file): exit 1 naming the file and the dataset, before any allocation (I9).
+TEST_F(Errors, I9_SizesAFileClaimsAreChecked) {
+  // Replaces `dataset` by a chunked one of `rows` rows (x columns) with no storage allocated.
+  const auto forge = [](const std::string& path, const char* dataset, hsize_t rows,
+                        hsize_t columns) {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    H5Ldelete(f, dataset, H5P_DEFAULT);
+    const hsize_t dims[2] = {rows, columns}, chunk[2] = {1024, columns};
+    const int rank = columns > 1 ? 2 : 1;
+    const hid_t space = H5Screate_simple(rank, dims, nullptr);
+    const hid_t creation = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(creation, rank, chunk);
+    const hid_t d =
+        H5Dcreate2(f, dataset, H5T_IEEE_F64LE, space, H5P_DEFAULT, creation, H5P_DEFAULT);
+    ASSERT_GE(d, 0);
+    H5Dclose(d);
+    H5Pclose(creation);
+    H5Sclose(space);
+    H5Fclose(f);
+  };
+  const std::string huge = file("huge.h5"), big = file("big.h5");
+  fs::copy_file(gas, huge);
+  ASSERT_NO_FATAL_FAILURE(forge(huge, "/particles/radius", 1000000000000ull, 1));
+  fs::copy_file(gas, big);
+  ASSERT_NO_FATAL_FAILURE(forge(big, "/particles/position", 1000000000ull, 3));
+  const std::string huge_bytes = file_bytes(huge), big_bytes = file_bytes(big);
+  for (const std::string tool : {"measure", "relax", "convert"}) {
+    const std::string out = file(tool == "convert" ? "o.data" : "o.h5");
+    expect_refused(tool, {"--in", huge, "--out", out}, 1,
+                   {huge + ": dataset /particles/radius: declares shape [1000000000000]",
+                    "more than the file's"});
+    expect_refused(tool, {"--in", big, "--out", out}, 1,
+                   {big + ": dataset /particles/position: declares shape [1000000000,3]"});
+  }
+  expect_refused("compress", {"--in", huge, "--nu", "0.5", "--out", file("o.h5")}, 1,
+                 {"/particles/radius", "declares"});
+  expect_refused("shear", {"--in", huge, "--to", "0.1", "--out", file("o.h5")}, 1,
+                 {"/particles/radius", "declares"});
+  expect_refused("probe", {"--in", big, "--moduli", "--amplitude", "1e-6", "--out", file("o.h5")},
+                 1, {"/particles/position", "declares"});
+  EXPECT_TRUE(file_bytes(huge) == huge_bytes && file_bytes(big) == big_bytes);
 }
 
 TEST_F(Errors, C6_RunTimeFailuresExitOneAndNameTheToolOnce) {
