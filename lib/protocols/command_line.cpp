@@ -113,7 +113,7 @@ std::map<double, std::string> RunOutputs::snapshots() const {
 
 void RunOutputs::plan(OutputPlan& plan) const {
   plan_state_output(plan, "--out", state);
-  plan.output("--series", series).output("--csv", csv);
+  plan.output("--series", series).text_output("--csv", csv);
   for (const auto& word : snapshot_words)
     plan_state_output(plan, "--snapshot " + word,
                       parse_value_equals_file(word, "--snapshot").second);
@@ -133,6 +133,19 @@ void RunOutputs::write(PackingState final_state, const Series& run_series,
   write_state_and_sidecar(state, final_state);
   if (!series.empty()) write_series_hdf5(series, run_series, recorded);
   if (!csv.empty()) write_series_csv(csv, run_series);
+}
+
+std::int64_t bounded_path_steps(double duration, double time_step, const std::string& option,
+                                double value, const std::string& goal) {
+  const double steps = std::ceil(duration / time_step);
+  if (!(steps <= kMaximumPathSteps)) {
+    std::ostringstream message;
+    message << option << " " << exact_number(value) << ": reaching " << goal << " would take "
+            << steps << " time steps of " << time_step << " s, more than the " << kMaximumPathSteps
+            << " a run may take; choose a larger " << option;
+    throw UsageError(message.str());
+  }
+  return static_cast<std::int64_t>(steps);
 }
 
 std::string describe(const RelaxResult& result) {
