@@ -12,13 +12,23 @@ target_compile_definitions(anisogran_test_support PUBLIC
   ANISOGRAN_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   ANISOGRAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Expensive inputs shared by the test processes of one ctest run (shared_inputs in
+# support/test_support.hpp: packings that several TESTs of a suite start from, made by the first
+# of them): kept in test-cache/, which the fixture test_cache empties at the start of every run, so
+# that no input outlives the build that made it.
+set(ANISOGRAN_TEST_CACHE ${CMAKE_BINARY_DIR}/test-cache)
+add_test(NAME test_cache COMMAND ${CMAKE_COMMAND} -E rm -rf ${ANISOGRAN_TEST_CACHE})
+set_tests_properties(test_cache PROPERTIES FIXTURES_SETUP test_cache)
+
 function(anisogran_test source library)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${library} anisogran_test_support GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${ANISOGRAN_WARNINGS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+                       ENVIRONMENT ANISOGRAN_TEST_CACHE=${ANISOGRAN_TEST_CACHE}
+                       FIXTURES_REQUIRED test_cache)
 endfunction()
 
 foreach(module core scene packing measures engine interchange protocols probes model)

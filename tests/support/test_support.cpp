@@ -1,8 +1,12 @@
 #include "support/test_support.hpp"
 
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -64,6 +68,51 @@ static ToolResult run_command(std::string command, const std::vector<std::string
   result.out = slurp(capture.file("out"));
   result.err = slurp(capture.file("err"));
   return result;
+}
+
+namespace {
+
+// An exclusive lock on a file, held for the object's lifetime (closing the file releases it, also
+// when `make` throws).
+class FileLock {
+ public:
+  explicit FileLock(const fs::path& path)
+      : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0)
+      throw std::runtime_error("cannot lock " + path.string());
+  }
+  ~FileLock() { ::close(fd_); }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+fs::path shared_inputs_root() {
+  const char* cache = std::getenv("ANISOGRAN_TEST_CACHE");
+  if (cache != nullptr && *cache != '\0') return cache;
+  static const ScratchDir local;
+  return local.path();
+}
+
+}  // namespace
+
+fs::path shared_inputs(const std::string& name, const std::function<void(const fs::path&)>& make) {
+  const fs::path root = shared_inputs_root();
+  fs::create_directories(root);
+  const fs::path folder = root / name;
+  const FileLock lock(root / (name + ".lock"));
+  if (fs::exists(folder)) return folder;
+  // Staged under a name of this process's own: a folder is published complete or not at all.
+  const fs::path staging = root / (name + ".partial." + std::to_string(::getpid()));
+  fs::remove_all(staging);
+  fs::create_directory(staging);
+  make(staging);
+  // Nothing made, or this test failed: nothing to share, so the next process makes its own.
+  if (fs::is_empty(staging) || ::testing::Test::HasFailure()) return staging;
+  fs::rename(staging, folder);
+  return folder;
 }
 
 std::string source_path(const std::string& relative) {

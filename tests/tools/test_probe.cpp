@@ -19,35 +19,42 @@ class ProbeTool : public ::testing::Test {
   // The first seed whose packing no 1e-6 moduli probe changes a contact of: the tests below
   // compare DEM and linear response in the elastic range, and whether a packing of 150
   // spheres is elastic at 1e-6 depends on its realization (docs/engine.md, "Skin: speed only").
+  // Searched for once per ctest run (shared_inputs); the tests only read it.
   static void SetUpTestSuite() {
     dir_ = std::make_unique<ScratchDir>();
+    state_ = (shared_inputs("probe_tool_state", find_elastic_packing) / "state.h5").string();
+  }
+  static void find_elastic_packing(const std::filesystem::path& folder) {
+    const std::string found = (folder / "state.h5").string();
     for (int seed = 3; seed < 13; ++seed) {
       const ToolResult gas =
           run_tool("generate", {"--n", "150", "--nu", "0.3", "--seed", std::to_string(seed),
-                                "--out", dir_->file("gas.h5"), "--quiet"});
+                                "--out", file("gas.h5"), "--quiet"});
       ASSERT_EQ(gas.exit_code, 0) << gas.err;
       const ToolResult jammed =
-          run_tool("compress", {"--in", dir_->file("gas.h5"), "--nu", "0.70", "--rate", "1000",
-                                "--relax", "--relax-method", "fire", "--out", state(), "--quiet"});
+          run_tool("compress", {"--in", file("gas.h5"), "--nu", "0.70", "--rate", "1000", "--relax",
+                                "--relax-method", "fire", "--out", found, "--quiet"});
       ASSERT_EQ(jammed.exit_code, 0) << jammed.err;
       const ToolResult moduli =
-          run_tool("probe", {"--in", state(), "--moduli", "--amplitude", "1e-6",
+          run_tool("probe", {"--in", found, "--moduli", "--amplitude", "1e-6",
                              "--no-linear-response", "--out", file("elastic.h5"), "--quiet"});
       ASSERT_EQ(moduli.exit_code, 0) << moduli.err;
       if (read_series_hdf5(file("elastic.h5")).column(column::contacts_changed)[0] == 0.0) return;
-      std::filesystem::remove(state());
+      std::filesystem::remove(found);
       std::filesystem::remove(file("elastic.h5"));
     }
     FAIL() << "no packing of seeds 3-12 is elastic at 1e-6";
   }
   static void TearDownTestSuite() { dir_.reset(); }
-  static std::string state() { return dir_->file("state.h5"); }
+  static std::string state() { return state_; }
   static std::string file(const std::string& name) { return dir_->file(name); }
 
   static std::unique_ptr<ScratchDir> dir_;
+  static std::string state_;
 };
 
 std::unique_ptr<ScratchDir> ProbeTool::dir_;
+std::string ProbeTool::state_;
 
 const std::vector<std::string> kReferenceColumns{
     column::deviatoric_strain, column::volume_fraction, column::isotropic_fabric,

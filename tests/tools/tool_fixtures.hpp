@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -75,16 +74,22 @@ inline void make_compressed(const std::string& dir_prefix, const std::string& pa
 }
 
 // A fixture with one dense, unrelaxed packing (150 spheres compressed to nu = 0.70: contacts, and
-// velocities that the dashpot sees), made once per test suite, and a scratch folder per test.
+// velocities that the dashpot sees) with its sidecar, made once per ctest run (shared_inputs;
+// never written to), and a scratch folder per test.
 class DensePackingTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    shared_ = std::make_unique<ScratchDir>();
-    make_compressed(shared_->file("p"), shared_->file("dense.h5"), 150, 0.70, false);
+    dense_ = (shared_inputs("dense_packing",
+                            [](const std::filesystem::path& folder) {
+                              ScratchDir gas;
+                              make_compressed(gas.file("p"), (folder / "dense.h5").string(), 150,
+                                              0.70, false);
+                            }) /
+              "dense.h5")
+                 .string();
   }
-  static void TearDownTestSuite() { shared_.reset(); }
-  static std::string dense() { return shared_->file("dense.h5"); }
-  inline static std::unique_ptr<ScratchDir> shared_;
+  static std::string dense() { return dense_; }
+  inline static std::string dense_;
   ScratchDir dir;
 };
 

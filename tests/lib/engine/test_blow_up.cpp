@@ -10,9 +10,16 @@
 #include "engine/neighbor_list.hpp"
 #include "engine/simulation.hpp"
 #include "engine_fixtures.hpp"
+#include "support/shared_state.hpp"
 
 namespace anisogran::testing {
 namespace {
+
+// 600 spheres (> kParallelMinimum, for the parallel path) compressed past jamming: built once per
+// ctest run (shared_state), for the two tests below that start from it.
+PackingState jammed_600() {
+  return *shared_state("blow_up_jammed_600", [] { return dense_packing(600, 3.0, 0.72, 43); });
+}
 
 std::string failure_of(Simulation& simulation, std::int64_t steps) {
   try {
@@ -60,7 +67,7 @@ TEST(BlowUp, EnergyGrowthWithoutDrivingIsDetected) {
 TEST(BlowUp, LargestOverlapIsThatOfTheContactList) {
   // The check's parallel pass against the contact list it replaces, on a packing large enough
   // (600 > kParallelMinimum) for the parallel path and compressed past jamming.
-  const PackingState state = dense_packing(600, 3.0, 0.72, 43);
+  const PackingState state = jammed_600();
   ParticleArrays particles = ParticleArrays::from(state.particles);
   double mean_radius = 0.0;
   for (double r : particles.radius) mean_radius += r / static_cast<double>(particles.size());
@@ -80,7 +87,7 @@ TEST(BlowUp, LargestOverlapIsThatOfTheContactList) {
 
 TEST(BlowUp, OverlapAboveTheLimitNamesThePair) {
   // A limit below the packing's own largest overlap: the first check names a pair.
-  const PackingState state = dense_packing(600, 3.0, 0.72, 43);
+  const PackingState state = jammed_600();
   SimulationOptions options;
   options.max_overlap_fraction = 1e-6;
   options.check_interval = 1;

@@ -6,13 +6,15 @@
 
 #include "engine/simulation.hpp"
 #include "engine_fixtures.hpp"
+#include "support/shared_state.hpp"
 
 namespace anisogran::testing {
 namespace {
 
 // 600 particles: above the size where the engine's loops go parallel.
 const PackingState& dense() {
-  static const PackingState state = dense_packing(600, 3.0, 0.70, 21, 3000);
+  static const PackingState state =
+      *shared_state("determinism_dense", [] { return dense_packing(600, 3.0, 0.70, 21, 3000); });
   return state;
 }
 

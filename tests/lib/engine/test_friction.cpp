@@ -17,6 +17,7 @@
 #include "engine/simulation.hpp"
 #include "engine_fixtures.hpp"
 #include "scene/laws/linear_spring_dashpot_coulomb.hpp"
+#include "support/shared_state.hpp"
 
 namespace anisogran::testing {
 namespace {
@@ -265,7 +266,8 @@ PackingState frictional_run(const SimulationOptions& options, int steps,
 
 // A jammed packing (the paper's scene, compressed to nu = 0.66), stirred and spun.
 PackingState overlapping_packing() {
-  static const PackingState jammed = dense_packing(150, 3.0, 0.66, 11, 8000);
+  static const PackingState jammed =
+      *shared_state("friction_jammed", [] { return dense_packing(150, 3.0, 0.66, 11, 8000); });
   PackingState state = jammed;
   randomise_velocities(state, 0.05, 12);
   for (std::size_t i = 0; i < state.particles.size(); ++i)

@@ -13,6 +13,7 @@
 #include "measures/invariants.hpp"
 #include "probes/strain_probe.hpp"
 #include "protocols/compression.hpp"
+#include "support/shared_state.hpp"
 
 namespace anisogran {
 namespace {
@@ -30,8 +31,9 @@ struct ElasticPacking {
   bool elastic = false;  // false: no seed gave an elastic packing (probe is the last seed's)
 };
 
-// N = 300, w = 3, compressed fast to nu = 0.70 under `scene` and relaxed with FIRE.
-ElasticPacking elastic_packing(const Scene& scene) {
+// N = 300, w = 3, compressed fast to nu = 0.70 under `scene` and relaxed with FIRE; the elastic
+// packing is searched for once per ctest run and shared under `name` (shared_state).
+ElasticPacking elastic_packing(const Scene& scene, const std::string& name) {
   CompressionOptions compression;
   compression.target_volume_fraction = 0.70;
   compression.volumetric_strain_rate = 1000.0;  // fast: only the relaxed end state matters
@@ -39,13 +41,22 @@ ElasticPacking elastic_packing(const Scene& scene) {
   compression.relax_method = RelaxMethod::fire;
   compression.quiet = true;
   ElasticPacking packing;
-  for (std::uint64_t seed = 7; seed < 17; ++seed) {
-    const PackingState gas = testing::random_packing(300, 3.0, 0.35, seed, true);
-    packing.compressed =
-        std::make_unique<PackingState>(compress_isotropically(gas, scene, compression).state);
+  const std::optional<PackingState> elastic =
+      testing::shared_state(name, [&]() -> std::optional<PackingState> {
+        for (std::uint64_t seed = 7; seed < 17; ++seed) {
+          const PackingState gas = testing::random_packing(300, 3.0, 0.35, seed, true);
+          packing.compressed =
+              std::make_unique<PackingState>(compress_isotropically(gas, scene, compression).state);
+          packing.probe = std::make_unique<StrainProbe>(*packing.compressed, scene);
+          if (!probe_moduli(*packing.probe, kElasticAmplitude).contacts_changed())
+            return *packing.compressed;
+        }
+        return std::nullopt;  // the probe is the last seed's
+      });
+  if (elastic) {
+    packing.compressed = std::make_unique<PackingState>(*elastic);
     packing.probe = std::make_unique<StrainProbe>(*packing.compressed, scene);
-    packing.elastic = !probe_moduli(*packing.probe, kElasticAmplitude).contacts_changed();
-    if (packing.elastic) break;
+    packing.elastic = true;
   }
   return packing;
 }
@@ -54,7 +65,7 @@ class StrainProbeTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     scene_ = std::make_unique<Scene>(testing::paper_scene());
-    ElasticPacking packing = elastic_packing(*scene_);
+    ElasticPacking packing = elastic_packing(*scene_, "strain_probe_paper");
     compressed_ = std::move(packing.compressed);
     probe_ = std::move(packing.probe);
     if (!packing.elastic) FAIL() << "no packing of seeds 7-16 is elastic at " << kElasticAmplitude;
@@ -252,7 +263,7 @@ TEST_F(StrainProbeTest, ModuliConvergeToLinearResponse) {
 // f/|l| of each contact at its own overlap, the DEM probe integrates the law itself.
 TEST(HertzStrainProbe, ModuliConvergeToLinearResponse) {
   const Scene scene = testing::hertz_scene(0.9);
-  const ElasticPacking packing = elastic_packing(scene);
+  const ElasticPacking packing = elastic_packing(scene, "strain_probe_hertz");
   ASSERT_TRUE(packing.elastic) << "no packing of seeds 7-16 is elastic at " << kElasticAmplitude;
   const LinearResponse linear = expect_moduli_match_linear_response(*packing.probe, scene);
   EXPECT_GT(linear.bulk_modulus, 0.0);
