@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs, with apt-get, every Debian package anisogran needs that is missing.
-# Idempotent: a second run installs nothing and takes a second.
+# Installs, with apt-get, every Debian package anisogran needs that is missing: the packages of
+# scripts/packages.txt (one list, with what uses each; CTest setup_packages checks it against the
+# build, the tests and the workflow). Idempotent: a second run installs nothing and takes a second.
 #
 #   scripts/setup.sh [--slurm] [--viewer]
 #
@@ -19,21 +20,16 @@ for argument in "$@"; do
     *) echo "usage: scripts/setup.sh [--slurm] [--viewer]" >&2; exit 2 ;;
   esac
 done
-packages=(
-  build-essential cmake g++ pkg-config
-  libeigen3-dev libhdf5-dev libcli11-dev libyaml-cpp-dev
-  libsuitesparse-dev  # CHOLMOD: linear response's sparse Cholesky (lib/probes)
-  # An optimised BLAS for CHOLMOD's dense supernodal blocks: with Debian's default reference BLAS
-  # linear response at N = 9261 takes 7 times the CPU time (docs/performance.md). The serial build,
-  # so that it starts no threads of its own beside the engine's OpenMP threads.
-  libopenblas0-serial
-  libgtest-dev libgmock-dev libbenchmark-dev
-  snakemake python3-h5py python3-numpy python3-matplotlib python3-yaml hdf5-tools
-  python3-scipy  # the accuracy study's same-state test (Fisher's F, workflow/scripts/study_gather.py)
-  lammps  # tests/tools/test_convert.cpp (label lammps): LAMMPS reads exported states, run 0
-)
-[ "$slurm" = 1 ] && packages+=(slurm-wlm munge)
-[ "$viewer" = 1 ] && packages+=(python3-paraview)
+# scripts/packages.txt: "PACKAGE [--OPTION] USER... [# why]"; a line with an option only when asked.
+packages=()
+while read -r package option _; do
+  case "$package" in '' | '#'*) continue ;; esac
+  case "$option" in
+    --slurm) [ "$slurm" = 1 ] || continue ;;
+    --viewer) [ "$viewer" = 1 ] || continue ;;
+  esac
+  packages+=("$package")
+done < "$(dirname "$0")/packages.txt"
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -90,6 +90,14 @@ add_test(NAME xdmf_paraview
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/paraview_open.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(xdmf_paraview PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS viewer)
 
+# --- setup (label "setup"; scripts/packages.txt) -------------------------------------------------
+# One list of what the project needs: scripts/packages.txt, which scripts/setup.sh installs, against
+# the REQUIRED finds of the CMake files (what build/CMakeCache.txt found), the commands and the
+# Python modules of the tests and the workflow; each must come from a listed package (dpkg).
+add_test(NAME setup_packages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_packages.py
+                                     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(setup_packages PROPERTIES TIMEOUT 60 LABELS setup)
+
 # --- workflow smoke test (owner: workflow; tests/workflow/smoke.sh) ------------------------------
 # Runs the whole Snakemake DAG on config/tiny.yaml into a temporary folder and checks every
 # output; exit 77 (skipped) while a tool is not built.
