@@ -97,11 +97,14 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<s
   return args;
 }
 
+// Each test starts from one jammed packing of 400 spheres, made once per ctest run (only read),
+// and writes into a scratch folder of its own.
 class Checkpoint : public ::testing::Test {
  protected:
-  void SetUp() override { ASSERT_NO_FATAL_FAILURE(make_compressed(scratch.file("p"), state, 400)); }
+  static void SetUpTestSuite() { state_ = shared_compressed("checkpoint", 400); }
+  inline static std::string state_;
   ScratchDir scratch;
-  const std::string state = scratch.file("state.h5");
+  const std::string& state = state_;
 };
 
 // Interrupted twice (SIGTERM at the first checkpoint, SIGKILL at a later one), resumed each

@@ -73,21 +73,22 @@ inline void make_compressed(const std::string& dir_prefix, const std::string& pa
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
 }
 
+// make_compressed's packing made once per ctest run (shared_inputs), with its sidecar: the path
+// of NAME/NAME.h5, which the tests only read.
+inline std::string shared_compressed(const std::string& name, int n, double nu = 0.70,
+                                     bool relaxed = true) {
+  const auto make = [&](const std::filesystem::path& folder) {
+    ScratchDir gas;
+    make_compressed(gas.file("p"), (folder / (name + ".h5")).string(), n, nu, relaxed);
+  };
+  return (shared_inputs(name, make) / (name + ".h5")).string();
+}
+
 // A fixture with one dense, unrelaxed packing (150 spheres compressed to nu = 0.70: contacts, and
-// velocities that the dashpot sees) with its sidecar, made once per ctest run (shared_inputs;
-// never written to), and a scratch folder per test.
+// velocities that the dashpot sees), made once per ctest run, and a scratch folder per test.
 class DensePackingTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dense_ = (shared_inputs("dense_packing",
-                            [](const std::filesystem::path& folder) {
-                              ScratchDir gas;
-                              make_compressed(gas.file("p"), (folder / "dense.h5").string(), 150,
-                                              0.70, false);
-                            }) /
-              "dense.h5")
-                 .string();
-  }
+  static void SetUpTestSuite() { dense_ = shared_compressed("dense", 150, 0.70, false); }
   static std::string dense() { return dense_; }
   inline static std::string dense_;
   ScratchDir dir;
