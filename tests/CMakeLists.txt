@@ -100,17 +100,20 @@ set_tests_properties(setup_packages PROPERTIES TIMEOUT 60 LABELS setup)
 
 # --- workflow smoke test (owner: workflow; tests/workflow/smoke.sh) ------------------------------
 # Runs the whole Snakemake DAG on config/tiny.yaml into a temporary folder and checks every
-# output; exit 77 (skipped) while a tool is not built.
+# output; exit 77 (skipped) while a tool is not built. Not RUN_SERIAL, which kept every other test
+# waiting for both DAGs (about 3.5 of 8 minutes of a ctest -j2 run): their jobs share the cores
+# with the library and tool tests. The lock keeps the two DAGs apart: run together, they left no
+# core to anything else.
 add_test(NAME workflow_smoke
          COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(workflow_smoke PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
-                     RUN_SERIAL TRUE LABELS workflow)
+                     RESOURCE_LOCK workflow_dag LABELS workflow)
 # The same DAG on two realizations (config/tiny_ensemble.yaml): per-realization chains and fits,
 # the means with standard errors the figures draw, the pooled fit with its realization scatter.
 add_test(NAME workflow_ensemble
          COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR} --ensemble)
 set_tests_properties(workflow_ensemble PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
-                     RUN_SERIAL TRUE LABELS workflow)
+                     RESOURCE_LOCK workflow_dag LABELS workflow)
 # SLURM (label "slurm"; opt-in): a one-node SLURM cluster started for the test (munged,
 # slurmctld, slurmd from a temporary folder, stopped on exit) runs config/tiny.yaml through
 # workflow/profiles/slurm, and the results must equal a local-profile run's (compare_runs.py).
