@@ -21,6 +21,8 @@ import subprocess
 import sys
 
 source, build = sys.argv[1], sys.argv[2]
+# A user's PATH may lack the sbin folders (ldconfig; the SLURM and MUNGE daemons).
+SYSTEM_PATH = os.environ.get("PATH", "") + ":/usr/sbin:/sbin"
 
 
 def tracked_files():
@@ -177,11 +179,12 @@ def find(kind, name, variable):
         exists = name in all_finds or (name.startswith("CMAKE_") and name in cache)
         return exists, cmake_found(name, variable), f"CMake's {variable or name}"
     if kind == "program":
-        found = shutil.which(name, path=os.environ.get("PATH", "") + ":/usr/sbin:/sbin")
+        found = shutil.which(name, path=SYSTEM_PATH)
         return mentioned(name), found, f"the command {name}"
     if kind == "python3":
         return name in imports, module_file(name), f"the Python module {name}"
-    out = subprocess.run(["ldconfig", "-p"], capture_output=True, text=True).stdout
+    ldconfig = shutil.which("ldconfig", path=SYSTEM_PATH) or "/sbin/ldconfig"
+    out = subprocess.run([ldconfig, "-p"], capture_output=True, text=True).stdout
     m = re.search(r"^\s*" + re.escape(name) + r" \(.*\) => (\S+)", out, re.M)
     return mentioned(name), m and m.group(1), f"the library {name}"
 
