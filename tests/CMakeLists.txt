@@ -12,13 +12,23 @@ target_compile_definitions(anisogran_test_support PUBLIC
   ANISOGRAN_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   ANISOGRAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Expensive inputs shared by the test processes of one ctest run (shared_inputs in
+# support/test_support.hpp: packings that several TESTs of a suite start from, made by the first
+# of them): kept in test-cache/, which the fixture test_cache empties at the start of every run, so
+# that no input outlives the build that made it.
+set(ANISOGRAN_TEST_CACHE ${CMAKE_BINARY_DIR}/test-cache)
+add_test(NAME test_cache COMMAND ${CMAKE_COMMAND} -E rm -rf ${ANISOGRAN_TEST_CACHE})
+set_tests_properties(test_cache PROPERTIES FIXTURES_SETUP test_cache)
+
 function(anisogran_test source library)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${library} anisogran_test_support GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${ANISOGRAN_WARNINGS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+                       ENVIRONMENT ANISOGRAN_TEST_CACHE=${ANISOGRAN_TEST_CACHE}
+                       FIXTURES_REQUIRED test_cache)
 endfunction()
 
 foreach(module core scene packing measures engine interchange protocols probes model)
@@ -80,19 +90,30 @@ add_test(NAME xdmf_paraview
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/paraview_open.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(xdmf_paraview PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS viewer)
 
+# --- setup (label "setup"; scripts/packages.txt) -------------------------------------------------
+# One list of what the project needs: scripts/packages.txt, which scripts/setup.sh installs, against
+# the REQUIRED finds of the CMake files (what build/CMakeCache.txt found), the commands and the
+# Python modules of the tests and the workflow; each must come from a listed package (dpkg).
+add_test(NAME setup_packages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_packages.py
+                                     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(setup_packages PROPERTIES TIMEOUT 60 LABELS setup)
+
 # --- workflow smoke test (owner: workflow; tests/workflow/smoke.sh) ------------------------------
 # Runs the whole Snakemake DAG on config/tiny.yaml into a temporary folder and checks every
-# output; exit 77 (skipped) while a tool is not built.
+# output; exit 77 (skipped) while a tool is not built. Not RUN_SERIAL, which kept every other test
+# waiting for both DAGs (about 3.5 of 8 minutes of a ctest -j2 run): their jobs share the cores
+# with the library and tool tests. The lock keeps the two DAGs apart: run together, they left no
+# core to anything else.
 add_test(NAME workflow_smoke
          COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(workflow_smoke PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
-                     RUN_SERIAL TRUE LABELS workflow)
+                     RESOURCE_LOCK workflow_dag LABELS workflow)
 # The same DAG on two realizations (config/tiny_ensemble.yaml): per-realization chains and fits,
 # the means with standard errors the figures draw, the pooled fit with its realization scatter.
 add_test(NAME workflow_ensemble
          COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/smoke.sh ${CMAKE_BINARY_DIR} --ensemble)
 set_tests_properties(workflow_ensemble PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
-                     RUN_SERIAL TRUE LABELS workflow)
+                     RESOURCE_LOCK workflow_dag LABELS workflow)
 # SLURM (label "slurm"; opt-in): a one-node SLURM cluster started for the test (munged,
 # slurmctld, slurmd from a temporary folder, stopped on exit) runs config/tiny.yaml through
 # workflow/profiles/slurm, and the results must equal a local-profile run's (compare_runs.py).
