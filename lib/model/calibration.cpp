@@ -1,6 +1,7 @@
 #include "model/calibration.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -401,17 +402,22 @@ struct ModuliData {
   std::string description;
 };
 
-// dev(Q):H0/|H0| of every row, Q from the six tensor columns `prefix`_xx ... (divided by the
-// column `scale`, if given). Empty when a column is missing.
-std::vector<double> path_components(const SourcedSeries& table, const std::string& prefix,
+// The six components xx, yy, zz, xy, yz, zx of a symmetric tensor's columns.
+using TensorColumns = std::array<Column, 6>;
+const TensorColumns kFabricColumns{column::fabric_xx, column::fabric_yy, column::fabric_zz,
+                                   column::fabric_xy, column::fabric_yz, column::fabric_zx};
+const TensorColumns kStressColumns{column::stress_xx, column::stress_yy, column::stress_zz,
+                                   column::stress_xy, column::stress_yz, column::stress_zx};
+
+// dev(Q):H0/|H0| of every row, Q from the tensor's columns (divided by the column `scale`, if
+// given). Empty when a column is missing.
+std::vector<double> path_components(const SourcedSeries& table, const TensorColumns& columns,
                                     const std::string& unit, const std::string& scale) {
   const auto& names = table.series.names;
-  const char* components[] = {"xx", "yy", "zz", "xy", "yz", "zx"};
   std::vector<std::vector<double>> q;
-  for (const char* c : components) {
-    const std::string name = prefix + "_" + c;
-    if (std::find(names.begin(), names.end(), name) == names.end()) return {};
-    q.push_back(checked_column(table, name, unit));
+  for (const Column& c : columns) {
+    if (std::find(names.begin(), names.end(), c.name) == names.end()) return {};
+    q.push_back(checked_column(table, c.name, unit));
   }
   std::vector<double> divisor(q[0].size(), 1.0);
   if (!scale.empty()) {
@@ -446,8 +452,8 @@ ModuliData read_moduli(const std::vector<SourcedSeries>& tables) {
     append(first, column::first_anisotropy_modulus);
     append(second, column::second_anisotropy_modulus);
     append(shear, column::octahedral_shear_modulus);
-    const auto fabric_path = path_components(table, "fabric", "1", "");
-    const auto stress_path = path_components(table, "stress", "Pa", column::stiffness_scale);
+    const auto fabric_path = path_components(table, kFabricColumns, "1", "");
+    const auto stress_path = path_components(table, kStressColumns, "Pa", column::stiffness_scale);
     with_path = with_path && !fabric_path.empty() && !stress_path.empty();
     path_fabric.insert(path_fabric.end(), fabric_path.begin(), fabric_path.end());
     path_stress.insert(path_stress.end(), stress_path.begin(), stress_path.end());
@@ -578,10 +584,11 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
   // magnitude carries the preparation's random anisotropy off the path (docs/model.md).
   const bool path = fixed_inputs && d.path_fabric.size() == d.bulk.size();
   if (fixed_inputs && !path)
-    calibration.notes.push_back(what +
-                                ": the tables hold no fabric and stress tensors (fabric_xx ..., "
-                                "stress_xx ..., stiffness_scale); a_I, a_II and g_I read the "
-                                "magnitudes F_dev and sigma*_dev instead of the path components");
+    calibration.notes.push_back(
+        what + ": the tables hold no fabric and stress tensors (" + column::fabric_xx.name +
+        " ..., " + column::stress_xx.name + " ..., " + column::stiffness_scale.name +
+        "); a_I, a_II and g_I read the magnitudes F_dev and sigma*_dev instead of the path "
+        "components");
   const VectorXd& fabric_dev = path ? d.path_fabric : d.deviatoric_fabric;
   const VectorXd& stress_dev = path ? d.path_stress : d.deviatoric_stress;
   const std::string reading = path ? " along the path" : "";

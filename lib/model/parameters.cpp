@@ -613,8 +613,9 @@ std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
     return out.str();
   };
   std::ostringstream out;
-  out << "quantity,calibration,value,standard_error,fitted,held,counted,paper_table,paper_text,"
-         "paper_value,paper_error,paper_approximate,paper_high,verdict\n";
+  out << "quantity,calibration," << column::value.name << "," << column::standard_error.name
+      << ",fitted,held,counted,paper_table,paper_text,paper_value,paper_error,paper_approximate,"
+         "paper_high,verdict\n";
   for (const auto& r : rows) {
     const auto& p = r.reference;
     out << quote(r.quantity) << "," << quote(r.calibration) << "," << number(r.value) << ","

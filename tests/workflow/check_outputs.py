@@ -26,6 +26,10 @@ FIGURES = [f"{fid}_{entry['name']}" for fid, entry in FIGURE_TABLE.items()]
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from check_xdmf import problems_of as sidecar_problems  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "workflow", "scripts"))
+from columns import COL  # noqa: E402
+
 
 def main():
     res = sys.argv[1]
@@ -166,7 +170,7 @@ def ensemble_problems(res, count, need, params, table_csv):
     def pooled_table(path):
         with open(path) as f:
             rows = list(csv.DictReader(f))
-        columns = {"quantity", "calibration", "value", "standard_error", "fitted", "verdict",
+        columns = {"quantity", "calibration", COL.value, COL.standard_error, "fitted", "verdict",
                    "pooled_fit", "realizations", "paper_table", "paper_text"}
         if not rows or not columns <= set(rows[0]):
             return f"columns {sorted(rows[0]) if rows else []}, expected {sorted(columns)}"

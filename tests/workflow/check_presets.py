@@ -10,9 +10,13 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "workflow", "scripts"))
+from columns import COL  # noqa: E402
+
 TOP = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 SCRIPT = os.path.join(TOP, "workflow", "scripts", "presets.py")
-HEADER = ["quantity", "calibration", "value", "standard_error", "fitted", "held", "counted",
+HEADER = ["quantity", "calibration", COL.value, COL.standard_error, "fitted", "held", "counted",
           "paper_table", "paper_text", "paper_value", "paper_error", "paper_approximate",
           "paper_high", "verdict"]
 

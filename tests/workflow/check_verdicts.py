@@ -20,10 +20,10 @@ def main(path):
         rows = list(csv.DictReader(f))
     problems, checked = [], 0
     for row in rows:
-        if row["verdict"] in ("", "input") or not row["value"] or not row["paper_value"]:
+        value, error = row[common.COL.value], row[common.COL.standard_error]
+        if row["verdict"] in ("", "input") or not value or not row["paper_value"]:
             continue
-        error = float(row["standard_error"]) if row["standard_error"] else 0.0
-        ours = common.paper_verdict(float(row["value"]), error, row)
+        ours = common.paper_verdict(float(value), float(error) if error else 0.0, row)
         checked += 1
         if ours != row["verdict"]:
             problems.append(f"{row['quantity']} ({row['calibration']}): fit says "

@@ -22,6 +22,7 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 smk = common.smk_setup()
+COL = common.COL
 
 
 def write(path, text):
@@ -86,8 +87,8 @@ for i, row in enumerate(table):
            for o in others):
         raise common.WorkflowDataError(f"{smk.input.realization_tables}: rows differ from "
                                        f"{smk.input.pooled_table} at {row['quantity']}")
-    values = [number(o["value"]) for o in others]
-    pooled_value = number(row["value"])
+    values = [number(o[COL.value]) for o in others]
+    pooled_value = number(row[COL.value])
     # Calibration free fits each series alone: the pooled fit's value at a volume fraction is
     # one realization's, so the realizations' mean stands for it.
     if row["calibration"] == "free" and "(series at" in row["fitted"] and None not in values:
@@ -102,8 +103,8 @@ for i, row in enumerate(table):
     if error is not None and row["paper_value"] and row["verdict"] not in ("", "input"):
         verdict = common.paper_verdict(pooled_value, error, row)
     shown = ["%.4g" % v if v is not None else o["fitted"] for v, o in zip(values, others)]
-    rows.append({**row, "value": "" if pooled_value is None else repr(pooled_value),
-                 "standard_error": "" if error is None else repr(error), "fitted": fitted,
+    rows.append({**row, COL.value: "" if pooled_value is None else repr(pooled_value),
+                 COL.standard_error: "" if error is None else repr(error), "fitted": fitted,
                  "pooled_fit": row["fitted"], "realizations": "; ".join(shown),
                  "verdict": verdict})
 text = io.StringIO()
@@ -123,7 +124,7 @@ lines = "".join("| " + " | ".join(r[k] for k in ("quantity", "calibration", "fit
                                                  "paper_text")) + " |\n" for r in rows)
 count = {}
 for r in rows:
-    if r["counted"] == "1" and r["held"] != "1" and r["value"] and r["paper_value"]:
+    if r["counted"] == "1" and r["held"] != "1" and r[COL.value] and r["paper_value"]:
         agree, compared = count.get(r["calibration"], (0, 0))
         count[r["calibration"]] = (agree + (r["verdict"] == "yes"), compared + 1)
 summary = ("\nAgree with the paper (within twice the combined standard error, or 10 % where the "

@@ -44,7 +44,7 @@ def read_run(directory):
         rows = list(csv.DictReader(f))
     with open(bench_path, newline="") as f:
         jobs = list(csv.DictReader(f))
-    needed = {"quantity", "calibration", "value", "standard_error", "held", "counted",
+    needed = {"quantity", "calibration", common.COL.value, common.COL.standard_error, "held", "counted",
               "paper_value", "paper_error", "paper_approximate", "paper_high", "verdict"}
     if rows and not needed <= set(rows[0]):
         raise common.WorkflowDataError(f"{table_path}: columns {sorted(rows[0])} lack "
@@ -56,12 +56,12 @@ def read_run(directory):
 
     quantities = {}
     for row in rows:
-        value = number(row["value"])
+        value = number(row[common.COL.value])
         if (value is None or not math.isfinite(value) or row["held"] == "1"
                 or row["counted"] != "1" or not row["paper_value"]):
             continue
         quantities[(row["quantity"], row["calibration"])] = {
-            "value": value, "error": number(row["standard_error"]),
+            "value": value, "error": number(row[common.COL.standard_error]),
             "paper": number(row["paper_value"]), "paper_error": number(row["paper_error"]),
             "paper_high": number(row["paper_high"]),
             "approximate": row["paper_approximate"] == "1", "verdict": row["verdict"]}

@@ -165,8 +165,10 @@ TEST(Parameters, ComparisonOfSeveralCalibrationsCountsTheirAgreements) {
   EXPECT_NE(agreement_count(rows).find("ours "), std::string::npos);
   const std::string csv = comparison_csv(rows);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "quantity,calibration,value,standard_error,fitted,held,counted,paper_table,paper_text,"
-            "paper_value,paper_error,paper_approximate,paper_high,verdict");
+            "quantity,calibration," + std::string(column::value) + "," +
+                std::string(column::standard_error) +
+                ",fitted,held,counted,paper_table,paper_text,paper_value,paper_error,"
+                "paper_approximate,paper_high,verdict");
 }
 
 }  // namespace
