@@ -876,30 +876,50 @@ void fit_shear(const std::vector<SourcedSeries>& series, const CalibrationOption
   }
   for (const auto& group : groups) {
     const ShearCurve all = mean_curve(group);
-    std::vector<Eigen::Index> rise;
-    for (Eigen::Index i = 0; i < all.strain.size(); ++i)
-      if (!over_the_rise || all.strain[i] <= options.rise_strain_limit) rise.push_back(i);
-    const std::string description =
-        all.source +
-        (group.size() > 1 ? " (mean of " + std::to_string(group.size()) + " series)"
-                          : std::string()) +
-        ", " + std::to_string(rise.size()) + " of " + std::to_string(all.strain.size()) + " rows" +
-        (over_the_rise ? " (the rise, eps_dev <= " + format_number(options.rise_strain_limit) + ")"
-                       : std::string());
-    const VectorXd strain = all.strain(rise);
-    const std::string window = over_the_rise ? " over the rise" : "";
-    NamedFit stress{"stress_ratio_evolution",
-                    "s_dev = s_dev^max - (s_dev^max - s_dev^0) exp(-beta_s eps_dev)" + window,
-                    description,
-                    fit_growth(strain, all.ratio(rise), all.source + ": s_dev vs eps_dev" + window,
-                               {"s_dev_max", "s_dev_initial", "beta_s"}),
-                    all.volume_fraction};
-    NamedFit structure{
-        "deviatoric_fabric_evolution",
-        "F_dev = F_dev^max - (F_dev^max - F_dev^0) exp(-beta_F eps_dev)" + window, description,
-        fit_growth(strain, all.fabric(rise), all.source + ": F_dev vs eps_dev" + window,
-                   {"F_dev_max", "F_dev_initial", "beta_F"}),
-        all.volume_fraction};
+    std::vector<Eigen::Index> rise, whole;
+    for (Eigen::Index i = 0; i < all.strain.size(); ++i) {
+      whole.push_back(i);
+      if (all.strain[i] <= options.rise_strain_limit) rise.push_back(i);
+    }
+    const std::string source =
+        all.source + (group.size() > 1 ? " (mean of " + std::to_string(group.size()) + " series)"
+                                       : std::string());
+    // Over the rise, then, where the rise does not determine the saturation, over the whole series:
+    // a curve that has not bent within the window (rate x window < 2, less than 86 % of the way
+    // to saturation; at N = 1000 a noisy rise can be nearly straight) or a fit that does not
+    // converge leaves the saturation and the rate unidentified, and extrapolates them anywhere.
+    const auto fit_evolution = [&](const std::string& name, const std::string& quantity,
+                                   const VectorXd& values,
+                                   const std::vector<std::string>& parameters) {
+      const std::string equation = quantity + " = " + quantity + "^max - (" + quantity + "^max - " +
+                                   quantity + "^0) exp(-" + parameters[2] + " eps_dev)";
+      const auto over = [&](const std::vector<Eigen::Index>& rows, const std::string& window) {
+        return NamedFit{
+            name, equation + window,
+            source + ", " + std::to_string(rows.size()) + " of " +
+                std::to_string(all.strain.size()) + " rows" + window,
+            fit_growth(all.strain(rows), values(rows),
+                       all.source + ": " + quantity + " vs eps_dev" + window, parameters),
+            all.volume_fraction};
+      };
+      if (!over_the_rise) return over(whole, "");
+      NamedFit fit =
+          over(rise, " (the rise, eps_dev <= " + format_number(options.rise_strain_limit) + ")");
+      const double bend = fit.result.value[2] * options.rise_strain_limit;
+      if (fit.result.flag == FitFlag::not_converged || !(bend >= 2.0)) {
+        calibration.notes.push_back(
+            source + ": " + quantity + " over the rise eps_dev <= " +
+            format_number(options.rise_strain_limit) + " does not determine its saturation (" +
+            parameters[2] + " x window = " + format_number(bend) + ", flag " +
+            to_string(fit.result.flag) + "); fitted over the whole series instead");
+        fit = over(whole, " (the whole series: the rise did not bend, see notes)");
+      }
+      return fit;
+    };
+    const NamedFit stress = fit_evolution("stress_ratio_evolution", "s_dev", all.ratio,
+                                          {"s_dev_max", "s_dev_initial", "beta_s"});
+    const NamedFit structure = fit_evolution("deviatoric_fabric_evolution", "F_dev", all.fabric,
+                                             {"F_dev_max", "F_dev_initial", "beta_F"});
     const ShearEvolution evolution{all.volume_fraction, stress.result["s_dev_max"],
                                    structure.result["F_dev_max"], structure.result["beta_F"]};
     if (over_the_rise)

@@ -534,7 +534,8 @@ std::vector<ComparisonRow> paper_comparison(const std::vector<Calibration>& cali
   for (const Quantity& q : quantities)
     for (const Calibration& c : calibrations) {
       const Cell cell = q.cell(c);
-      if (!cell.value && cell.text.empty()) continue;  // not reported by this calibration
+      // Not reported by this calibration (a row beside a quantity that it does not compute).
+      if (!cell.value && (cell.text.empty() || !q.counted)) continue;
       ComparisonRow row{q.name,       to_string(c.mode), cell.value,   cell.error,
                         cell.text,    cell.held,         q.counted,    q.paper_table,
                         q.paper_text, q.reference,       std::string()};

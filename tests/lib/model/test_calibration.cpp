@@ -465,6 +465,31 @@ TEST(Calibration, RiseWindowRecoversTheRateOfACurveWithAnOvershoot) {
   EXPECT_TRUE(free.curves.empty());
 }
 
+// A rise that has not bent within the window (rate 3 over eps_dev <= 0.1: 26 % of the way to
+// saturation) cannot determine the saturation; the fit then takes the whole series, with a note.
+TEST(Calibration, ARiseThatDoesNotBendIsFittedOverTheWholeSeries) {
+  Series s;
+  for (const Column& c : {column::deviatoric_strain, column::volume_fraction, column::stress_ratio,
+                          column::deviatoric_fabric})
+    s.add_column(c);
+  for (int i = 0; i <= 400; ++i) {
+    const double e = 0.4 * i / 400.0;
+    const double value = 0.3 * (1 - std::exp(-3.0 * e));
+    s.append_row({e, 0.78, value, value});
+  }
+  const Calibration ours =
+      calibrate({}, {}, {SourcedSeries{"slow.h5", s}}, in_mode(CalibrationMode::ours));
+  EXPECT_NEAR(ours.model.evolution[0].fabric_rate, 3.0, 1e-6);
+  EXPECT_NEAR(ours.model.evolution[0].deviatoric_fabric_max, 0.3, 1e-9);
+  EXPECT_NE(ours.find("deviatoric_fabric_evolution")->data.find("the whole series"),
+            std::string::npos);
+  bool noted = false;
+  for (const auto& note : ours.notes)
+    noted = noted || (note.find("slow.h5: F_dev over the rise") != std::string::npos &&
+                      note.find("does not determine its saturation") != std::string::npos);
+  EXPECT_TRUE(noted);
+}
+
 // The realizations' series at one volume fraction are averaged before the fit (one entry, the
 // count recorded); mode free fits each series alone.
 TEST(Calibration, SeriesAtOneVolumeFractionAreAveragedBeforeTheRiseFit) {
