@@ -97,6 +97,11 @@ set_tests_properties(xdmf_paraview PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LA
 add_test(NAME setup_packages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_packages.py
                                      ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(setup_packages PROPERTIES TIMEOUT 60 LABELS setup)
+# A configure with the opt-in parts asked for succeeds on any machine and names what it left out
+# (a half-installed MPI, as Debian's lammps leaves it, never fails the configure step).
+add_test(NAME configure_optional
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/configure_optional.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(configure_optional PROPERTIES TIMEOUT 120 LABELS setup)
 
 # --- workflow smoke test (owner: workflow; tests/workflow/smoke.sh) ------------------------------
 # Runs the whole Snakemake DAG on config/tiny.yaml into a temporary folder and checks every
