@@ -77,6 +77,10 @@ std::vector<double> checked_column(const SourcedSeries& s, const std::string& na
 
 namespace {
 
+VectorXd as_vector(const std::vector<double>& values) {
+  return Eigen::Map<const VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
 VectorXd pick(const std::vector<double>& values, const std::vector<std::size_t>& rows) {
   VectorXd out(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i) out[static_cast<Eigen::Index>(i)] = values[rows[i]];
@@ -117,6 +121,16 @@ std::vector<double> log_grid(double low, double high, int n) {
   std::vector<double> grid;
   for (int i = 0; i < n; ++i) grid.push_back(low * std::pow(high / low, double(i) / (n - 1)));
   return grid;
+}
+
+// Every parameter of `names`: the fitted value where `r` fitted it, the start where it was held.
+VectorXd full_values(const std::vector<std::string>& names, const VectorXd& start,
+                     const FitResult& r) {
+  VectorXd out = start;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (std::find(r.names.begin(), r.names.end(), names[i]) != r.names.end())
+      out[static_cast<Eigen::Index>(i)] = r[names[i]];
+  return out;
 }
 
 // The problem with the parameters named in `held` kept at their initial values: a fit of the
@@ -465,28 +479,18 @@ ModuliData read_moduli(const std::vector<SourcedSeries>& tables) {
       throw Error("moduli tables (" + description + "): row " + std::to_string(i) + " has " +
                   column::bulk_modulus.name + " " + format_number(bulk[i]) +
                   ", expected > 0 (a jammed state); the ratios A/B, G/B need it");
-  const auto v = [](std::vector<double>& values) {
-    return VectorXd(Eigen::Map<VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
-  };
-  return {v(strain),
-          v(nu),
-          v(fabric),
-          v(deviatoric_fabric),
-          v(deviatoric_stress),
-          v(bulk),
-          v(first),
-          v(second),
-          v(shear),
-          v(path_fabric),
-          v(path_stress),
+  return {as_vector(strain),
+          as_vector(nu),
+          as_vector(fabric),
+          as_vector(deviatoric_fabric),
+          as_vector(deviatoric_stress),
+          as_vector(bulk),
+          as_vector(first),
+          as_vector(second),
+          as_vector(shear),
+          as_vector(path_fabric),
+          as_vector(path_stress),
           description + " (" + std::to_string(bulk.size()) + " rows)"};
-}
-
-// F_v^min of Eq. (iso_GB) in modes paper and ours: "the volumetric fabric at the jamming
-// transition" (section 4.3), Eq. (Fveqn) at nu_c, g3 nu_c C0 (1 - phi_c), with the calibration's
-// g3 and nu_c (the paper's in mode paper) and C0, phi_c of the compression branch.
-double jamming_fabric(const CompressionRelations& c, double jamming_volume_fraction) {
-  return c.g3 * jamming_volume_fraction * c.coordination_at_jamming * (1 - c.rattlers_at_jamming);
 }
 
 void fit_moduli(const std::vector<SourcedSeries>& tables,
@@ -622,6 +626,8 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
   // carry a small sigma*_dev F_dev, which biases the first step otherwise. In modes paper and
   // ours F_v^min is the jamming fabric, held: five nearly isotropic states determine the curve
   // of Eq. (iso_GB), not its three parameters each.
+  // F_v^min: the jamming fabric with the calibration's g3 and nu_c (the paper's in mode paper) and
+  // C0, phi_c of the compression branch.
   std::optional<double> fabric_min;
   if (fixed_inputs && compression)
     fabric_min =
@@ -671,13 +677,10 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
   if (fabric_min) held.insert("fabric_min");
   const std::string held_text =
       fabric_min ? "; F_v^min = " + format_number(*fabric_min) + " held (the jamming fabric)" : "";
+  const std::vector<std::string> shear_names{"ratio_max", "fabric_min", "fabric_scale", "g_I"};
   const auto shear_modulus_of = [&](const FitResult& r, const VectorXd& start) {
-    const auto get = [&](const std::string& name, Eigen::Index index) {
-      const auto& names = r.names;
-      return std::find(names.begin(), names.end(), name) != names.end() ? r[name] : start[index];
-    };
-    return ShearModulusParameters{get("ratio_max", 0), get("fabric_min", 1), get("fabric_scale", 2),
-                                  get("g_I", 3)};
+    const VectorXd p = full_values(shear_names, start, r);
+    return ShearModulusParameters{p[0], p[1], p[2], p[3]};
   };
   FitResult iso;
   try {
@@ -704,7 +707,7 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
         "Eq. (G) with (G/B)_ini from Eq. (iso_GB); F_v^min, F_v^alpha held (see notes)",
         d.description,
         fit_holding({what + ": G/B vs sigma*_dev F_dev" + reading + ", F_v^min and F_v^alpha held",
-                     {"ratio_max", "fabric_min", "fabric_scale", "g_I"},
+                     shear_names,
                      start,
                      ratio,
                      {},
@@ -715,11 +718,7 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
     calibration.fits.push_back(fit);
     return;
   }
-  VectorXd iso_full = initial;
-  for (std::size_t i = 0; i < iso.names.size(); ++i)
-    iso_full[iso.names[i] == "ratio_max"    ? 0
-             : iso.names[i] == "fabric_min" ? 1
-                                            : 2] = iso.value[static_cast<Eigen::Index>(i)];
+  const VectorXd iso_full = full_values({"ratio_max", "fabric_min", "fabric_scale"}, initial, iso);
   const VectorXd reduction =
       ratio_model(iso_full, d.fabric, VectorXd::Zero(d.fabric.size())) - ratio;
   const FitResult g_I =
@@ -732,7 +731,7 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
       "Eq. (G) with (G/B)_ini from Eq. (iso_GB)" + held_text,
       d.description,
       fit_holding({what + ": G/B vs F_v and sigma*_dev F_dev" + reading + " (Eqs. (iso_GB), (G))",
-                   {"ratio_max", "fabric_min", "fabric_scale", "g_I"},
+                   shear_names,
                    start,
                    ratio,
                    {},
@@ -786,11 +785,7 @@ ShearCurve read_shear(const SourcedSeries& s) {
     throw Error(s.source + ": column '" + column::volume_fraction.name + "' varies from " +
                 format_number(*low) + " to " + format_number(*high) +
                 "; expected one isochoric shear series");
-  const auto v = [](const std::vector<double>& values) {
-    return VectorXd(
-        Eigen::Map<const VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
-  };
-  return {s.source, nu.front(), v(strain), v(ratio), v(fabric)};
+  return {s.source, nu.front(), as_vector(strain), as_vector(ratio), as_vector(fabric)};
 }
 
 // y(x) at x_at by linear interpolation; x strictly increasing and x_at within its range.
@@ -825,13 +820,9 @@ ShearCurve mean_curve(const std::vector<ShearCurve>& curves) {
     ratio.push_back(r / double(curves.size()));
     fabric.push_back(f / double(curves.size()));
   }
-  const auto v = [](const std::vector<double>& values) {
-    return VectorXd(
-        Eigen::Map<const VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
-  };
-  mean.strain = v(strain);
-  mean.ratio = v(ratio);
-  mean.fabric = v(fabric);
+  mean.strain = as_vector(strain);
+  mean.ratio = as_vector(ratio);
+  mean.fabric = as_vector(fabric);
   return mean;
 }
 

@@ -427,7 +427,7 @@ std::vector<ComparisonRow> paper_comparison(const std::vector<Calibration>& cali
     const double nu_c = c.model.bulk && c.mode == CalibrationMode::paper
                             ? c.model.bulk->jamming_volume_fraction
                             : r.jamming_volume_fraction;
-    const double value = r.g3 * nu_c * r.coordination_at_jamming * (1 - r.rattlers_at_jamming);
+    const double value = jamming_fabric(r, nu_c);
     std::vector<ErrorFactor> factors{{"isotropic_fabric_scale", "g3", false},
                                      {"compression_branch", "C0", false},
                                      {"compression_branch", "phi_c", true}};
@@ -444,8 +444,7 @@ std::vector<ComparisonRow> paper_comparison(const std::vector<Calibration>& cali
     // own nu_c of Eq. (B) in the paper's way, as F_v^min: then B^min = p0 C0 (1 - phi_c)).
     const double fabric_nu_c =
         c.mode == CalibrationMode::paper ? b.jamming_volume_fraction : r.jamming_volume_fraction;
-    const double value = b.p0 * r.coordination_at_jamming * (1 - r.rattlers_at_jamming) *
-                         fabric_nu_c / b.jamming_volume_fraction;
+    const double value = b.p0 * jamming_fabric(r, fabric_nu_c) / (b.g3 * b.jamming_volume_fraction);
     const double error = value * relative_error(c, {{column::bulk_modulus.name, "p0", false},
                                                     {"compression_branch", "C0", false},
                                                     {"compression_branch", "phi_c", true}});

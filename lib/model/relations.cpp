@@ -33,6 +33,11 @@ double isotropic_fabric(const CompressionRelations& c, double volume_fraction) {
          (1.0 - rattler_fraction(c, volume_fraction));
 }
 
+double jamming_fabric(const CompressionRelations& c, double jamming_volume_fraction) {
+  // Eq. (Fveqn) at jamming
+  return c.g3 * jamming_volume_fraction * c.coordination_at_jamming * (1.0 - c.rattlers_at_jamming);
+}
+
 double isotropic_fabric_log_slope(const CompressionRelations& c, double volume_fraction) {
   // ln F_v = ln g3 + ln nu + ln C* + ln(1 - phi_r); multiply d/dnu by nu.
   const double y = distance_from_jamming(c, volume_fraction);

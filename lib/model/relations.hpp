@@ -26,6 +26,9 @@ struct CompressionRelations {
 double corrected_coordination_number(const CompressionRelations& c, double volume_fraction);
 double rattler_fraction(const CompressionRelations& c, double volume_fraction);
 double isotropic_fabric(const CompressionRelations& c, double volume_fraction);
+// F_v at the jamming transition, Eq. (Fveqn) with C* = C0 and phi_r = phi_c: g3 nu_c C0 (1 - phi_c)
+// ("F_v^min", section 4.3), at a given nu_c (the branch's own, or the nu_c of Eq. (B)).
+double jamming_fabric(const CompressionRelations& c, double jamming_volume_fraction);
 // d ln F_v / d(-eps_v) = nu d ln F_v / d nu, from Eq. (Fveqn) and the two fits above
 // (analytic). This is the fabric term of Eq. (B) and the rate at which F_v
 // follows a volumetric strain in the incremental model.

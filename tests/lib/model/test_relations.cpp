@@ -81,5 +81,15 @@ TEST(Relations, SaturatingGrowthAndDecay) {
   EXPECT_DOUBLE_EQ(volume_fraction_decay({0.2, 3.0, 0.658}, 0.658 * 1.1), 0.2 * std::exp(-0.3));
 }
 
+// The paper's F_v^min = 4.2 "with nu_c = 0.658, C* = 6, and phi_r = phi_c = 0.13" (g3 = 1.22), and
+// at the branch's own nu_c the jamming fabric is Eq. (Fveqn) there.
+TEST(Relations, JammingFabricIsEquationFveqnAtJamming) {
+  EXPECT_NEAR(jamming_fabric(truth.compression, 0.658), 1.22 * 0.658 * 6.0 * 0.87, 1e-12);
+  EXPECT_NEAR(jamming_fabric(truth.compression, 0.658), 4.2, 0.02);
+  const double nu_c = truth.compression.jamming_volume_fraction;
+  EXPECT_NEAR(jamming_fabric(truth.compression, nu_c), isotropic_fabric(truth.compression, nu_c),
+              1e-12);
+}
+
 }  // namespace
 }  // namespace anisogran::model
