@@ -143,4 +143,12 @@ set_tests_properties(column_names PROPERTIES TIMEOUT 60 LABELS workflow)
 # The presets' Table-1-against-cost comparison (workflow/scripts/presets.py) on made-up runs.
 add_test(NAME workflow_presets COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/check_presets.py)
 set_tests_properties(workflow_presets PROPERTIES TIMEOUT 60 LABELS workflow)
+# The committed reference results (results/reference/<name>/: long runs kept with their
+# provenance by workflow/scripts/keep_reference.py) are complete, parse, and come from an ancestor
+# of HEAD; first the checker on a made-up run (tests/workflow/check_reference.py).
+add_test(NAME reference_results COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/check_reference.py)
+set_tests_properties(reference_results PROPERTIES TIMEOUT 60 LABELS workflow)
+# The convergence-in-N table and figures (workflow/scripts/n_series.py) on made-up runs.
+add_test(NAME workflow_n_series COMMAND ${PROJECT_SOURCE_DIR}/tests/workflow/check_n_series.py)
+set_tests_properties(workflow_n_series PROPERTIES TIMEOUT 60 LABELS workflow)
 # --- end of workflow smoke test ------------------------------------------------------------------

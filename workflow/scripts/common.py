@@ -394,6 +394,23 @@ def start(snakemake):
     )
 
 
+def write_text(path, text):
+    """Writes text to path through a temporary and a rename (never a half-written file)."""
+    temporary = f"{path}.tmp{os.getpid()}"
+    with open(temporary, "w", newline="") as f:
+        f.write(text)
+    os.replace(temporary, path)
+
+
+def save_figure(fig, stem, extensions=("png", "pdf")):
+    """fig as stem.png and stem.pdf, each through a temporary and a rename."""
+    for key in extensions:
+        path = f"{stem}.{key}"
+        temporary = f"{path}.tmp{os.getpid()}.{key}"
+        fig.savefig(temporary)
+        os.replace(temporary, path)
+
+
 def save(fig, snakemake, title=None):
     if title:
         fig.suptitle(title, fontsize=10)
@@ -404,9 +421,7 @@ def save(fig, snakemake, title=None):
     for key in ("png", "pdf"):
         path = getattr(snakemake.output, key)
         os.makedirs(os.path.dirname(path), exist_ok=True)
-        temporary = f"{path}.tmp{os.getpid()}.{key}"
-        fig.savefig(temporary)
-        os.replace(temporary, path)
+        save_figure(fig, path[: -len(key) - 1], (key,))
     plt.close(fig)
     print("wrote", snakemake.output.png, snakemake.output.pdf)
 

@@ -34,7 +34,10 @@ def number(text):
     return float(text) if text not in ("", None) else None
 
 
-def read_run(directory):
+def read_run(directory, counted_only=True):
+    """A finished run's (or a reference folder's) Table 1 and cost: its quantities with a paper
+    value, by (quantity, calibration), leaving out held ones and, with counted_only, those the
+    count leaves out (a_I and a_II against the magnitude F_dev)."""
     table_path = os.path.join(directory, "fit", "table.csv")
     bench_path = os.path.join(directory, "benchmarks.csv")
     for path in (table_path, bench_path):
@@ -58,13 +61,14 @@ def read_run(directory):
     for row in rows:
         value = number(row[common.COL.value])
         if (value is None or not math.isfinite(value) or row["held"] == "1"
-                or row["counted"] != "1" or not row["paper_value"]):
+                or (counted_only and row["counted"] != "1") or not row["paper_value"]):
             continue
         quantities[(row["quantity"], row["calibration"])] = {
             "value": value, "error": number(row[common.COL.standard_error]),
             "paper": number(row["paper_value"]), "paper_error": number(row["paper_error"]),
             "paper_high": number(row["paper_high"]),
-            "approximate": row["paper_approximate"] == "1", "verdict": row["verdict"]}
+            "approximate": row["paper_approximate"] == "1", "verdict": row["verdict"],
+            "counted": row["counted"] == "1"}
     return {"name": os.path.basename(os.path.normpath(directory)), "quantities": quantities,
             "cpu_s": sum(seconds(j) for j in jobs), "jobs": len(jobs)}
 
@@ -74,13 +78,6 @@ def relative(value, error, reference, reference_error):
     deviation = (value - reference) / abs(reference)
     variance = sum((e or 0.0) ** 2 for e in (error, reference_error))
     return deviation, math.sqrt(variance) / abs(reference)
-
-
-def write(path, text):
-    temporary = f"{path}.tmp{os.getpid()}"
-    with open(temporary, "w", newline="") as f:
-        f.write(text)
-    os.replace(temporary, path)
 
 
 def main():
@@ -117,7 +114,7 @@ def main():
                             "within_uncertainty_of_reference": "yes" if converged else "no"})
     os.makedirs(args.out, exist_ok=True)
     lines = [",".join(records[0])] + [",".join(f'"{v}"' for v in r.values()) for r in records]
-    write(os.path.join(args.out, "presets.csv"), "\n".join(lines) + "\n")
+    common.write_text(os.path.join(args.out, "presets.csv"), "\n".join(lines) + "\n")
 
     by = {(r["run"], r["quantity"], r["calibration"]): r for r in records}
     text = ""
@@ -150,7 +147,7 @@ def main():
             agree = sum(r["agrees_with_paper"] == "yes" for r in mine)
             counts.append(f"{calibration} {agree} of {len(mine)}")
         text += f"- {run['name']}: " + "; ".join(counts) + "\n"
-    write(os.path.join(args.out, "presets.md"), text)
+    common.write_text(os.path.join(args.out, "presets.md"), text)
 
     common.start(argparse.Namespace(log=None))
     columns = 4
@@ -185,11 +182,7 @@ def main():
     fig.suptitle("Table 1 by preset (cost in CPU hours) and calibration; line: the paper, "
                  "band: its tolerance", fontsize=9)
     fig.tight_layout(rect=(0, 0.03, 1, 0.97))
-    for key in ("png", "pdf"):
-        path = os.path.join(args.out, f"presets.{key}")
-        temporary = f"{path}.tmp{os.getpid()}.{key}"
-        fig.savefig(temporary)
-        os.replace(temporary, path)
+    common.save_figure(fig, os.path.join(args.out, "presets"))
     print("wrote", os.path.join(args.out, "presets.{csv,md,png,pdf}"))
 
 

@@ -1,0 +1,95 @@
+#!/usr/bin/python3
+"""workflow/scripts/n_series.py on made-up runs at three N with known numbers: one quantity per
+trend verdict (agrees at the paper's size, converges towards the paper, converges elsewhere, not
+determined), a quantity Table 1 does not count kept and marked, the counts and the cost per N it
+writes, and its errors for two runs at one N and a malformed argument.
+tests/workflow/check_n_series.py; exit 0 pass, 1 fail."""
+
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_presets import TOP, row, write_run  # noqa: E402
+
+SCRIPT = os.path.join(TOP, "workflow", "scripts", "n_series.py")
+# quantity -> paper (value, error), then (value, error, fit's verdict) at N = 1000, 2000, 9261
+CASES = {
+    "p0 (Eq. (B))": (("0.0425", ""), [("0.05", "0.001", "no (+18 %)"),
+                                       ("0.047", "0.001", "no (+11 %)"),
+                                       ("0.0426", "0.0005", "yes")]),
+    "g_I (Eq. (G))": (("130", "3"), [("100", "2", "no (-23 %)"), ("110", "2", "no (-15 %)"),
+                                      ("120", "2", "no (-7.7 %)")]),
+    "nu_c (Eq. (B))": (("0.658", ""), [("0.664", "0.0005", "no (+0.91 %)"),
+                                        ("0.6645", "0.0005", "no (+0.99 %)"),
+                                        ("0.6648", "0.0005", "no (+1 %)")]),
+    "beta_F at nu = 0.711": (("40.04", ""), [("45", "1", "no (+12 %)"), ("30", "1", "no (-25 %)"),
+                                              ("50", "1", "no (+25 %)")]),
+}
+EXPECTED_TREND = {"p0 (Eq. (B))": "agrees at the paper's size",
+                  "g_I (Eq. (G))": "converges towards the paper",
+                  "nu_c (Eq. (B))": "converges elsewhere",
+                  "beta_F at nu = 0.711": "not determined"}
+
+
+def main():
+    failures = []
+    with tempfile.TemporaryDirectory(prefix="anisogran-n-series.") as work:
+        arguments = []
+        for k, n in enumerate((1000, 2000, 9261)):
+            rows = [row(q, *CASES[q][1][k][:2], CASES[q][0][0], CASES[q][0][1],
+                        verdict=CASES[q][1][k][2]) for q in CASES]
+            magnitude = row("a_I against the magnitude F_dev", "0.8", "0.05", "1.0", "0.01",
+                            verdict="no (-20 %)")
+            magnitude[6] = "0"  # counted
+            rows.append(magnitude)
+            directory = os.path.join(work, f"n{n}")
+            write_run(directory, rows, [n / 10])
+            arguments.append(f"{n}={directory}")
+        out = os.path.join(work, "out")
+        run = subprocess.run([sys.executable, SCRIPT, *reversed(arguments), "--out", out],
+                             capture_output=True, text=True)
+        if run.returncode != 0:
+            print(run.stdout, run.stderr)
+            return 1
+        with open(os.path.join(out, "n_series.csv"), newline="") as f:
+            table = {(r["quantity"], r["particles"]): r for r in csv.DictReader(f)}
+        with open(os.path.join(out, "n_series.md")) as f:
+            markdown = f.read()
+        if len(table) != 3 * (len(CASES) + 1):
+            failures.append(f"n_series.csv has {len(table)} rows, expected {3 * (len(CASES) + 1)}")
+        got = table.get(("g_I (Eq. (G))", "2000"), {})
+        if got.get("value") != "110" or got.get("relative_deviation") != "%.4f" % (-20 / 130):
+            failures.append(f"g_I at N = 2000: {got}")
+        if table.get(("p0 (Eq. (B))", "9261"), {}).get("cpu_time_s") != "926":
+            failures.append(f"cpu time at 9261: {table.get(('p0 (Eq. (B))', '9261'))}")
+        for quantity, trend in EXPECTED_TREND.items():
+            line = next((l for l in markdown.splitlines() if l.startswith(f"| {quantity} |")), "")
+            if f"| {trend} (" not in line:
+                failures.append(f"{quantity}: trend line {line!r}, expected {trend!r}")
+        for text in ("| a_I against the magnitude F_dev (not counted) |",
+                     "N = 1000: 0 of 4; N = 2000: 0 of 4; N = 9261: 1 of 4",
+                     "| 9261 | ? | 1 | 0.26 |"):
+            if text not in markdown:
+                failures.append(f"n_series.md lacks {text!r}")
+        for group in ("jamming", "anisotropy", "shear_modulus", "shear_evolution"):
+            for ext in ("png", "pdf"):
+                path = os.path.join(out, f"n_series_{group}.{ext}")
+                if not os.path.isfile(path) or not os.path.getsize(path):
+                    failures.append(f"{path} missing or empty")
+        for bad, message in (([arguments[0], arguments[0]], "two runs at the same N"),
+                             ([f"many={work}/n1000"], "expected N=DIRECTORY")):
+            broken = subprocess.run([sys.executable, SCRIPT, *bad, "--out", out],
+                                    capture_output=True, text=True)
+            if broken.returncode == 0 or message not in broken.stderr:
+                failures.append(f"{bad}: exit {broken.returncode}, {broken.stderr!r}")
+    for f in failures:
+        print("check_n_series: FAIL", f)
+    print(f"check_n_series: {len(EXPECTED_TREND)} trends, {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

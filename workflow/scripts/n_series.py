@@ -1,0 +1,238 @@
+#!/usr/bin/env python3
+"""n_series: every Table-1 quantity against the number of particles N, from finished runs (or
+their kept reference folders) of the same preset at several N.
+
+    /usr/bin/python3 workflow/scripts/n_series.py \
+        1000=results/reference/n_series/n1000 9261=results/reference/paper_table1 \
+        --out results/reference/n_series
+
+Each run's fit/table.csv (pooled over its realizations, with the realizations' standard error
+where it has several) and benchmarks.csv (its jobs' CPU seconds) are read as presets.py reads
+them; the a_I and a_II against the magnitude F_dev (not counted in Table 1) are kept. Writes to
+--out:
+  n_series.csv   one row per quantity, calibration and N: value, error, the paper's value, fit's
+                 verdict, the relative deviation from the paper with its error, the run's CPU time
+                 and realizations (from its provenance.yaml where it has one);
+  n_series.md    per calibration a table (quantities by N) with the trend verdict, and the cost
+                 of each N;
+  n_series_<group>.png|pdf  per group of quantities (jamming, anisotropy, shear modulus, shear
+                 evolution) one panel per quantity: value against N (log axis), one colour per
+                 calibration, the paper's value as a line and its tolerance as a band.
+The trend verdict of a quantity and calibration (docs/fidelity.md):
+  agrees at the paper's size   fit's verdict at the largest N is "yes";
+  converges towards the paper  the distance from the paper falls from the smallest to the largest
+                               N by more than twice its combined error;
+  converges elsewhere          the two largest N agree within twice their combined error (the
+                               value has settled) and differ from the paper;
+  not determined               none of these (or a single N).
+"""
+import argparse
+import math
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import common  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import presets  # noqa: E402
+import yaml  # noqa: E402
+
+# groups of Table 1 by the leading symbol of the quantity's name (lib/model/parameters.cpp)
+GROUPS = [
+    ("jamming", r"^(p0|gamma_p|nu_c|F_v at|B\^min|g3|C0|phi_c)"),
+    ("anisotropy", r"^(a_I|a_II)"),
+    ("shear_modulus", r"^(g_I|\(G/B\)|F_v\^)"),
+    ("shear_evolution", r"^(s_dev|F_dev|beta_F)"),
+]
+AGREES, TOWARDS, ELSEWHERE, UNDETERMINED = ("agrees at the paper's size",
+                                            "converges towards the paper",
+                                            "converges elsewhere", "not determined")
+
+
+def group_of(quantity):
+    for name, pattern in GROUPS:
+        if re.match(pattern, quantity):
+            return name
+    return "other"
+
+
+def paper_distance(q):
+    """Signed distance of the value from the paper's value (or range), relative to the paper."""
+    low, high = q["paper"], q["paper_high"] or q["paper"]
+    nearest = high if q["value"] > high else low if q["value"] < low else q["value"]
+    return (q["value"] - nearest) / abs(low)
+
+
+def trend(points):
+    """points: [(N, quantity record)] by N; the trend verdict and a short reason."""
+    largest = points[-1][1]
+    if largest["verdict"] == "yes":
+        return AGREES, f"fit's verdict at N = {points[-1][0]}"
+    if len(points) < 2:
+        return UNDETERMINED, "one N only"
+    (n0, first), (n1, last) = points[0], points[-1]
+    d0, d1 = abs(paper_distance(first)), abs(paper_distance(last))
+    e0 = (first["error"] or 0.0) / abs(first["paper"])
+    e1 = (last["error"] or 0.0) / abs(last["paper"])
+    if d0 - d1 > 2 * math.hypot(e0, e1):
+        return TOWARDS, f"|deviation| {100 * d0:.1f} % at N = {n0}, {100 * d1:.1f} % at N = {n1}"
+    (n2, second) = points[-2]
+    step = abs(last["value"] - second["value"])
+    bound = 2 * math.hypot(last["error"] or 0.0, second["error"] or 0.0)
+    if step <= bound:
+        return ELSEWHERE, (f"N = {n2} and {n1} within {step:.3g} <= {bound:.3g}; "
+                           f"{100 * paper_distance(last):+.1f} % from the paper")
+    return UNDETERMINED, f"N = {n2} to {n1} moves {step:.3g} > {bound:.3g}"
+
+
+def realizations_of(directory):
+    path = os.path.join(directory, "provenance.yaml")
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        provenance = yaml.safe_load(f)
+    for override in provenance.get("config_overrides") or []:
+        key, _, value = override.partition("=")
+        if key == "realizations":
+            return int(value)
+    return 1
+
+
+def parse_run(text):
+    n, separator, directory = text.partition("=")
+    if not separator or not n.isdigit() or int(n) <= 0:
+        raise common.WorkflowDataError(f"run '{text}': expected N=DIRECTORY with N a positive "
+                                       "number of particles, e.g. 1000=results/n1000")
+    return int(n), directory
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("runs", nargs="+", metavar="N=DIR", help="a finished run at N particles")
+    parser.add_argument("--out", required=True, help="output directory")
+    args = parser.parse_args()
+    runs = []
+    for text in args.runs:
+        n, directory = parse_run(text)
+        run = presets.read_run(directory, counted_only=False)
+        run.update(particles=n, realizations=realizations_of(directory))
+        runs.append(run)
+    runs.sort(key=lambda r: r["particles"])
+    sizes = [r["particles"] for r in runs]
+    if len(set(sizes)) != len(sizes):
+        raise common.WorkflowDataError(f"two runs at the same N: {sizes}")
+    keys = list(dict.fromkeys(k for r in reversed(runs) for k in r["quantities"]))
+    if not keys:
+        raise common.WorkflowDataError("no Table-1 quantity in any run: " + ", ".join(args.runs))
+    calibrations = list(dict.fromkeys(c for _, c in keys))
+
+    lines = ["quantity,calibration,particles,realizations,value,standard_error,paper_value,"
+             "verdict,relative_deviation,relative_deviation_error,cpu_time_s"]
+    verdicts = {}
+    for key in keys:
+        points = [(r["particles"], r["quantities"][key]) for r in runs if key in r["quantities"]]
+        verdicts[key] = trend(points)
+        for run in runs:
+            if key not in run["quantities"]:
+                continue
+            q = run["quantities"][key]
+            deviation, error = presets.relative(q["value"], q["error"], q["paper"], q["paper_error"])
+            lines.append(",".join([
+                f'"{key[0]}"', key[1], str(run["particles"]), str(run["realizations"] or ""),
+                "%.6g" % q["value"], "" if q["error"] is None else "%.3g" % q["error"],
+                "%.6g" % q["paper"], f'"{q["verdict"]}"', "%.4f" % deviation, "%.4f" % error,
+                "%.0f" % run["cpu_s"]]))
+    os.makedirs(args.out, exist_ok=True)
+    common.write_text(os.path.join(args.out, "n_series.csv"), "\n".join(lines) + "\n")
+
+    text = "Cost of each N (CPU time of its jobs; realizations pooled in Table 1):\n\n"
+    text += "| N | realizations | jobs | CPU hours |\n|---|---|---|---|\n"
+    for run in runs:
+        text += (f"| {run['particles']} | {run['realizations'] or '?'} | {run['jobs']} | "
+                 f"{run['cpu_s'] / 3600:.2f} |\n")
+    for calibration in calibrations:
+        text += (f"\n### Calibration {calibration}\n\n| quantity | paper | "
+                 + " | ".join(f"N = {n}" for n in sizes) + " | trend |\n")
+        text += "|---|---|" + "---|" * len(sizes) + "---|\n"
+        for key in keys:
+            if key[1] != calibration:
+                continue
+            cells = []
+            paper = None
+            for run in runs:
+                q = run["quantities"].get(key)
+                if q is None:
+                    cells.append("")
+                    continue
+                paper = q["paper"]
+                cell = "%.4g" % q["value"] + (" ± %.2g" % q["error"] if q["error"] else "")
+                cells.append(cell + (" ✓" if q["verdict"] == "yes" else " ✗"))
+            verdict, reason = verdicts[key]
+            name = key[0] + ("" if runs[-1]["quantities"].get(key, {}).get("counted", True)
+                             else " (not counted)")
+            text += (f"| {name} | {paper:.4g} | " + " | ".join(cells)
+                     + f" | {verdict} ({reason}) |\n")
+        counts = []
+        for run in runs:
+            mine = [q for (name, c), q in run["quantities"].items()
+                    if c == calibration and q["counted"]]
+            counts.append(f"N = {run['particles']}: {sum(q['verdict'] == 'yes' for q in mine)} "
+                          f"of {len(mine)}")
+        text += "\nAgreements with the paper (counted quantities): " + "; ".join(counts) + "\n"
+    text += ("\n✓/✗: fit's verdict against the paper (within twice the combined standard error, "
+             "or 10 % where the paper writes ≈). Trend: workflow/scripts/n_series.py.\n")
+    common.write_text(os.path.join(args.out, "n_series.md"), text)
+
+    common.start(argparse.Namespace(log=None))
+    colours = dict(zip(calibrations, common.colours(len(calibrations))))
+    for group, _ in GROUPS + [("other", "")]:
+        names = list(dict.fromkeys(q for q, _ in keys if group_of(q) == group))
+        if not names:
+            continue
+        columns = min(4, len(names))
+        rows = math.ceil(len(names) / columns)
+        fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 2.6 * rows),
+                                 squeeze=False)
+        for ax, name in zip(axes.flat, names):
+            shown = [c for c in calibrations if (name, c) in verdicts]
+            reference = None
+            for k, calibration in enumerate(shown):
+                points = [(r["particles"], r["quantities"][(name, calibration)]) for r in runs
+                          if (name, calibration) in r["quantities"]]
+                reference = points[-1][1]
+                shift = 1.0 + 0.04 * (k - (len(shown) - 1) / 2)  # side by side on the log axis
+                ax.errorbar([n * shift for n, _ in points], [q["value"] for _, q in points],
+                            yerr=[q["error"] or 0.0 for _, q in points], fmt="o-", ms=3, lw=0.8,
+                            color=colours[calibration], capsize=2, label=calibration)
+            low, high = reference["paper"], reference["paper_high"] or reference["paper"]
+            tolerance = reference["paper_error"] or 0.0
+            band = 0.1 * abs(low) if reference["approximate"] else 2 * tolerance
+            ax.axhspan(low - band, high + band, color="0.88", zorder=0)
+            ax.axhline(low, color="crimson", lw=0.9, ls=":")
+            if high != low:
+                ax.axhline(high, color="crimson", lw=0.9, ls=":")
+            ax.set_xscale("log")
+            ax.set_xticks(sizes, [str(n) for n in sizes], fontsize=6)
+            ax.minorticks_off()
+            ax.tick_params(axis="y", labelsize=6)
+            ax.set_title(name, fontsize=8)
+            ax.set_xlabel("N", fontsize=7)
+        for ax in list(axes.flat)[len(names):]:
+            ax.set_visible(False)
+        handles, labels = axes.flat[0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="lower center", ncol=len(calibrations), fontsize=7)
+        fig.suptitle(f"Table 1 against N: {group.replace('_', ' ')} (dotted: the paper; band: "
+                     "its tolerance)", fontsize=9)
+        fig.tight_layout(rect=(0, 0.06, 1, 0.95))
+        common.save_figure(fig, os.path.join(args.out, f"n_series_{group}"))
+        plt.close(fig)
+    print("wrote", os.path.join(args.out, "n_series.{csv,md}"), "and the figures of",
+          len(sizes), "N:", sizes)
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except common.WorkflowDataError as error:
+        sys.exit(f"n_series: error: {error}")
