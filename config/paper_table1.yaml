@@ -22,4 +22,10 @@ nu_change: []
 states:
   strains: [0.003, 0.0065, 0.02, 0.05, 0.1, 0.15, 0.25, 0.31]
 relax: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-4, relax-time-step-fraction: 0.1}
-figures: [F01, F03, F06, F10, F11, F12, F13, F14]
+# F15, beyond the paper: a second cyclic test at another nu_main (0.75) with two cycles of
+# amplitude 0.075 (0.6 of accumulated eps_dev, half of F14's, so about 0.35 hours), predicted by
+# the same calibration
+cyclic_independent:
+  nu: 0.750
+  turning_points: [0.075, -0.075, 0.075, -0.075, 0.0]
+figures: [F01, F03, F06, F10, F11, F12, F13, F14, F15]

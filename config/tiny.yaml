@@ -55,4 +55,9 @@ fabric_comparison: {nu: 0.685, w: [1, 3]}
 cyclic:
   nu: 0.711
   turning_points: [0.1, -0.1, 0.0]
+# F15, the cyclic test beyond the paper: at a nu_main (its state is one the unloading writes
+# anyway), two reversals
+cyclic_independent:
+  nu: 0.75
+  turning_points: [0.05, -0.05, 0.0]
 fit: {options: {}}         # shear_nu: shear series given to fit (default nu_main)

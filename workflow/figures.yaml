@@ -8,6 +8,9 @@
 #   title    its category in Snakemake's report; the caption is workflow/report/<id>.rst
 #   input    the script's inputs: input name -> a file set of rules/figures.smk (FIGURE_FILES)
 #   output   further outputs besides the PNG and the PDF: output name -> path under results/<name>/
+#   params   the script reads these plot parameters (rules/figures.smk PLOT_PARAMS) under other
+#            names: name the script reads -> parameter
+#   needs    drawn by default only where the config sets this key (a figure beyond the paper)
 
 F01:
   name: stress
@@ -85,3 +88,11 @@ F14:
   title: F14 cyclic shear test
   input: {paper: paper_values, dem: cyclic_dem, model: cyclic_model}
   output: {comparison: cyclic_comparison.csv}
+F15:
+  name: cyclic_independent
+  script: fig_f14_cyclic.py
+  title: F15 a cyclic test beyond the paper
+  input: {dem: independent_cyclic_dem, model: independent_cyclic_model}
+  output: {comparison: cyclic_independent_comparison.csv}
+  params: {cyclic_nu: independent_cyclic_nu}
+  needs: cyclic_independent

@@ -39,6 +39,11 @@ BROKEN = [
      ["polydispersity", "20"]),
     ("unknown figure", "figures: [F01, F99]\n", [], ["figures", "F99"]),
     ("no realization", "realizations: 0\n", [], ["realizations", "0"]),
+    ("the second cyclic test at the first's nu",
+     "cyclic_independent: {nu: 0.711, turning_points: [0.1, 0.0]}\n", [],
+     ["cyclic_independent.nu", "0.711"]),
+    ("a cyclic test without its turning points", "cyclic_independent: {nu: 0.75}\n", [],
+     ["cyclic_independent", "turning_points"]),
 ]
 
 
@@ -85,6 +90,17 @@ def main():
                 message = next((line for line in output.splitlines() if "config" in line
                                 and any(w in line for w in words)), "")
                 print(f"dry_run: {what}: stopped: {message.strip()}", file=sys.stderr)
+        # F15 (the cyclic test beyond the paper) is left out where cyclic_independent is unset,
+        # and asked for without it, the run stops naming the key.
+        default = [os.path.join(CONFIG, "config.yaml")]
+        code, output = dry_run(work, default, (), ("--printshellcmds",))
+        if code != 0 or "figure_F15" in output or "figure_F14" not in output:
+            failures.append(f"config.yaml: F15 planned without cyclic_independent (exit {code})")
+        code, output = dry_run(work, default, ["figures=[F14,F15]"])
+        if code == 0 or "F15 needs the config key cyclic_independent" not in output:
+            failures.append(f"figures F15 without cyclic_independent: exit {code}\n{output[-2000:]}")
+        else:
+            print("dry_run: F15 without cyclic_independent: stopped", file=sys.stderr)
         # The scene reaches fit, whose contact law sets the form of P* (docs/model.md).
         hertz = os.path.join(CONFIG, "scenes", "hertz.yaml")
         code, output = dry_run(work, [os.path.join(CONFIG, "tiny.yaml")], [f"scene={hertz}"],

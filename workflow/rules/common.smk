@@ -131,7 +131,9 @@ def realization_seed(real):
 # The figures, by id: file name, script, report title, inputs (workflow/figures.yaml).
 with open(os.path.join(workflow.basedir, "figures.yaml")) as figures_file:
     FIGURES = yaml.safe_load(figures_file)
-ENABLED = cfg("figures", default=list(FIGURES))
+# a figure with `needs: KEY` is drawn by default only where the config sets KEY (F15, the cyclic
+# test beyond the paper, where cyclic_independent is set)
+ENABLED = cfg("figures", default=[f for f, e in FIGURES.items() if "needs" not in e or cfg(e["needs"])])
 
 # --- the grid ----------------------------------------------------------------------------------
 W_MAIN = fmt(cfg("polydispersity", default=3))
@@ -161,6 +163,28 @@ FAB_WS = [fmt(v) for v in cfg("fabric_comparison", "w", default=[1, 2, 3])]
 
 CYC_NU = fmt(cfg("cyclic", "nu", default=0.711))  # F14
 CYC_TURNING = [float(v) for v in cfg("cyclic", "turning_points", default=[0.3, -0.3, 0.0])]
+# a second cyclic test the paper did not run (F15), predicted with the same calibration
+IND_NU = fmt(cfg("cyclic_independent", "nu")) if cfg("cyclic_independent") else None
+# eps_dev turning points of each cyclic test, by its volume fraction (the tests' folders)
+CYCLIC_TURNING = {CYC_NU: CYC_TURNING}
+if IND_NU:
+    CYCLIC_TURNING[IND_NU] = [float(v) for v in cfg("cyclic_independent", "turning_points")]
+
+
+def cyclic_turning_points(nu):
+    """eps_dev the cyclic test at nu turns at (cyclic or cyclic_independent)."""
+    if nu not in CYCLIC_TURNING:
+        raise ValueError(f"no cyclic test at nu = {nu} (cyclic.nu {CYC_NU}, cyclic_independent.nu {IND_NU})")
+    return CYCLIC_TURNING[nu]
+
+
+def cyclic_model_path(nu):
+    """predict --path along the cyclic test at nu: cyclic.model_path for F14's, else the
+    increments between the turning points."""
+    if nu == CYC_NU and cfg("cyclic", "model_path"):
+        return cfg("cyclic", "model_path")
+    points = cyclic_turning_points(nu)
+    return ",".join("dev:%+g" % (b - a) for a, b in zip([0.0] + points[:-1], points))
 
 MODES = ["isotropic", "deviatoric"]
 SIGN_CHAR = {"pos": "+", "neg": "-"}
@@ -175,7 +199,7 @@ def unloading_nus(w):
     """Volume fractions at which the unloading branch of polydispersity w writes a state."""
     nus = []
     if w == W_MAIN:
-        nus.extend([*NU_MAIN, *NU_CHANGE, NU_SWEEP, CYC_NU, *LU_NUS])
+        nus.extend([*NU_MAIN, *NU_CHANGE, NU_SWEEP, *CYCLIC_TURNING, *LU_NUS])
     if w in FAB_WS:
         nus.append(FAB_NU)
     return sorted(set(nus), key=float, reverse=True)
@@ -236,6 +260,10 @@ def _check_grid():
     for fid in ENABLED:
         if fid not in FIGURES:
             problems.append(f"figures: {fid} is not a figure of workflow/figures.yaml")
+        elif "needs" in FIGURES[fid] and not cfg(FIGURES[fid]["needs"]):
+            problems.append(f"figures: {fid} needs the config key {FIGURES[fid]['needs']}")
+    if IND_NU == CYC_NU:
+        problems.append(f"cyclic_independent.nu {IND_NU} is cyclic.nu: the tests would share a folder")
     if problems:
         raise ValueError("config: " + "; ".join(problems))
 
@@ -337,6 +365,8 @@ TABLE_PREFIX = f"{RES}/fit/table"
 TABLE_FILES = [f"{TABLE_PREFIX}.md", f"{TABLE_PREFIX}.csv"]
 CYC_DEM = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{CYC_NU}/series.h5"
 CYC_MODEL = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{CYC_NU}/model.h5"
+IND_DEM = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{IND_NU}/series.h5" if IND_NU else []
+IND_MODEL = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{IND_NU}/model.h5" if IND_NU else []
 
 def figure(fid, ext):
     return f"{RES}/figures/{fid}_{FIGURES[fid]['name']}.{ext}"

@@ -1,4 +1,4 @@
-# Figures F1-F14: one rule figure_<id> and one script each, from the table workflow/figures.yaml
+# Figures F1-F15: one rule figure_<id> and one script each, from the table workflow/figures.yaml
 # (FIGURES), PNG (in the report) and PDF; scripts/figure.py runs each rule's script. Scripts read series HDF5 files (h5py) via
 # scripts/common.py; the figures that mark the paper's values depend on
 # config/paper_values.yaml (PAPER_VALUES).
@@ -16,6 +16,7 @@ PLOT_PARAMS = {
     "fab_nu": FAB_NU,
     "fab_ws": FAB_WS,
     "cyclic_nu": CYC_NU,
+    "independent_cyclic_nu": IND_NU or "",
     "polydispersity": W_MAIN,
     "config_name": NAME,
     "particles": cfg("particles"),
@@ -48,6 +49,8 @@ FIGURE_FILES = {
     "model_states_fit": [f"{RES}/model/w{W_MAIN}/nu{nu}_fit.h5" for nu in NU_MAIN],
     "cyclic_dem": CYC_DEM,
     "cyclic_model": CYC_MODEL,
+    "independent_cyclic_dem": IND_DEM,
+    "independent_cyclic_model": IND_MODEL,
 }
 
 
@@ -69,7 +72,9 @@ for figure_id, entry in FIGURES.items():
             pdf=figure(figure_id, "pdf"),
             **{key: f"{RES}/{path}" for key, path in entry.get("output", {}).items()},
         params:
-            **PLOT_PARAMS,
+            # PLOT_PARAMS, with the entry's renames (F15 reads independent_cyclic_nu as cyclic_nu)
+            **{**PLOT_PARAMS, **{k: PLOT_PARAMS[v] for k, v in entry.get("params", {}).items()}},
+            figure_id=figure_id,
             script=entry["script"],
         conda:
             "../envs/python.yaml"

@@ -43,10 +43,7 @@ rule predict_cyclic:
         f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/model.h5",
     params:
         bin=BIN,
-        path=cfg("cyclic", "model_path")
-        or ",".join(
-            "dev:%+g" % (b - a) for a, b in zip([0.0] + CYC_TURNING[:-1], CYC_TURNING)
-        ),
+        path=lambda wc: cyclic_model_path(wc.nu),
         extra=options(("cyclic", "predict_options")),
     conda:
         "../envs/tools.yaml"

@@ -37,7 +37,8 @@ rule shear:
 
 
 rule shear_cyclic:
-    """The DEM cyclic shear test (loading, reversal, reloading) at cyclic.nu (Fig. cyclic)."""
+    """The DEM cyclic shear test (loading, reversal, reloading) at cyclic.nu (Fig. cyclic), or the
+    test beyond the paper at cyclic_independent.nu (F15)."""
     input:
         f"{RES}/{{real}}compress/w{{w}}/states",
     output:
@@ -47,7 +48,7 @@ rule shear_cyclic:
         bin=BIN,
         state=lambda wc: unloading_state(wc.real, wc.w, wc.nu),
         rate=cfg("cyclic", "rate", default=cfg("shear", "rate")),
-        turning=",".join(fmt(t) for t in CYC_TURNING),
+        turning=lambda wc: ",".join(fmt(t) for t in cyclic_turning_points(wc.nu)),
         interval=cfg("cyclic", "series_interval", default=cfg("shear", "series_interval", default=0)),
         extra=options(("shear", "options")),
     conda:

@@ -349,6 +349,20 @@ properties:
         type: array
         minItems: 1
         items: {type: number, minimum: 1, maximum: 10}
+  cyclic_independent:
+    description: a second cyclic shear test the paper did not run (F15), predicted with the same calibration; its rate, series interval and predict options are the cyclic test's
+    type: object
+    additionalProperties: false
+    required: [nu, turning_points]
+    properties:
+      nu:
+        description: volume fraction of the test (another than cyclic.nu)
+        $ref: "#/definitions/volume_fraction"
+      turning_points:
+        description: eps_dev the test turns at, in order
+        type: array
+        minItems: 1
+        items: {type: number, minimum: -1, maximum: 1}
   cyclic:
     type: object
     additionalProperties: false

@@ -1,7 +1,9 @@
 """F14 (paper Fig. cyclic): P*, sigma*_dev, s_dev, F_dev versus eps_dev in the cyclic test at
 cyclic.nu: DEM loading (red), reversal and reloading (green), the model of predict (line); the
 paper's s_dev^max = 0.167, F_dev^max = 0.124, beta_F = 40.04 marked beside the values the model
-used at cyclic.nu (attributes of predict's series). With realizations: the DEM's mean at equal
+used at cyclic.nu (attributes of predict's series). F15, the test beyond the paper at
+cyclic_independent.nu, is drawn by the same script without the paper's marks (it has no input
+`paper`: the paper ran no such test). With realizations: the DEM's mean at equal
 times with error bars, and the model (the pooled fit from each realization's initial state)
 as its mean with the standard error; the comparison is of the means."""
 import sys
@@ -36,17 +38,21 @@ for ax, (key, label, title) in zip(axes.flat, panels):
     common.band(ax, model.col("eps_dev"), model.col(key), common.column_error(model, key), "k-",
                 lw=1.2, label="model (predict)")
     ax.set(xlabel=r"$\varepsilon_{dev}$ [–]", ylabel=label + " [–]", title=title)
+with_paper = "paper" in smk.input.keys()
 for ax, key, mine_key, name in (
         (axes.flat[2], "stress_ratio_max_0711", "s_dev_max", r"$s_{dev}^{max}$"),
         (axes.flat[3], "deviatoric_fabric_max_0711", "F_dev_max", r"$F_{dev}^{max}$")):
-    v = common.PAPER[key]
-    ax.axhline(v, color="crimson", ls=":", lw=1, label=f"paper ±{name} = {v}")
-    ax.axhline(-v, color="crimson", ls=":", lw=1)
+    if with_paper:
+        v = common.PAPER[key]
+        ax.axhline(v, color="crimson", ls=":", lw=1, label=f"paper ±{name} = {v}")
+        ax.axhline(-v, color="crimson", ls=":", lw=1)
     mine = ours[mine_key]
     ax.axhline(mine, color="k", ls="--", lw=0.8, label=f"model's ±{name} = {mine:.3g}")
     ax.axhline(-mine, color="k", ls="--", lw=0.8)
-axes.flat[3].set_title("(d) deviatoric fabric; " + r"$\beta_F$: paper %g"
-                       % common.PAPER["fabric_rate_0711"] + ", model's %.3g" % ours["beta_F"])
+rate_title = "(d) deviatoric fabric; " + r"$\beta_F$: "
+if with_paper:
+    rate_title += "paper %g, " % common.PAPER["fabric_rate_0711"]
+axes.flat[3].set_title(rate_title + "model's %.3g" % ours["beta_F"])
 for ax in axes.flat:
     ax.legend()
 
@@ -69,4 +75,5 @@ with open(smk.output.comparison, "w") as out:
 for ax, (key, rms, saturation, relative, mean) in zip(axes.flat, rows):
     ax.text(0.02, 0.02, "RMS(DEM − model) = %.2f of saturation" % relative,
             transform=ax.transAxes, fontsize=8)
-common.save(fig, smk, f"F14 cyclic shear at ν = {smk.params.cyclic_nu} — " + common.subtitle(smk))
+common.save(fig, smk, f"{smk.params.figure_id} cyclic shear at ν = {smk.params.cyclic_nu} — "
+            + common.subtitle(smk))
