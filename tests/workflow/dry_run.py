@@ -42,7 +42,8 @@ BROKEN = [
     ("the second cyclic test at the first's nu",
      "cyclic_independent: {nu: 0.711, turning_points: [0.1, 0.0]}\n", [],
      ["cyclic_independent.nu", "0.711"]),
-    ("a cyclic test without its turning points", "cyclic_independent: {nu: 0.75}\n", [],
+    # (tiny.yaml has turning points, which a nested key of another file would keep: empty them)
+    ("a cyclic test without turning points", "cyclic_independent: {turning_points: []}\n", [],
      ["cyclic_independent", "turning_points"]),
 ]
 
