@@ -22,10 +22,7 @@ nu_change: []
 states:
   strains: [0.003, 0.0065, 0.02, 0.05, 0.1, 0.15, 0.25, 0.31]
 relax: {relax-method: hybrid, switch-kinetic-ratio: 1.0e-4, relax-time-step-fraction: 0.1}
-# F15, beyond the paper: a second cyclic test at another nu_main (0.75) with two cycles of
-# amplitude 0.075 (0.6 of accumulated eps_dev, half of F14's, so about 0.35 hours), predicted by
-# the same calibration
-cyclic_independent:
-  nu: 0.750
-  turning_points: [0.075, -0.075, 0.075, -0.075, 0.0]
-figures: [F01, F03, F06, F10, F11, F12, F13, F14, F15]
+# F15, the independent cyclic test beyond the paper (config key cyclic_independent), is not part
+# of this preset: measured on 2026-12-24 the shears ran at 2 250 steps/s (not the 3 510 of the
+# estimate above), so the preset alone takes about 2.4 hours here, and F15 would add 0.4.
+figures: [F01, F03, F06, F10, F11, F12, F13, F14]
