@@ -8,10 +8,12 @@
 #include <cerrno>
 #include <charconv>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include "core/types.hpp"
 
@@ -28,14 +30,17 @@ std::string temporary_path_for(const std::string& path) {
   return name.str();
 }
 
-// The temporary being written, for the signal handler: a kill during the write (SIGINT, SIGTERM,
-// SIGHUP) removes it before the process dies of the signal, so no "<path>.tmp-..." stays behind.
-// One slot: the tools write one file at a time, from one thread.
-char g_temporary[4096];
-volatile std::sig_atomic_t g_writing = 0;
+// The temporaries that exist (being written, or written and waiting for their group's commit),
+// for the signal handler: a kill (SIGINT, SIGTERM, SIGHUP) removes them before the process dies of
+// the signal, so no "<path>.tmp-..." stays behind. The names are copied into the slots outside the
+// handler, which only reads them. A run with more temporaries at once than slots leaves the rest
+// unguarded (remove_stale_temporaries clears them later).
+constexpr std::size_t kTemporarySlots = 1024;
+char* volatile g_temporaries[kTemporarySlots];
 
-extern "C" void remove_temporary_and_reraise(int signal_number) {
-  if (g_writing) ::unlink(g_temporary);  // async-signal-safe
+extern "C" void remove_temporaries_and_reraise(int signal_number) {
+  for (std::size_t i = 0; i < kTemporarySlots; ++i)
+    if (char* name = g_temporaries[i]) ::unlink(name);  // async-signal-safe
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
 }
@@ -47,7 +52,7 @@ void install_signal_handlers_once() {
       ::sigaction(signal_number, nullptr, &previous);
       if (previous.sa_handler != SIG_DFL) continue;  // ignored or handled by someone else
       struct sigaction action {};
-      action.sa_handler = remove_temporary_and_reraise;
+      action.sa_handler = remove_temporaries_and_reraise;
       sigemptyset(&action.sa_mask);
       ::sigaction(signal_number, &action, nullptr);
     }
@@ -56,25 +61,72 @@ void install_signal_handlers_once() {
   (void)installed;
 }
 
-// Registers the temporary for the handler while it exists (from before its creation until it is
-// renamed or removed).
+// Registers a temporary for the handler while it exists (from before its creation until it is
+// renamed or removed); movable, so that a deferred temporary stays registered in its group.
 class TemporaryGuard {
  public:
   explicit TemporaryGuard(const std::string& temporary) {
     install_signal_handlers_once();
-    if (temporary.size() >= sizeof g_temporary) return;  // too long to register: not guarded
-    temporary.copy(g_temporary, temporary.size());
-    g_temporary[temporary.size()] = '\0';
-    std::atomic_signal_fence(std::memory_order_seq_cst);
-    g_writing = 1;
+    for (std::size_t i = 0; i < kTemporarySlots; ++i)
+      if (g_temporaries[i] == nullptr) {
+        char* name = ::strdup(temporary.c_str());
+        if (name == nullptr) return;  // out of memory: not guarded
+        std::atomic_signal_fence(std::memory_order_seq_cst);
+        g_temporaries[i] = name;
+        slot_ = static_cast<int>(i);
+        return;
+      }
   }
-  ~TemporaryGuard() {
-    g_writing = 0;
-    std::atomic_signal_fence(std::memory_order_seq_cst);
+  ~TemporaryGuard() { release(); }
+  TemporaryGuard(TemporaryGuard&& other) noexcept : slot_(std::exchange(other.slot_, -1)) {}
+  TemporaryGuard& operator=(TemporaryGuard&& other) noexcept {
+    if (this != &other) {
+      release();
+      slot_ = std::exchange(other.slot_, -1);
+    }
+    return *this;
   }
   TemporaryGuard(const TemporaryGuard&) = delete;
   TemporaryGuard& operator=(const TemporaryGuard&) = delete;
+
+  void release() {
+    if (slot_ < 0) return;
+    char* name = g_temporaries[slot_];
+    g_temporaries[slot_] = nullptr;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    std::free(name);
+    slot_ = -1;
+  }
+
+ private:
+  int slot_ = -1;
 };
+
+// The open OutputGroup's state (one at a time, one thread).
+struct Deferred {
+  std::string temporary;  // written and flushed
+  std::string target;     // what it is renamed to (through links)
+  std::string path;       // as the caller named it, for messages
+  TemporaryGuard guard;
+};
+struct GroupState {
+  std::vector<Deferred> deferred;
+  std::vector<std::string> written_at_once;  // removed by discard()
+  std::vector<std::function<void()>> after_commit;
+};
+GroupState* g_group = nullptr;
+
+enum class Timing { deferred, at_once_removed_on_failure, at_once_kept };
+Timing g_timing = Timing::deferred;
+
+void remove_deferred(GroupState& group) {
+  for (Deferred& file : group.deferred) {
+    std::error_code ignored;
+    fs::remove(file.temporary, ignored);
+    file.guard.release();
+  }
+  group.deferred.clear();
+}
 
 // fsync so that the rename cannot be made durable before the data are.
 void flush_to_disk(const std::string& path) {
@@ -86,6 +138,16 @@ void flush_to_disk(const std::string& path) {
   ::close(descriptor);
   if (status != 0)
     throw Error("cannot flush '" + path + "' to disk: " + std::strerror(saved_errno));
+}
+
+// The rename itself is durable once the folder's entry is on disk. A failure here leaves a
+// complete file in place, so it is not reported.
+void flush_folder(const fs::path& folder) {
+  const int descriptor = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (descriptor >= 0) {
+    ::fsync(descriptor);
+    ::close(descriptor);
+  }
 }
 
 // Whether path exists and is neither a regular file nor a folder (through links: /dev/stdout).
@@ -111,10 +173,23 @@ void write_file_atomically(const std::string& path,
   if (fs::is_directory(target)) throw Error(path + ": cannot write: it is a folder");
 
   const std::string temporary = temporary_path_for(target);
-  const TemporaryGuard guard(temporary);
+  TemporaryGuard guard(temporary);
   try {
     write(temporary);
     flush_to_disk(temporary);
+    if (g_group != nullptr && g_timing == Timing::deferred) {
+      // A file the run writes again replaces its earlier version: one temporary per target.
+      auto& deferred = g_group->deferred;
+      for (auto it = deferred.begin(); it != deferred.end(); ++it)
+        if (it->target == target) {
+          std::error_code ignored;
+          fs::remove(it->temporary, ignored);
+          deferred.erase(it);
+          break;
+        }
+      deferred.push_back(Deferred{temporary, target, path, std::move(guard)});
+      return;
+    }
     std::error_code error;
     fs::rename(temporary, target, error);
     if (error)
@@ -125,13 +200,86 @@ void write_file_atomically(const std::string& path,
     fs::remove(temporary, ignored);
     throw;
   }
-  // The rename itself is durable once the folder's entry is on disk. A failure
-  // here leaves a complete file in place, so it is not reported.
-  const int descriptor = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY);
-  if (descriptor >= 0) {
-    ::fsync(descriptor);
-    ::close(descriptor);
+  if (g_group != nullptr && g_timing == Timing::at_once_removed_on_failure)
+    g_group->written_at_once.push_back(target);
+  flush_folder(folder);
+}
+
+OutputGroup::OutputGroup() {
+  if (g_group != nullptr) throw Error("internal: an OutputGroup is already open");
+  g_group = new GroupState;
+}
+
+OutputGroup::~OutputGroup() {
+  if (g_group == nullptr) return;
+  remove_deferred(*g_group);
+  delete g_group;
+  g_group = nullptr;
+}
+
+void OutputGroup::commit() {
+  GroupState& group = *g_group;
+  std::vector<std::string> renamed;
+  for (std::size_t i = 0; i < group.deferred.size(); ++i) {
+    Deferred& file = group.deferred[i];
+    std::error_code error;
+    fs::rename(file.temporary, file.target, error);
+    if (error) {
+      const std::string message = file.path + ": cannot rename the temporary '" + file.temporary +
+                                  "' to it: " + error.message() +
+                                  "; none of the run's outputs is kept";
+      std::error_code ignored;
+      for (const std::string& done : renamed) fs::remove(done, ignored);
+      discard();  // the temporaries not yet renamed, and the files written at once
+      throw Error(message);
+    }
+    file.guard.release();
+    renamed.push_back(file.target);
   }
+  group.deferred.clear();
+  std::vector<fs::path> folders;
+  for (const std::string& target : renamed) {
+    const fs::path folder = fs::path(target).parent_path();
+    if (std::find(folders.begin(), folders.end(), folder) == folders.end()) {
+      folders.push_back(folder);
+      flush_folder(folder);
+    }
+  }
+  group.written_at_once.clear();
+  auto actions = std::move(group.after_commit);
+  group.after_commit.clear();
+  for (const auto& action : actions) action();
+}
+
+void OutputGroup::discard() {
+  GroupState& group = *g_group;
+  remove_deferred(group);
+  std::error_code ignored;
+  for (const std::string& file : group.written_at_once) fs::remove(file, ignored);
+  group.written_at_once.clear();
+  group.after_commit.clear();
+}
+
+WriteAtOnce::WriteAtOnce(OnFailure on_failure) : previous_(static_cast<int>(g_timing)) {
+  g_timing =
+      on_failure == OnFailure::remove ? Timing::at_once_removed_on_failure : Timing::at_once_kept;
+}
+
+WriteAtOnce::~WriteAtOnce() { g_timing = static_cast<Timing>(previous_); }
+
+void after_commit(std::function<void()> action) {
+  if (g_group == nullptr)
+    action();
+  else
+    g_group->after_commit.push_back(std::move(action));
+}
+
+std::string written_content(const std::string& path) {
+  if (g_group == nullptr) return path;
+  const std::string target = written_path(path);
+  for (const Deferred& file : g_group->deferred)
+    if (file.target == target) return file.temporary;
+  return path;
 }
 
 std::string written_path(const std::string& path) {

@@ -2,8 +2,13 @@
 
 #include <omp.h>
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <iostream>
+#include <limits>
+
+#include "core/atomic_file.hpp"
 
 namespace anisogran {
 
@@ -27,15 +32,45 @@ const CLI::Validator& finite_number() {
   return validator;
 }
 
+// A minus sign (CLI11 would wrap -5 to 2^64 - 5) and a number past 2^64 - 1 (which it would clamp
+// to 2^64 - 1 silently) are refused, echoing the word as typed.
 const CLI::Validator& unsigned_integer() {
   static const CLI::Validator validator(
       [](std::string& word) -> std::string {
         const auto first = word.find_first_not_of(" \t");
         if (first != std::string::npos && word[first] == '-')
           return "expected a whole number >= 0, got '" + word + "'";
+        if (first != std::string::npos && std::isdigit(static_cast<unsigned char>(word[first]))) {
+          unsigned long long value = 0;
+          const char* end = word.data() + word.size();
+          if (std::from_chars(word.data() + first, end, value).ec == std::errc::result_out_of_range)
+            return "expected a whole number up to " +
+                   std::to_string(std::numeric_limits<unsigned long long>::max()) + ", got '" +
+                   word + "'";
+        }
         return {};
       },
       "", "UNSIGNED");
+  return validator;
+}
+
+// A signed whole number past the range of a 64-bit integer, which CLI11 would clamp silently
+// (narrower types, such as --threads, CLI11 checks itself).
+const CLI::Validator& signed_integer() {
+  static const CLI::Validator validator(
+      [](std::string& word) -> std::string {
+        const auto first = word.find_first_not_of(" \t");
+        if (first == std::string::npos) return {};
+        long long value = 0;
+        const char* begin = word.data() + first + (word[first] == '+' ? 1 : 0);
+        if (std::from_chars(begin, word.data() + word.size(), value).ec ==
+            std::errc::result_out_of_range)
+          return "expected a whole number between " +
+                 std::to_string(std::numeric_limits<long long>::min()) + " and " +
+                 std::to_string(std::numeric_limits<long long>::max()) + ", got '" + word + "'";
+        return {};
+      },
+      "", "INTEGER");
   return validator;
 }
 
@@ -56,7 +91,9 @@ const CLI::Validator& positive_number() {
   static const CLI::Validator validator(
       [](std::string& word) -> std::string {
         double value = 0;
-        if (!read_number(word, value) || !std::isfinite(value) || !(value > 0))
+        if (read_number(word, value) && !std::isfinite(value))
+          return "expected a finite number, got '" + word + "'";
+        if (!read_number(word, value) || !(value > 0))
           return "expected a number > 0, got '" + word + "'";
         return {};
       },
@@ -68,11 +105,27 @@ const CLI::Validator& non_negative_number() {
   static const CLI::Validator validator(
       [](std::string& word) -> std::string {
         double value = 0;
-        if (!read_number(word, value) || !std::isfinite(value) || !(value >= 0))
+        if (read_number(word, value) && !std::isfinite(value))
+          return "expected a finite number, got '" + word + "'";
+        if (!read_number(word, value) || !(value >= 0))
           return "expected a number >= 0, got '" + word + "'";
         return {};
       },
       "NONNEGATIVE", "NONNEGATIVE");
+  return validator;
+}
+
+const CLI::Validator& open_unit_interval() {
+  static const CLI::Validator validator(
+      [](std::string& word) -> std::string {
+        double value = 0;
+        if (read_number(word, value) && !std::isfinite(value))
+          return "expected a finite number, got '" + word + "'";
+        if (!read_number(word, value) || !(value > 0 && value < 1))
+          return "expected a number between 0 and 1 (exclusive), got '" + word + "'";
+        return {};
+      },
+      "FRACTION", "FRACTION");
   return validator;
 }
 
@@ -118,6 +171,7 @@ int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void
     const std::string base = type.substr(0, type.find(':'));
     if (base == "FLOAT") option->check(finite_number());
     if (base == "UINT") option->check(unsigned_integer());
+    if (base == "INT") option->check(signed_integer());
   }
   try {
     app.parse(argc, argv);
@@ -135,7 +189,18 @@ int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void
   try {
     if (auto* threads = app.get_option_no_throw("--threads"); threads && threads->as<int>() > 0)
       omp_set_num_threads(threads->as<int>());
-    body();
+    // All or nothing (core/atomic_file.hpp): the outputs are renamed into place only when the
+    // whole run has succeeded; a failure removes them, an interruption keeps what a resume needs.
+    OutputGroup outputs;
+    try {
+      body();
+      outputs.commit();
+    } catch (const Interrupted&) {
+      throw;
+    } catch (...) {
+      outputs.discard();
+      throw;
+    }
     return 0;
   } catch (const UsageError& e) {
     std::cerr << tool << ": error: " << without_tool_prefix(e.what(), tool) << " (see " << tool

@@ -42,12 +42,33 @@ void add_common_options(CLI::App& app, CommonOptions& options, int needs);
 // CLI11's ranges up to DBL_MAX. Each also refuses NaN and infinities.
 const CLI::Validator& positive_number();
 const CLI::Validator& non_negative_number();
+// 0 < x < 1, e.g. a volume fraction.
+const CLI::Validator& open_unit_interval();
 
 // Parses and runs body, mapping exceptions to one-line messages and exit codes. Before parsing,
 // every floating-point option of app gets a check that refuses NaN and infinities and every
-// unsigned one a check that refuses a minus sign (CLI11 would wrap -5 to 2^64 - 5). Applies
+// unsigned one a check that refuses a minus sign (CLI11 would wrap -5 to 2^64 - 5) and a number
+// past 2^64 - 1 (which it would clamp), and every signed one a check that refuses a number past
+// the 64-bit range (also clamped). Applies
 // --threads.
 int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
+
+// Runs work() and returns what it returns; a run-time Error it throws is thrown again naming the
+// input file ("in.h5: ..."), so that every run-time failure says which file it came from. A
+// UsageError (a command-line problem found with the input, exit 2) and an Interrupted (exit
+// kInterruptedExitCode) pass as they are.
+template <typename Work>
+auto naming_input(const std::string& input, Work&& work) -> decltype(work()) {
+  try {
+    return work();
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    throw Error(input + ": " + e.what());
+  }
+}
 
 // Message on stderr unless quiet.
 void info(const CommonOptions& options, const std::string& message);

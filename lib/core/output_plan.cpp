@@ -51,6 +51,32 @@ std::string folder_of(const std::string& path) {
   return parent.empty() ? "." : parent.string();
 }
 
+// The file's name and its temporary's ("<name>.tmp-<pid>-<hex>", core/atomic_file.hpp) must fit
+// the folder's limit on a name (NAME_MAX, 255 on most file systems), the whole path PATH_MAX;
+// messages show the start of such a name only.
+void check_name_length(const std::string& option, const std::string& path,
+                       const std::string& folder) {
+  const auto shown = [&] {
+    return path.size() <= 60 ? named(option, path)
+                             : option + " '" + path.substr(0, 40) + "...' (" +
+                                   std::to_string(path.size()) + " characters)";
+  };
+  const long name_max = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+  const std::size_t longest_name =
+      (name_max > 0 ? static_cast<std::size_t>(name_max) : 255) - kTemporarySuffixLength;
+  const std::size_t name = fs::path(written_path(path)).filename().string().size();
+  if (name > longest_name)
+    throw UsageError(shown() + ": the file name has " + std::to_string(name) +
+                     " characters; one in folder '" + folder + "' may have at most " +
+                     std::to_string(longest_name) + " (choose a shorter name)");
+  const long path_max = ::pathconf(folder.c_str(), _PC_PATH_MAX);
+  const std::size_t longest_path =
+      (path_max > 0 ? static_cast<std::size_t>(path_max) : 4096) - kTemporarySuffixLength - 1;
+  if (path.size() > longest_path)
+    throw UsageError(shown() + ": the path is longer than the " + std::to_string(longest_path) +
+                     " characters a file's path may have (choose a shorter one)");
+}
+
 }  // namespace
 
 OutputPlan& OutputPlan::input(const std::string& option, const std::string& path) {
@@ -96,6 +122,7 @@ void OutputPlan::check() const {
       if (::access(folder.c_str(), W_OK | X_OK) != 0)
         throw UsageError(named(option, path) + ": cannot write: folder '" + folder +
                          "' is not writable");
+      check_name_length(option, path, folder);
     }
     for (const auto& input : inputs_)
       if (same_file(path, input.path))

@@ -56,8 +56,11 @@ std::string sidecar_path(const std::string& state_path) {
 }
 
 std::string sidecar_text(const std::string& state_path, const std::string& sidecar_folder) {
-  const PackingState state = read_state(state_path);  // a valid state, or an Error naming it
-  const hdf5::FileReader reader(state_path, "packing-state", kStateFormatVersion,
+  // The state this run wrote may still be its temporary, waiting for the run's other outputs
+  // (core/atomic_file.hpp, OutputGroup); the sidecar names state_path all the same.
+  const std::string content = written_content(state_path);
+  const PackingState state = read_state(content);  // a valid state, or an Error naming it
+  const hdf5::FileReader reader(content, "packing-state", kStateFormatVersion,
                                 kOldestStateFormatVersion);
   const std::size_t n = state.particles.size();
 

@@ -13,7 +13,9 @@ namespace anisogran {
 
 namespace {
 
-void require(bool condition, const std::string& option, double value, const std::string& expected) {
+// value as the user typed it: a count as a whole number (1000000000, not 1e+09).
+template <typename Value>
+void require(bool condition, const std::string& option, Value value, const std::string& expected) {
   if (condition) return;
   std::ostringstream message;
   message << "generate: " << option << " = " << value << " is out of range: expected " << expected;
@@ -88,8 +90,8 @@ double largest_radius(double mean_radius, double polydispersity) {
 }
 
 void check_gas_parameters(const GasParameters& p) {
-  require(p.particle_count >= 2 && p.particle_count <= 100'000'000, "--n",
-          static_cast<double>(p.particle_count), "2 <= N <= 1e8");
+  require(p.particle_count >= 2 && p.particle_count <= 100'000'000, "--n", p.particle_count,
+          "2 <= N <= 1e8");
   require(std::isfinite(p.mean_radius) && p.mean_radius > 0, "--radius", p.mean_radius,
           "a mean radius > 0 m");
   require(std::isfinite(p.polydispersity) && p.polydispersity >= 1 && p.polydispersity <= 10, "--w",

@@ -83,6 +83,8 @@ std::string run_identity(const CLI::App& app, const std::vector<std::string>& in
 }
 
 void write_checkpoint(const std::string& path, const std::string& identity, const SavedRun& saved) {
+  // On disk at once, and kept when the run fails: it exists to be resumed from.
+  const WriteAtOnce at_once(WriteAtOnce::OnFailure::keep);
   Provenance provenance;
   provenance.tool = "checkpoint";
   provenance.tool_version = kVersion;
@@ -242,10 +244,12 @@ void CheckpointCommandLine::plan(OutputPlan& plan, const std::string& out) const
 void CheckpointCommandLine::finish(const std::string& out, const OutputPlan& plan) const {
   const std::string checkpoint = checkpoint_path(out);
   // check() refused a checkpoint path on an input; this guards the clean-up all the same.
-  if (!plan.is_input(checkpoint)) {
-    std::error_code ignored;
-    std::filesystem::remove(checkpoint, ignored);
-  }
+  // Removed once the run's outputs are on disk (a failure before leaves it to resume from).
+  if (!plan.is_input(checkpoint))
+    after_commit([checkpoint] {
+      std::error_code ignored;
+      std::filesystem::remove(checkpoint, ignored);
+    });
   for (const std::string& output : plan.outputs())  // the checkpoint among them
     remove_stale_temporaries(output, plan.inputs());
 }

@@ -122,6 +122,9 @@ void RunOutputs::plan(OutputPlan& plan) const {
 void RunOutputs::write_snapshot(double value, PackingState snapshot,
                                 const Provenance& provenance) const {
   snapshot.provenance = provenance;
+  // On disk at once: a checkpoint after it names it, and a resume needs it (removed all the same
+  // if the run fails, with its other outputs).
+  const WriteAtOnce at_once(WriteAtOnce::OnFailure::remove);
   write_state_and_sidecar(snapshots().at(value), snapshot);
 }
 

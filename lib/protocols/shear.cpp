@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/cli.hpp"
 #include "measures/invariants.hpp"
 #include "protocols/command_line.hpp"
 #include "protocols/progress.hpp"
@@ -33,10 +34,14 @@ std::vector<Stop> plan_stops(double start, const ShearOptions& options) {
   for (std::size_t leg = 0; leg < options.turning_points.size(); ++leg) {
     const double to = options.turning_points[leg];
     if (to == from) {
-      std::ostringstream message;
-      message << "shear: turning point " << leg + 1 << " (eps_dev = " << to
-              << ") repeats the previous one: every leg must have a length";
-      throw Error(message.str());
+      std::ostringstream what;
+      what << "turning point " << leg + 1 << " (eps_dev = " << to
+           << (leg == 0 ? ") is the input's eps_dev" : ") repeats the previous one")
+           << ": every leg must have a length";
+      // Two equal neighbours are a command-line mistake (exit 2); a first turning point at the
+      // input's strain is known only from the input (exit 1).
+      if (leg > 0) throw UsageError("--turning-points: " + what.str());
+      throw Error("shear: " + what.str());
     }
     const double direction = to > from ? 1.0 : -1.0;
     std::vector<double> on_leg;

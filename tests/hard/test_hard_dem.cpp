@@ -371,7 +371,9 @@ TEST(HardDegenerate, CoincidentParticlesAreAClearError) {
   const ToolResult r =
       run_limited("relax", {"--in", dir.file("same.h5"), "--out", dir.file("r.h5")});
   EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "same.h5: ")) << r.err;  // the file, as measure names it
   EXPECT_TRUE(contains(r.err, "coincide")) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("r.h5")));
 }
 

@@ -77,22 +77,23 @@ class Errors : public ::testing::Test {
 
 std::unique_ptr<ScratchDir> Errors::shared_;
 
-const std::vector<std::string> kPredictInitial{"--paper-table",
-                                               "--initial-pressure",
-                                               "0.1",
-                                               "--initial-deviatoric-stress",
-                                               "0",
-                                               "--initial-deviatoric-fabric",
-                                               "0",
-                                               "--isotropic-fabric",
-                                               "5",
-                                               "--volume-fraction",
-                                               "0.7",
-                                               "--path",
-                                               "dev:+0.01"};
-
-std::vector<std::string> predict_args(std::vector<std::string> outputs) {
-  std::vector<std::string> args = kPredictInitial;
+// predict's initial state and path with a parameters file (any existing file: the command line
+// is checked before it is read) and the given outputs.
+std::vector<std::string> predict_args(const std::string& params, std::vector<std::string> outputs) {
+  std::vector<std::string> args{"--params",
+                                params,
+                                "--initial-pressure",
+                                "0.1",
+                                "--initial-deviatoric-stress",
+                                "0",
+                                "--initial-deviatoric-fabric",
+                                "0",
+                                "--isotropic-fabric",
+                                "5",
+                                "--volume-fraction",
+                                "0.7",
+                                "--path",
+                                "dev:+0.01"};
   args.insert(args.end(), outputs.begin(), outputs.end());
   return args;
 }
@@ -132,7 +133,8 @@ TEST_F(Errors, O3_TwoOutputsOfOneRunOnOnePathAreRefused) {
   expect_refused("measure", {"--in", gas, "--out", x, "--csv", x}, 2, {"--csv", "same file"});
   expect_refused("fit", {"--shear", gas, "--out", file("p.yaml"), "--out-h5", file("p.yaml")}, 2,
                  {"--out-h5", "same file"});
-  expect_refused("predict", predict_args({"--csv", x, "--out", x}), 2, {"--out", "same file"});
+  expect_refused("predict", predict_args(scene, {"--csv", x, "--out", x}), 2,
+                 {"--out", "same file"});
 }
 
 TEST_F(Errors, O4_TheSameFileUnderAnotherSpellingIsStillTheSameFile) {
@@ -178,8 +180,8 @@ TEST_F(Errors, O6_AnOutputInAMissingFolderIsRefusedBeforeTheRun) {
   expect_refused("fit", {"--shear", gas, "--out", file("p.yaml"), "--table", missing}, 2,
                  {"--table", "does not exist"});
   expect_refused("generate", {"--n", "50", "--out", missing + ".h5"}, 2, {"does not exist"});
-  expect_refused("predict", predict_args({"--out", file("p.h5"), "--csv", missing + ".csv"}), 2,
-                 {"--csv", "does not exist"});
+  expect_refused("predict", predict_args(scene, {"--out", file("p.h5"), "--csv", missing + ".csv"}),
+                 2, {"--csv", "does not exist"});
 }
 
 TEST_F(Errors, O7_AnOutputThatIsAFolderIsRefused) {
@@ -293,6 +295,55 @@ TEST_F(Errors, F1_AFullDiskIsARunTimeErrorWithOneLine) {
   EXPECT_EQ(left, std::vector<std::string>{tiny + "/m.h5"}) << "a temporary was left behind";
 }
 
+// All or nothing (F5): an output that fails late (on a full disk, after the run and its other
+// outputs were computed) leaves none of the run's outputs, only its inputs. A full tmpfs holds
+// the failing output; the others would go beside the inputs. Skipped where no tmpfs can be mounted.
+TEST_F(Errors, F5_ALateFailureLeavesNoneOfTheRunsOutputs) {
+  const std::string full = file("full");
+  fs::create_directory(full);
+  if (std::system(("mount -t tmpfs -o size=64k tmpfs " + full + " 2>/dev/null").c_str()) != 0) {
+    fs::remove(full);
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  }
+  std::system(("dd if=/dev/zero of=" + full + "/fill bs=1k count=64 2>/dev/null").c_str());
+  const ModelToolInputs inputs(dir);
+  const std::string params = file("params.yaml");
+  run_ok("fit", inputs.fit_arguments(params));
+  const std::string e = file("e.h5"), on_full = full + "/late";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
+      {"compress",
+       {"--in", gas, "--nu", "0.32", "--rate", "1000", "--out", e, "--series", on_full + ".h5"}},
+      {"compress",
+       {"--in", gas, "--nu", "0.32", "--rate", "1000", "--out", e, "--series", file("s.h5"),
+        "--csv", on_full + ".csv"}},
+      {"shear", {"--in", gas, "--to", "0.001", "--out", e, "--series", on_full + ".h5"}},
+      {"measure", {"--in", gas, "--out", e, "--csv", on_full + ".csv"}},
+      {"fit",
+       [&] {
+         std::vector<std::string> args = inputs.fit_arguments(file("p.yaml"));
+         args.insert(args.end(), {"--out-h5", file("p.h5"), "--table", on_full});
+         return args;
+       }()},
+      {"predict",
+       [&] {
+         return predict_args(params, {"--out", e, "--csv", on_full + ".csv"});
+       }()},
+  };
+  for (const auto& [tool, args] : cases) {
+    std::string label = tool;
+    for (const auto& word : args) label += " " + word;
+    const auto before = files_in_dir();
+    const ToolResult r = run_tool(tool, args);
+    EXPECT_EQ(r.exit_code, 1) << label << "\n" << r.err;
+    EXPECT_TRUE(contains(r.err, tool + ": error: ")) << label << "\n" << r.err;
+    EXPECT_TRUE(contains(r.err, "No space left on device")) << label << "\n" << r.err;
+    EXPECT_EQ(files_in_dir(), before) << label << ": an output (or a temporary) was left";
+    EXPECT_TRUE(file_bytes(gas) == gas_bytes) << label << ": the input state changed";
+  }
+  std::system(("umount " + full).c_str());
+  fs::remove_all(full);
+}
+
 // ---------------------------------------------------------------- the exit-code contract (item 3)
 
 TEST_F(Errors, C1_NonFiniteValuesAreRefused) {
@@ -322,7 +373,7 @@ TEST_F(Errors, C2_ValuesTheToolChecksAreUsageErrors) {
       {"--snapshot", "'x' is not a finite number"});
   expect_refused("shear", {"--in", gas, "--out", file("o.h5")}, 2, {"--to", "--turning-points"});
   expect_refused("fit", {"--out", file("p.yaml")}, 2, {"nothing to fit"});
-  std::vector<std::string> bad_path = predict_args({"--out", file("p.h5")});
+  std::vector<std::string> bad_path = predict_args(scene, {"--out", file("p.h5")});
   *std::find(bad_path.begin(), bad_path.end(), "dev:+0.01") = "shear:1";
   expect_refused("predict", bad_path, 2, {"--path", "shear:1"});
 }
@@ -354,7 +405,7 @@ TEST_F(Errors, C4_RangeMessagesAreReadable) {
   EXPECT_FALSE(contains(r.err, "179769")) << r.err;
   expect_refused("relax", {"--in", gas, "--kinetic-tolerance", "-1", "--out", file("o.h5")}, 2,
                  {"--kinetic-tolerance", "> 0"});
-  expect_refused("predict", predict_args({"--tolerance", "-1", "--out", file("p.h5")}), 2,
+  expect_refused("predict", predict_args(scene, {"--tolerance", "-1", "--out", file("p.h5")}), 2,
                  {"--tolerance", "expected a number >= 0, got '-1'"});
   expect_refused("fit", {"--shear", gas, "--g3", "0", "--out", file("p.yaml")}, 2, {"--g3", "> 0"});
 }
@@ -450,6 +501,45 @@ TEST_F(Errors, C6_RunTimeFailuresExitOneAndNameTheToolOnce) {
   EXPECT_FALSE(fs::exists(file("o.h5")));
 }
 
+// Whole numbers past what their type holds are refused as typed, not clamped (C13).
+TEST_F(Errors, C13_WholeNumbersOutOfRangeAreRefusedAsTyped) {
+  expect_refused("generate", {"--seed", "18446744073709551616", "--n", "50", "--out", file("g.h5")},
+                 2, {"--seed", "'18446744073709551616'", "18446744073709551615"});
+  expect_refused("generate", {"--n", "99999999999999999999999", "--out", file("g.h5")}, 2,
+                 {"--n", "'99999999999999999999999'"});
+  expect_refused("generate", {"--n", "1000000000", "--out", file("g.h5")}, 2,
+                 {"--n = 1000000000 is out of range"});
+  expect_refused("compress",
+                 {"--in", gas, "--nu", "0.5", "--series-interval", "99999999999999999999", "--out",
+                  file("o.h5")},
+                 2, {"--series-interval", "'99999999999999999999'"});
+}
+
+// Values wrong on the command line whatever the input are exit 2, even where the tool finds
+// them late (C14).
+TEST_F(Errors, C14_CommandLineValuesTheToolChecksAreUsageErrors) {
+  const auto predict_with = [&](const std::string& option, const std::string& value) {
+    std::vector<std::string> args = predict_args(scene, {"--out", file("p.h5")});
+    const auto at = std::find(args.begin(), args.end(), option);
+    *(at + 1) = value;
+    return args;
+  };
+  expect_refused("predict", predict_with("--initial-pressure", "-0.01"), 2,
+                 {"--initial-pressure", ">= 0", "'-0.01'"});
+  expect_refused("predict", predict_with("--volume-fraction", "1.5"), 2,
+                 {"--volume-fraction", "between 0 and 1", "'1.5'"});
+  expect_refused("predict", predict_with("--isotropic-fabric", "-1"), 2,
+                 {"--isotropic-fabric", ">= 0", "'-1'"});
+  std::vector<std::string> paper_path = predict_args(scene, {"--out", file("p.h5")});
+  paper_path.erase(paper_path.begin(), paper_path.begin() + 2);
+  paper_path.insert(paper_path.begin(), "--paper-table");
+  expect_refused("predict", paper_path, 2, {"--paper-table", "--moduli-at"});
+  expect_refused("shear", {"--in", gas, "--turning-points", "0.02,0.02", "--out", file("o.h5")}, 2,
+                 {"--turning-points", "turning point 2", "repeats"});
+  expect_refused("generate", {"--n", "50", "--out", file(std::string(5000, 'a') + ".h5")}, 2,
+                 {"--out", "5003 characters", "choose a shorter name"});
+}
+
 TEST_F(Errors, C7_QuietMeansQuiet) {
   const ToolResult r =
       run_ok("relax", {"--in", gas, "--out", file("r.h5"), "--max-relax-steps", "10", "--quiet"});
@@ -461,10 +551,9 @@ TEST_F(Errors, C8_NumbersInAttributesAreExact) {
   const ModelToolInputs inputs(dir);
   const std::string params = file("params.yaml"), out = file("p.h5");
   run_ok("fit", inputs.fit_arguments(params));
-  std::vector<std::string> args = predict_args({"--sdev-max", "0.123456789", "--fdev-max", "1e-7",
-                                                "--beta-f", "2.5", "--out", out, "--quiet"});
-  args[0] = "--params";
-  args.insert(args.begin() + 1, params);
+  const std::vector<std::string> args =
+      predict_args(params, {"--sdev-max", "0.123456789", "--fdev-max", "1e-7", "--beta-f", "2.5",
+                            "--out", out, "--quiet"});
   run_ok("predict", args);
   const Series series = read_series_hdf5(out);
   EXPECT_EQ(series.attributes.at("s_dev_max"), "0.123456789");

@@ -34,13 +34,8 @@ int main(int argc, char** argv) {
     plan.check();  // before anything is read or computed
     const PackingState state = read_state(common.in);
     const Scene scene = scene_of_state(common.scene, state, common.in);
-    const Measurement measurement = [&] {
-      try {
-        return measure(state, find_contacts(state, scene), scene);
-      } catch (const Error& e) {
-        throw Error(common.in + ": " + e.what());  // every run-time failure names the input
-      }
-    }();
+    const Measurement measurement =
+        naming_input(common.in, [&] { return measure(state, find_contacts(state, scene), scene); });
     Series series;
     for (const Column& c : measurement_columns()) series.add_column(c);
     series.append_row(measurement_row(measurement));

@@ -29,8 +29,9 @@ int main(int argc, char** argv) {
                      ->check(CLI::ExistingFile);
   bool paper_table = false;
   auto* paper = app.add_flag("--paper-table", paper_table,
-                             "use the paper's Table moduli_param (with g3 = 1.22, (G/B)_max = "
-                             "0.51, F_v^min = 4.2, F_v^alpha = 1.9) instead of --params");
+                             "with --moduli-at only: use the paper's Table moduli_param (with g3 "
+                             "= 1.22, (G/B)_max = 0.51, F_v^min = 4.2, F_v^alpha = 1.9) instead "
+                             "of --params (a --path needs fit's compression relations too)");
   params->excludes(paper);
   auto* moduli = app.add_option("--moduli-at", moduli_at,
                                 "instead of a path: Series (HDF5) of states; writes the moduli "
@@ -49,12 +50,15 @@ int main(int argc, char** argv) {
                                 initial_column_list)
                  ->check(CLI::ExistingFile);
   std::vector<CLI::Option*> given{
-      app.add_option("--initial-pressure", initial.scaled_pressure, "initial P*"),
+      app.add_option("--initial-pressure", initial.scaled_pressure, "initial P* (>= 0)")
+          ->check(non_negative_number()),
       app.add_option("--initial-deviatoric-stress", initial.scaled_deviatoric_stress,
                      "initial sigma*_dev"),
       app.add_option("--initial-deviatoric-fabric", initial.deviatoric_fabric, "initial F_dev"),
-      app.add_option("--isotropic-fabric", initial.isotropic_fabric, "initial F_v"),
-      app.add_option("--volume-fraction", initial.volume_fraction, "initial nu")};
+      app.add_option("--isotropic-fabric", initial.isotropic_fabric, "initial F_v (>= 0)")
+          ->check(non_negative_number()),
+      app.add_option("--volume-fraction", initial.volume_fraction, "initial nu (0 < nu < 1)")
+          ->check(open_unit_interval())};
   for (auto* option : given) option->excludes(in);
   auto* path_option = app.add_option(
       "--path", path_text, "segments, e.g. dev:+0.4,dev:-0.8,dev:+0.4 (vol: for 3 eps_v)");
@@ -83,6 +87,12 @@ int main(int argc, char** argv) {
     if (!params->count() && !paper->count())
       throw CLI::RequiredError("--params (or --paper-table)");
     if (moduli->count()) return;
+    // The paper's table has the moduli relations, not the compression relations (C*, phi_r)
+    // that integrating a path needs.
+    if (paper->count())
+      throw CLI::ValidationError("--paper-table",
+                                 "goes with --moduli-at only: a --path needs the compression "
+                                 "relations of --params (fit --compression)");
     if (!path_option->count()) throw CLI::RequiredError("--path (or --moduli-at)");
     if (in->count()) return;
     for (auto* option : given)

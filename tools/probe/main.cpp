@@ -129,13 +129,7 @@ int main(int argc, char** argv) {
     };
 
     // Every run-time failure below names the input.
-    const auto named = [&](const auto& work) {
-      try {
-        return work();
-      } catch (const Error& e) {
-        throw Error(common.in + ": " + e.what());
-      }
-    };
+    const auto named = [&](const auto& work) { return naming_input(common.in, work); };
     const StrainProbe probe = named([&] { return StrainProbe(initial, scene, options); });
     info(common, "probe: reference relaxed: " + describe(probe.reference_relaxation()));
     std::ostringstream summary;

@@ -45,7 +45,9 @@ int main(int argc, char** argv) {
     const Scene scene = scene_of_state(common.scene, initial, common.in);
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) inputs.push_back(common.scene);
-    Simulation simulation(initial, scene, simulation_options);
+    // Every run-time failure of the run (coinciding particles, a blow-up) names the input.
+    Simulation simulation =
+        naming_input(common.in, [&] { return Simulation(initial, scene, simulation_options); });
     Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
     checkpoints.resume_into(simulation);
     // The end is not known in advance: steps, their rate and the kinetic energy, every 30 s in
@@ -57,8 +59,9 @@ int main(int argc, char** argv) {
       detail << "E_kin = " << running.kinetic_energy() << " J";
       progress.update(running.step() - first_step, detail.str());
     });
-    const RelaxResult result =
-        relax(simulation, relax_line.method(), relax_line.criteria, &checkpoints);
+    const RelaxResult result = naming_input(common.in, [&] {
+      return relax(simulation, relax_line.method(), relax_line.criteria, &checkpoints);
+    });
     if (result.stopped_by == RelaxStop::step_limit && require_equilibrium)
       throw Error(common.in + ": no equilibrium: " + describe(result));
     PackingState relaxed = simulation.state();

@@ -61,23 +61,16 @@ int main(int argc, char** argv) {
     if (!common.scene.empty()) inputs.push_back(common.scene);
     const Provenance provenance = make_provenance("shear", argc, argv, inputs);
     Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
-    const ShearResult result = [&] {
-      try {
-        return shear_undrained(
-            initial, scene, shear,
-            [&](double strain, const PackingState& snapshot) {
-              outputs.write_snapshot(strain, snapshot, provenance);
-              checkpoints.wrote(outputs.snapshots().at(strain));
-            },
-            &checkpoints);
-      } catch (const Interrupted&) {
-        throw;
-      } catch (const UsageError&) {
-        throw;  // a command-line problem found with the input (an unreachable --rate): exit 2
-      } catch (const Error& e) {
-        throw Error(common.in + ": " + e.what());  // every run-time failure names the input
-      }
-    }();
+    // A command-line problem found with the input (an unreachable --rate) stays exit 2.
+    const ShearResult result = naming_input(common.in, [&] {
+      return shear_undrained(
+          initial, scene, shear,
+          [&](double strain, const PackingState& snapshot) {
+            outputs.write_snapshot(strain, snapshot, provenance);
+            checkpoints.wrote(outputs.snapshots().at(strain));
+          },
+          &checkpoints);
+    });
     outputs.write(result.state, result.series, provenance);
     checkpoint_line.finish(common.out, plan);
     std::ostringstream summary;
