@@ -224,6 +224,12 @@ PackingState read_state(const std::string& path) {
   state.particles.mass = std::move(mass.values);
   state.particles.position = unflatten(position.values);
   state.particles.velocity = unflatten(velocity.values);
+  // Both or neither (docs/format.md): a history without rotation is a damaged state, not a
+  // frictionless one.
+  if (reader.version() >= 2 && reader.exists("/contact_history") &&
+      !reader.exists("/particles/angular_velocity"))
+    reader.fail("group /contact_history",
+                "a contact history without /particles/angular_velocity: expected both or neither");
   if (reader.version() >= 2 && reader.exists("/particles/angular_velocity")) {
     auto angular = reader.float64_dataset("/particles/angular_velocity");
     expect_shape(reader, "/particles/angular_velocity", angular.shape, {n, 3}, per_vector);

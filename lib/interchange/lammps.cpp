@@ -1,5 +1,6 @@
 #include "interchange/lammps.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -109,6 +110,16 @@ void finish_box(const Lines& lines, const Bounds& bounds, PackingState& state) {
     if (bounds.low != Vec3::Zero()) position -= bounds.low;
     position = state.box.wrap(position);
   }
+}
+
+// A file's angular velocities become the state's where any is nonzero: a rotating (frictional)
+// state, whose contact history, which no LAMMPS data or dump file holds, starts empty (every
+// tangential spring at zero, as LAMMPS itself starts from a data file). All zero: the state has
+// none, as a frictionless one, and a frictional scene starts it at rest (docs/format.md).
+void keep_rotation(Particles& particles, std::vector<Vec3>& angular) {
+  if (std::any_of(angular.begin(), angular.end(),
+                  [](const Vec3& omega) { return omega != Vec3::Zero(); }))
+    particles.angular_velocity = std::move(angular);
 }
 
 // LAMMPS' tsuji damping turns its restitution argument e_L into alpha by the polynomial fit of
@@ -268,6 +279,7 @@ PackingState read_lammps_data(const std::string& path) {
   std::map<std::int64_t, std::size_t> index_of_id;
   bool have_atoms = false;
   std::string section;
+  std::vector<Vec3> angular;  // wx wy wz of the Velocities section, by particle
   for (; k < lines.size(); ++k) {
     const auto words = lines.words(k);
     if (is_blank(words)) continue;
@@ -282,6 +294,7 @@ PackingState read_lammps_data(const std::string& path) {
         if (have_atoms) lines.fail(k, "a second Atoms section");
         have_atoms = true;
         state.particles.resize(0);
+        angular.assign(n, Vec3::Zero());
       } else if (section != "Velocities" && section != "Masses" && section != "Coeffs") {
         lines.fail(k, "section '" + words[0] +
                           "': expected only Atoms, Velocities, Masses (atom_style sphere)");
@@ -321,11 +334,14 @@ PackingState read_lammps_data(const std::string& path) {
                           " columns: expected 'ID vx vy vz wx wy wz' (atom_style sphere)");
       const auto found = index_of_id.find(lines.state_id(k, words[0]));
       if (found == index_of_id.end()) lines.fail(k, "atom ID " + words[0] + " has no Atoms line");
-      for (int a = 0; a < 3; ++a)
+      for (int a = 0; a < 3; ++a) {
         state.particles.velocity[found->second][a] = lines.number(k, words[1 + a], "velocity");
+        angular[found->second][a] = lines.number(k, words[4 + a], "angular velocity");
+      }
     }
   }
   if (!have_atoms) lines.fail("no Atoms section");
+  keep_rotation(state.particles, angular);
   if (state.particles.size() != n)
     lines.fail(std::to_string(state.particles.size()) + " Atoms lines, the header says " +
                std::to_string(n) + " atoms");
@@ -342,11 +358,16 @@ void write_lammps_dump(const std::string& path, const PackingState& state) {
        << exact_number(state.time) << "\nITEM: NUMBER OF ATOMS\n"
        << particles.size() << "\nITEM: BOX BOUNDS pp pp pp\n";
   for (int a = 0; a < 3; ++a) text << "0 " << exact_number(state.box.lengths[a]) << "\n";
-  text << "ITEM: ATOMS id type x y z vx vy vz radius mass\n";
-  for (std::size_t i = 0; i < particles.size(); ++i)
+  const bool rotating = !particles.angular_velocity.empty();
+  text << "ITEM: ATOMS id type x y z vx vy vz radius mass"
+       << (rotating ? " omegax omegay omegaz" : "") << "\n";
+  for (std::size_t i = 0; i < particles.size(); ++i) {
     text << lammps_id(state, i, path) << " 1 " << vector_text(particles.position[i]) << " "
          << vector_text(particles.velocity[i]) << " " << exact_number(particles.radius[i]) << " "
-         << exact_number(particles.mass[i]) << "\n";
+         << exact_number(particles.mass[i]);
+    if (rotating) text << " " << vector_text(particles.angular_velocity[i]);
+    text << "\n";
+  }
   write_text_atomically(path, text.str());
 }
 
@@ -408,6 +429,10 @@ PackingState read_lammps_dump(const std::string& path) {
       if (kind < 0) lines.fail(k, "no position columns: expected x y z, xu yu zu or xs ys zs");
       if (atoms < 1) lines.fail(k, "no 'ITEM: NUMBER OF ATOMS' >= 1 before the atoms");
       const bool velocities = has("vx") && has("vy") && has("vz");
+      const char* omega[3] = {"omegax", "omegay", "omegaz"};
+      const bool rotations = has("omegax") && has("omegay") && has("omegaz");
+      std::vector<Vec3> angular(static_cast<std::size_t>(std::max<std::int64_t>(atoms, 0)),
+                                Vec3::Zero());
       const auto n = static_cast<std::size_t>(atoms);
       if (k + n >= lines.size())
         lines.fail(k, "the frame ends before its " + std::to_string(n) + " atoms");
@@ -430,8 +455,10 @@ PackingState read_lammps_dump(const std::string& path) {
           p.position[i][a] = lines.number(line_index, word(position[kind][a]), position[kind][a]);
           p.velocity[i][a] =
               velocities ? lines.number(line_index, word(velocity[a]), velocity[a]) : 0.0;
+          if (rotations) angular[i][a] = lines.number(line_index, word(omega[a]), omega[a]);
         }
       }
+      keep_rotation(p, angular);
       for (std::size_t j = k + 1 + n; j < lines.size(); ++j)
         if (!is_blank(lines.words(j))) lines.fail(j, "text after the last frame's atoms");
       if (kind == 2) {  // scaled: x = lo + s (hi - lo)

@@ -1,7 +1,10 @@
 // LAMMPS files (units si, atom_style sphere) to and from packing states (docs/tools.md, convert).
 //   data file: header (box 0..L), Atoms "ID type diameter density x y z # mass m", Velocities
-//              "ID vx vy vz 0 0 0"; the title line records step, time and box strain.
-//   dump file: "ITEM: ATOMS id type x y z vx vy vz radius mass" frames (read: the last frame).
+//              "ID vx vy vz wx wy wz"; the title line records step, time and box strain.
+//   dump file: "ITEM: ATOMS id type x y z vx vy vz radius mass [omegax omegay omegaz]" frames
+//              (read: the last frame).
+// Angular velocities go both ways (a frictional state's rotation); a frictional state's contact
+// history has no place in either file: read back, such a state has an empty history.
 // LAMMPS atom IDs are the state's ids + 1 (LAMMPS IDs start at 1). Numbers are written as the
 // shortest text that reads back to the same double, so state -> data -> state is exact: the mass
 // comes back from the comment (LAMMPS itself computes it from the density, to round-off).

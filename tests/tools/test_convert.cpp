@@ -66,6 +66,39 @@ TEST_F(ConvertTool, StateToDumpToStateIsExact) {
   EXPECT_TRUE(contains(file_bytes(dump), "ITEM: ATOMS id type x y z vx vy vz radius mass\n"));
 }
 
+// A frictional state (format version 2) through LAMMPS: its angular velocities go both ways bit
+// for bit (data: the Velocities section's wx wy wz; dump: omegax omegay omegaz); its contact
+// history has no place in a LAMMPS file, which convert says, and comes back empty. A frictionless
+// scene given on the way back drops the rotation.
+TEST_F(ConvertTool, FrictionalStatesKeepTheirRotationThroughLammps) {
+  const std::string frictional_scene = source_path("config/scenes/frictional.yaml");
+  const std::string sheared = dir.file("frictional.h5");
+  run_ok("shear", {"--in", dense(), "--scene", frictional_scene, "--to", "0.002", "--out", sheared,
+                   "--quiet"});
+  const PackingState original = read_state(sheared);
+  ASSERT_EQ(original.particles.angular_velocity.size(), original.particles.size());
+  ASSERT_FALSE(original.contact_history.ids.empty());
+  for (const std::string extension : {".data", ".dump"}) {
+    SCOPED_TRACE(extension);
+    const std::string lammps = dir.file("frictional" + extension);
+    const std::string back = dir.file("back" + extension + ".h5");
+    const ToolResult written = run_ok("convert", {"--in", sheared, "--out", lammps});
+    EXPECT_TRUE(contains(written.err, "convert: warning: " + sheared + ": its contact history (" +
+                                          std::to_string(original.contact_history.size()) +
+                                          " tangential springs) has no place in a LAMMPS file"))
+        << written.err;
+    run_ok("convert", {"--in", lammps, "--scene", frictional_scene, "--out", back, "--quiet"});
+    const PackingState state = read_state(back);
+    expect_same_particles(original, state);
+    EXPECT_EQ(state.particles.angular_velocity, original.particles.angular_velocity);
+    EXPECT_TRUE(state.contact_history.ids.empty());
+    run_ok("convert", {"--in", lammps, "--scene", scene, "--out", back, "--quiet"});
+    EXPECT_TRUE(read_state(back).particles.angular_velocity.empty());  // frictionless scene
+  }
+  EXPECT_TRUE(contains(file_bytes(dir.file("frictional.dump")),
+                       "ITEM: ATOMS id type x y z vx vy vz radius mass omegax omegay omegaz\n"));
+}
+
 TEST_F(ConvertTool, DumpsWrittenByOtherProgramsAreRead) {
   // The last frame, scaled positions, no velocities, lo != 0, extra columns.
   write_text(dir.file("other.dump"),

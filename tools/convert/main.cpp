@@ -72,9 +72,21 @@ int main(int argc, char** argv) {
                                                 : read_lammps_dump(common.in);
     std::vector<std::string> inputs{common.in};
     if (!common.scene.empty()) {
-      state.scene_yaml = load_scene(common.scene).yaml;  // validated before it is stored
+      const Scene scene = load_scene(common.scene);  // validated before it is stored
+      state.scene_yaml = scene.yaml;
+      // A frictionless scene's state has no rotation and no contact history (docs/format.md),
+      // whatever the input held.
+      if (!scene.tangential) {
+        state.particles.angular_velocity.clear();
+        state.contact_history = {};
+      }
       inputs.push_back(common.scene);
     }
+    if (to != Format::state && !state.contact_history.ids.empty())
+      info(common, "convert: warning: " + common.in + ": its contact history (" +
+                       std::to_string(state.contact_history.ids.size()) +
+                       " tangential springs) has no place in a LAMMPS file and is left out; read "
+                       "back, the state keeps its rotation with every spring at zero");
     if (to == Format::state) {
       state.provenance = make_provenance("convert", argc, argv, inputs);
       write_state_and_sidecar(common.out, state);

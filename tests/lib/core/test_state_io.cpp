@@ -200,6 +200,21 @@ TEST_F(StateFile, FrictionalStateRoundTripsAsVersionTwo) {
   EXPECT_TRUE(read_state(path).particles.angular_velocity.empty());
 }
 
+// Both or neither: a file with a contact history but no angular velocities is damaged, not
+// frictionless, and is refused on read (measure, shear and every reader), naming the group.
+TEST_F(StateFile, ContactHistoryWithoutAngularVelocityIsRefused) {
+  PackingState frictional = state;
+  frictional.particles.angular_velocity.assign(frictional.particles.size(), Vec3::Zero());
+  frictional.contact_history.ids = {{frictional.particles.id[0], frictional.particles.id[1]}};
+  frictional.contact_history.tangential_displacement = {Vec3(1e-7, 0, 0)};
+  const std::string file = dir.file("frictional.h5");
+  write_state(file, frictional);
+  edit(file,
+       [](hid_t h5) { ASSERT_GE(H5Ldelete(h5, "/particles/angular_velocity", H5P_DEFAULT), 0); });
+  expect_message(read_error(file), file,
+                 "group /contact_history: a contact history without /particles/angular_velocity");
+}
+
 TEST_F(StateFile, ContactHistoryOfUnknownOrUnsortedPairsIsRefused) {
   PackingState frictional = state;
   frictional.particles.angular_velocity.assign(frictional.particles.size(), Vec3::Zero());
