@@ -236,8 +236,10 @@ TEST(ShearTool, RefusesPathsItCannotFollowAndWritesNothing) {
       {{}, 2, {"--to", "--turning-points"}},
       {{"--to", "0.1", "--snapshot", "0.2=" + snap}, 1, {"--snapshot at eps_dev = 0.2", "never"}},
       {{"--turning-points", "0.1,-0.1", "--snapshot", "-0.2=" + snap}, 1, {"eps_dev = -0.2"}},
-      {{"--turning-points", "0.1,0.1"}, 1, {"turning point 2", "repeats"}},
-      {{"--to", "0"}, 1, {"turning point 1", "repeats"}},  // a leg of zero length
+      // Legs of zero length: two equal turning points (the command line, exit 2), or a first
+      // one at the input's own eps_dev (known only from the input, exit 1).
+      {{"--turning-points", "0.1,0.1"}, 2, {"--turning-points", "turning point 2", "repeats"}},
+      {{"--to", "0"}, 1, {"turning point 1", "is the input's eps_dev"}},
       {{"--to", "0.1", "--rate", "0"}, 2, {"--rate: expected a number > 0, got '0'"}},
       {{"--to", "0.1", "--snapshot", "0.05"}, 2, {"expected VALUE=FILE"}},
       {{"--to", "nan"}, 2, {"--to", "expected a finite number, got 'nan'"}},

@@ -72,6 +72,12 @@ ALLOWED = {
     "workflow/scripts/relations.py": ({"g3"}, _PARAMETERS),
     "workflow/scripts/fit_ensemble.py": ({"standard_error", "volume_fraction"}, _PARAMETERS),
     "workflow/scripts/presets.py": ({"value"}, "the key of config/paper_values.yaml"),
+    "workflow/scripts/n_series.py": ({"value", "particles"},
+                                     "the quantity records of presets.read_run; the config key "
+                                     "particles"),
+    "tests/workflow/check_n_series.py": ({"value", "particles"},
+                                         "the columns of n_series.csv (quantity records, the "
+                                         "config key particles)"),
     "workflow/scripts/report_html.py": ({"relax_steps", "max_relative_overlap"},
                                         "/run attributes"),
     "workflow/scripts/study_gather.py": ({"contacts_changed", "relax_steps", "relaxed", "step",
