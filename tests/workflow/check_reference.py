@@ -137,9 +137,10 @@ def check_all(reference, checkout):
     problems, notes, folders = [], [], 0
     if not os.path.isdir(reference):
         return problems, [f"{reference}: no reference results"], 0
-    for name in sorted(os.listdir(reference)):
-        folder = os.path.join(reference, name)
-        if os.path.isfile(os.path.join(folder, "provenance.yaml")):
+    # Every folder with a provenance.yaml, at any depth (the N-series keeps one per N).
+    for folder, subfolders, names in sorted(os.walk(reference)):
+        subfolders.sort()
+        if "provenance.yaml" in names:
             folders += 1
             p, n = check_folder(folder, checkout)
             problems += p

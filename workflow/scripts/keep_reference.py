@@ -20,6 +20,7 @@ HDF5 states and logs stay behind. Writes provenance.yaml beside them:
   machine                  CPU model, cores, memory, OS and kernel of this machine
   jobs, cpu_time_s         from benchmarks.csv
   table1                   per calibration: quantities counted and agreeing with the paper
+  note                     --note: what a reader should know of how the run went (optional)
   files                    every copied file with its size and sha256 (tests/workflow/
                            check_reference.py checks them, that they parse, and that the commit is
                            an ancestor of HEAD)
@@ -114,6 +115,8 @@ def main():
     parser.add_argument("--started", required=True, help="start of the command, ISO 8601")
     parser.add_argument("--finished", required=True, help="end of the command, ISO 8601")
     parser.add_argument("--out", required=True, help="results/reference/<name>")
+    parser.add_argument("--note", help="what a reader should know of how the run went (a pause "
+                                       "and resume, other work on the machine)")
     args = parser.parse_args()
 
     run = os.path.normpath(args.run)
@@ -177,6 +180,8 @@ def main():
         "table1": table1_counts(os.path.join(run, "fit", "table.csv")),
         "files": files,
     }
+    if args.note:
+        provenance["note"] = args.note
     with open(os.path.join(staging, "provenance.yaml"), "w") as f:
         f.write("# written by workflow/scripts/keep_reference.py; checked by "
                 "tests/workflow/check_reference.py\n")
