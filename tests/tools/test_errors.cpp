@@ -77,6 +77,15 @@ class Errors : public ::testing::Test {
 
 std::unique_ptr<ScratchDir> Errors::shared_;
 
+// A 64 KiB tmpfs mounted on a new folder (root only): false, and no folder, where it cannot be.
+bool mount_tiny_file_system(const std::string& folder) {
+  fs::create_directory(folder);
+  if (std::system(("mount -t tmpfs -o size=64k tmpfs " + folder + " 2>/dev/null").c_str()) == 0)
+    return true;
+  fs::remove(folder);
+  return false;
+}
+
 // predict's initial state and path with a parameters file (any existing file: the command line
 // is checked before it is read) and the given outputs.
 std::vector<std::string> predict_args(const std::string& params, std::vector<std::string> outputs) {
@@ -276,11 +285,7 @@ TEST_F(Errors, F4_TextWritersGiveTheSystemsReason) {
 // tiny tmpfs (root); skipped where it cannot be mounted.
 TEST_F(Errors, F1_AFullDiskIsARunTimeErrorWithOneLine) {
   const std::string tiny = file("tiny");
-  fs::create_directory(tiny);
-  if (std::system(("mount -t tmpfs -o size=64k tmpfs " + tiny + " 2>/dev/null").c_str()) != 0) {
-    fs::remove(tiny);
-    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
-  }
+  if (!mount_tiny_file_system(tiny)) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
   const ToolResult state = run_tool("generate", {"--n", "3000", "--out", tiny + "/gas.h5"});
   const ToolResult series = run_tool("measure", {"--in", gas, "--out", tiny + "/m.h5"});
   std::vector<std::string> left;
@@ -300,11 +305,7 @@ TEST_F(Errors, F1_AFullDiskIsARunTimeErrorWithOneLine) {
 // the failing output; the others would go beside the inputs. Skipped where no tmpfs can be mounted.
 TEST_F(Errors, F5_ALateFailureLeavesNoneOfTheRunsOutputs) {
   const std::string full = file("full");
-  fs::create_directory(full);
-  if (std::system(("mount -t tmpfs -o size=64k tmpfs " + full + " 2>/dev/null").c_str()) != 0) {
-    fs::remove(full);
-    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
-  }
+  if (!mount_tiny_file_system(full)) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
   std::system(("dd if=/dev/zero of=" + full + "/fill bs=1k count=64 2>/dev/null").c_str());
   const ModelToolInputs inputs(dir);
   const std::string params = file("params.yaml");
