@@ -1,4 +1,4 @@
-// Engine scaling (issue 11, item 4): particle-steps per second and peak memory per particle for
+// Engine scaling: particle-steps per second and peak memory per particle for
 // N from 1e3 to 1e6, on the paper scene (bench/dense_packing.hpp: radii uniform in [0.5, 1.5] mm,
 // k = 1e8 kg/s^2, gamma = 1 kg/s, gamma_b = 0.1 kg/s, dt = t_c,min / 50) under the undrained shear
 // E_dot = 28.39 s^-1 diag(-1, +1, 0), dense (nu = 0.70), on one thread by default.

@@ -1,4 +1,4 @@
-# Table 1 and the cyclic comparison (F14) at the paper's size (issue: "Table 1 at the paper's size"):
+# Table 1 and the cyclic comparison (F14) at the paper's size:
 # N = 9261, w = 3, the paper's shear rate 28.39 1/s and time step, only the jobs that Table 1 and F14
 # need (the compression branch, the five shears of nu_main with their relaxed and probed states, the
 # cyclic test) and the figures built from them. Use over config/config.yaml:

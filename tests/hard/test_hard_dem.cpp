@@ -358,7 +358,7 @@ PackingState pair_at(const ScratchDir& dir, double distance_in_radii) {
 }
 
 // Coincident centres: measure and relax end with one line naming the file and the particles,
-// instead of "normal force -nan N" (issue 12).
+// instead of "normal force -nan N" (as they once did).
 TEST(HardDegenerate, CoincidentParticlesAreAClearError) {
   ScratchDir dir;
   write_state(dir.file("same.h5"), pair_at(dir, 0.0));

@@ -1,5 +1,5 @@
 // Hard cases of the incremental model (lib/model/incremental) and of the fits on degenerate data
-// (lib/model/least_squares, calibration), plus the predict examples of issue 12 run as a new user
+// (lib/model/least_squares, calibration), plus the predict examples a new user once ran
 // would run them. docs/hard_cases.md lists each case and what it found.
 #include <gtest/gtest.h>
 
@@ -199,7 +199,7 @@ class HardPredict : public ::testing::Test {
   std::string params = dir.file("params.yaml");
 };
 
-// Issue 12: predict spun at 100 % CPU for nu below nu_c. Now: exit 1 within the time limit,
+// predict once spun at 100 % CPU for nu below nu_c. Now: exit 1 within the time limit,
 // one line naming --volume-fraction, nothing written.
 TEST_F(HardPredict, BelowJammingEndsWithOneLineNamingTheOption) {
   for (double nu : {0.5, 0.6, 0.65}) {
@@ -213,7 +213,7 @@ TEST_F(HardPredict, BelowJammingEndsWithOneLineNamingTheOption) {
   }
 }
 
-// Issue 12: dev:+1e308 and vol:-0.5 failed with "the step cannot be made small enough" naming
+// dev:+1e308 and vol:-0.5 failed with "the step cannot be made small enough" naming
 // no option. Now each names --path and its segment.
 TEST_F(HardPredict, ExtremePathsNameTheOption) {
   for (const char* path : {"dev:+1e308", "vol:-0.5", "dev:+0.1,vol:-0.5"}) {

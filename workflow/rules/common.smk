@@ -303,10 +303,6 @@ def snapshot_file(real, w, nu, eps):
     return f"{snapshots_dir(real, w, nu)}/eps{eps}.h5"
 
 
-def relaxed_file(real, w, nu, eps):
-    return f"{RES}/{real}relaxed/w{w}/nu{nu}/eps{eps}.h5"
-
-
 def moduli_file(real, w, nu, eps):
     return f"{RES}/{real}moduli/w{w}/nu{nu}/eps{eps}.h5"
 

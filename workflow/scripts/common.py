@@ -37,7 +37,7 @@ with open(PAPER_VALUES_FILE) as _f:
 
 
 # --- the accuracy study (study_gather.py; docs/accuracy.md) -------------------------------------
-# The quantities that make "the same relaxed state" (issue 11: sigma*_dev, F_dev and the moduli,
+# The quantities that make "the same relaxed state" (sigma*_dev, F_dev and the moduli,
 # by linear response, which is exact for the relaxed state), keys of study_gather's QUANTITIES.
 SAME_STATE = ["S_relaxed", "Fdev_relaxed", "B_lin", "A1_lin", "A2_lin", "G_lin"]
 
@@ -456,10 +456,6 @@ def subtitle(snakemake):
     ensemble = (f", mean ± standard error of {p.realizations} realizations"
                 if p.realizations > 1 else "")
     return f"config {p.config_name}: N = {p.particles}, w = {p.polydispersity}{ensemble}"
-
-
-def paper_hline(ax, y, label, color="crimson", style=":"):
-    ax.axhline(y, color=color, ls=style, lw=1.0, label=label)
 
 
 def paper_vline(ax, x, label, color="crimson", style=":"):
