@@ -250,6 +250,32 @@ def self_test():
         if backwards.returncode == 0 or "--finished" not in backwards.stderr:
             failures.append(f"--finished before --started: rc {backwards.returncode} "
                             f"{backwards.stderr}")
+        # --files: only what a run added (here its figure and comparison), with a note
+        only = os.path.join(reference, "only_f14")
+        kept = subprocess.run([sys.executable, KEEP, run, "--checkout", repo, "--started",
+                               "2026-12-19T10:00:00Z", "--finished", "2026-12-19T10:20:00Z",
+                               "--files", "figures/F14*.png", "--files", "*comparison.csv",
+                               "--note", "added over made_up", "--out", only],
+                              capture_output=True, text=True)
+        if kept.returncode:
+            failures.append(f"keep_reference.py --files failed: {kept.stderr.strip()}")
+        else:
+            with open(os.path.join(only, "provenance.yaml")) as f:
+                provenance = yaml.safe_load(f)
+            paths = sorted(entry["path"] for entry in provenance["files"])
+            if paths != ["cyclic_comparison.csv", "figures/F14_cyclic.png"]:
+                failures.append(f"--files kept {paths}")
+            if provenance.get("note") != "added over made_up":
+                failures.append(f"--note: {provenance.get('note')!r}")
+            problems, _, folders = check_all(reference, repo)
+            if problems or folders != 2:
+                failures.append(f"a --files folder fails: {problems} ({folders} folders)")
+        nothing = subprocess.run([sys.executable, KEEP, run, "--checkout", repo, "--started",
+                                  "2026-12-19T10:00:00Z", "--finished", "2026-12-19T10:20:00Z",
+                                  "--files", "figures/F99*.png", "--out",
+                                  os.path.join(scratch, "y")], capture_output=True, text=True)
+        if nothing.returncode == 0 or "--files figures/F99*.png" not in nothing.stderr:
+            failures.append(f"--files matching nothing: rc {nothing.returncode} {nothing.stderr}")
     finally:
         shutil.rmtree(scratch)
     return failures

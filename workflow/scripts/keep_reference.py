@@ -24,7 +24,8 @@ HDF5 states and logs stay behind. Writes provenance.yaml beside them:
   files                    every copied file with its size and sha256 (tests/workflow/
                            check_reference.py checks them, that they parse, and that the commit is
                            an ancestor of HEAD)
-Every file is written to a temporary and renamed; an existing --out is replaced only as a whole.
+--files PATTERN (repeatable) keeps only those files instead: a run that added a figure over
+another reference's run keeps what it added. Every file is written to a temporary and renamed; an existing --out is replaced only as a whole.
 """
 import argparse
 import csv
@@ -115,6 +116,10 @@ def main():
     parser.add_argument("--started", required=True, help="start of the command, ISO 8601")
     parser.add_argument("--finished", required=True, help="end of the command, ISO 8601")
     parser.add_argument("--out", required=True, help="results/reference/<name>")
+    parser.add_argument("--files", action="append", default=[], metavar="PATTERN",
+                        help="keep only these files of the run (glob patterns relative to it, "
+                             "each matching at least one; repeat), e.g. the figure and table a run "
+                             "added over another reference's")
     parser.add_argument("--note", help="what a reader should know of how the run went (a pause "
                                        "and resume, other work on the machine)")
     args = parser.parse_args()
@@ -135,13 +140,16 @@ def main():
                                        "numbers would have no commit")
 
     sources = []
-    for pattern in REQUIRED:
+    for pattern in REQUIRED if not args.files else []:
         path = os.path.join(run, pattern)
         if not os.path.isfile(path):
             raise common.WorkflowDataError(f"{path}: missing (is {run} a finished run?)")
         sources.append(pattern)
-    for pattern in OPTIONAL:
-        sources.extend(sorted(os.path.relpath(p, run) for p in glob.glob(os.path.join(run, pattern))))
+    for pattern in args.files or OPTIONAL:
+        found = sorted(os.path.relpath(p, run) for p in glob.glob(os.path.join(run, pattern)))
+        if args.files and not found:
+            raise common.WorkflowDataError(f"--files {pattern}: no such file in {run}")
+        sources.extend(found)
 
     configs = []
     for name in ["config/config.yaml", *args.config]:
