@@ -319,6 +319,12 @@ TEST_F(Errors, F5_ALateFailureLeavesNoneOfTheRunsOutputs) {
         "--csv", on_full + ".csv"}},
       {"shear", {"--in", gas, "--to", "0.001", "--out", e, "--series", on_full + ".h5"}},
       {"measure", {"--in", gas, "--out", e, "--csv", on_full + ".csv"}},
+      {"probe",
+       {"--in", gas, "--mode", "isotropic", "--amplitudes", "1e-6", "--out", e, "--series",
+        on_full + ".h5"}},
+      {"probe",
+       {"--in", gas, "--mode", "isotropic", "--amplitudes", "1e-6", "--out", e, "--series",
+        file("s.h5"), "--csv", on_full + ".csv"}},
       {"fit",
        [&] {
          std::vector<std::string> args = inputs.fit_arguments(file("p.yaml"));
