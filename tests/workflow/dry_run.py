@@ -15,10 +15,11 @@ TOP = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "
 CONFIG = os.path.join(TOP, "config")
 # The configs a run is given, read over config.yaml as `--configfile` does: each whole one, and
 # accuracy_tiny.yaml as the docs give it, over tiny.yaml and accuracy.yaml, tiny_ensemble.yaml
-# over tiny.yaml, and paper_independent.yaml over paper_table1.yaml.
+# over tiny.yaml, and paper_independent.yaml and n_series.yaml over paper_table1.yaml.
 STUDY_TINY = ["tiny.yaml", "accuracy.yaml", "accuracy_tiny.yaml"]
 SHIPPED = [["config.yaml"], ["tiny.yaml"], ["paper.yaml"], ["paper_table1.yaml"],
-           ["paper_table1.yaml", "paper_independent.yaml"], ["fidelity.yaml"],
+           ["paper_table1.yaml", "paper_independent.yaml"], ["paper_table1.yaml", "n_series.yaml"],
+           ["fidelity.yaml"],
            ["accuracy.yaml"],
            STUDY_TINY, ["tiny.yaml", "tiny_ensemble.yaml"]]
 # Not a workflow config: the paper's stated values (read by the tools and figures).
