@@ -32,46 +32,57 @@ const CLI::Validator& finite_number() {
   return validator;
 }
 
-// A minus sign (CLI11 would wrap -5 to 2^64 - 5) and a number past 2^64 - 1 (which it would clamp
-// to 2^64 - 1 silently) are refused, echoing the word as typed.
+// "expected a whole number between MIN and MAX" where the word, from its first digit or sign,
+// does not fit Integer (CLI11 would clamp it to the limit silently); empty otherwise.
+template <typename Integer>
+std::string out_of_range(const std::string& word, std::size_t first) {
+  Integer value = 0;
+  const char* begin = word.data() + first + (word[first] == '+' ? 1 : 0);
+  if (std::from_chars(begin, word.data() + word.size(), value).ec != std::errc::result_out_of_range)
+    return {};
+  return "expected a whole number between " + std::to_string(std::numeric_limits<Integer>::min()) +
+         " and " + std::to_string(std::numeric_limits<Integer>::max()) + ", got '" + word + "'";
+}
+
+// A minus sign (CLI11 would wrap -5 to 2^64 - 5) and a number past 2^64 - 1 are refused, echoing
+// the word as typed.
 const CLI::Validator& unsigned_integer() {
   static const CLI::Validator validator(
       [](std::string& word) -> std::string {
         const auto first = word.find_first_not_of(" \t");
-        if (first != std::string::npos && word[first] == '-')
-          return "expected a whole number >= 0, got '" + word + "'";
-        if (first != std::string::npos && std::isdigit(static_cast<unsigned char>(word[first]))) {
-          unsigned long long value = 0;
-          const char* end = word.data() + word.size();
-          if (std::from_chars(word.data() + first, end, value).ec == std::errc::result_out_of_range)
-            return "expected a whole number up to " +
-                   std::to_string(std::numeric_limits<unsigned long long>::max()) + ", got '" +
-                   word + "'";
-        }
-        return {};
+        if (first == std::string::npos) return {};
+        if (word[first] == '-') return "expected a whole number >= 0, got '" + word + "'";
+        return out_of_range<unsigned long long>(word, first);
       },
       "", "UNSIGNED");
   return validator;
 }
 
-// A signed whole number past the range of a 64-bit integer, which CLI11 would clamp silently
-// (narrower types, such as --threads, CLI11 checks itself).
+// A signed whole number past the range of a 64-bit integer (narrower types, such as --threads,
+// CLI11 checks itself).
 const CLI::Validator& signed_integer() {
   static const CLI::Validator validator(
       [](std::string& word) -> std::string {
         const auto first = word.find_first_not_of(" \t");
-        if (first == std::string::npos) return {};
-        long long value = 0;
-        const char* begin = word.data() + first + (word[first] == '+' ? 1 : 0);
-        if (std::from_chars(begin, word.data() + word.size(), value).ec ==
-            std::errc::result_out_of_range)
-          return "expected a whole number between " +
-                 std::to_string(std::numeric_limits<long long>::min()) + " and " +
-                 std::to_string(std::numeric_limits<long long>::max()) + ", got '" + word + "'";
-        return {};
+        return first == std::string::npos ? std::string() : out_of_range<long long>(word, first);
       },
       "", "INTEGER");
   return validator;
+}
+
+// A floating-point check: a non-finite word is "expected a finite number", one that accept()
+// refuses "expected <expected>", each echoing the word.
+CLI::Validator number_check(bool (*accept)(double), const std::string& expected,
+                            const std::string& name) {
+  return CLI::Validator(
+      [accept, expected](std::string& word) -> std::string {
+        double value = 0;
+        const bool number = read_number(word, value);
+        if (number && !std::isfinite(value)) return "expected a finite number, got '" + word + "'";
+        if (!number || !accept(value)) return "expected " + expected + ", got '" + word + "'";
+        return {};
+      },
+      name, name);
 }
 
 // A library message may start with "<tool>: " ("shear: turning point 2 repeats ..."), also after
@@ -88,44 +99,20 @@ std::string without_tool_prefix(std::string message, const std::string& tool) {
 }  // namespace
 
 const CLI::Validator& positive_number() {
-  static const CLI::Validator validator(
-      [](std::string& word) -> std::string {
-        double value = 0;
-        if (read_number(word, value) && !std::isfinite(value))
-          return "expected a finite number, got '" + word + "'";
-        if (!read_number(word, value) || !(value > 0))
-          return "expected a number > 0, got '" + word + "'";
-        return {};
-      },
-      "POSITIVE", "POSITIVE");
+  static const CLI::Validator validator =
+      number_check([](double x) { return x > 0; }, "a number > 0", "POSITIVE");
   return validator;
 }
 
 const CLI::Validator& non_negative_number() {
-  static const CLI::Validator validator(
-      [](std::string& word) -> std::string {
-        double value = 0;
-        if (read_number(word, value) && !std::isfinite(value))
-          return "expected a finite number, got '" + word + "'";
-        if (!read_number(word, value) || !(value >= 0))
-          return "expected a number >= 0, got '" + word + "'";
-        return {};
-      },
-      "NONNEGATIVE", "NONNEGATIVE");
+  static const CLI::Validator validator =
+      number_check([](double x) { return x >= 0; }, "a number >= 0", "NONNEGATIVE");
   return validator;
 }
 
 const CLI::Validator& open_unit_interval() {
-  static const CLI::Validator validator(
-      [](std::string& word) -> std::string {
-        double value = 0;
-        if (read_number(word, value) && !std::isfinite(value))
-          return "expected a finite number, got '" + word + "'";
-        if (!read_number(word, value) || !(value > 0 && value < 1))
-          return "expected a number between 0 and 1 (exclusive), got '" + word + "'";
-        return {};
-      },
-      "FRACTION", "FRACTION");
+  static const CLI::Validator validator = number_check(
+      [](double x) { return x > 0 && x < 1; }, "a number between 0 and 1 (exclusive)", "FRACTION");
   return validator;
 }
 
