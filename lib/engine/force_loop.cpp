@@ -444,8 +444,8 @@ class ComposedForceLoop final : public ForceLoop {
     if (tangential_) tangential_->add_to(out, input, particles);
     return out;
   }
-  double largest_overlap_ratio(const ForceInput& input,
-                               const ParticleArrays& particles) const override {
+  double largest_relative_overlap(const ForceInput& input,
+                                  const ParticleArrays& particles) const override {
     const NeighborList& list = input.list;
     const double* __restrict x = particles.position.data();
     const double* __restrict radius = particles.radius.data();

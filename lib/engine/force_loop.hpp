@@ -71,8 +71,8 @@ class ForceLoop {
   virtual ContactList contacts(const ForceInput& input, const ParticleArrays& particles) const = 0;
   // max over the touching pairs of the list of relative_overlap (measures/packing.hpp; 0 with
   // none), the overlap as contacts() gives it; in parallel, without building the list.
-  virtual double largest_overlap_ratio(const ForceInput& input,
-                                       const ParticleArrays& particles) const = 0;
+  virtual double largest_relative_overlap(const ForceInput& input,
+                                          const ParticleArrays& particles) const = 0;
   // Whether the scene has a tangential law: the engine then integrates angular velocities and
   // keeps PairArrays' history.
   virtual bool frictional() const = 0;

@@ -275,8 +275,8 @@ void Simulation::check_blow_up() {
   // pass over the pairs) and builds the list only to name a pair over the limit.
   const bool driven = rate_ != Vec3::Zero() || scene_.gravity.has_value();
   const bool list_needed =
-      !driven ||
-      force_loop_->largest_overlap_ratio(force_input(), particles_) > options_.max_overlap_fraction;
+      !driven || force_loop_->largest_relative_overlap(force_input(), particles_) >
+                     options_.relative_overlap_limit;
   const ContactList touching =
       list_needed ? force_loop_->contacts(force_input(), particles_) : ContactList{};
   for (const Contact& contact : touching) {
@@ -284,11 +284,11 @@ void Simulation::check_blow_up() {
     const std::size_t j = static_cast<std::size_t>(contact.j);
     const double ratio =
         relative_overlap(contact.overlap, particles_.radius[i], particles_.radius[j]);
-    if (ratio > options_.max_overlap_fraction) {
+    if (ratio > options_.relative_overlap_limit) {
       std::ostringstream out;
       out << "simulation: overlap " << contact.overlap << " m of " << describe(i) << " and "
           << describe(j) << " is " << ratio << " of the smaller radius (limit "
-          << options_.max_overlap_fraction << ")" << advice.str();
+          << options_.relative_overlap_limit << ")" << advice.str();
       throw Error(out.str());
     }
   }

@@ -57,11 +57,17 @@ struct SimulationOptions {
   int reorder_interval = 1;
   // Time step, s; absent: scene.time_step_fraction * t_c of the smallest pair (scene/scene.hpp).
   std::optional<double> time_step;
-  // Blow-up detection, every check_interval steps: non-finite values; an overlap above
-  // max_overlap_fraction of the smaller radius; without driving (box held, no gravity) a total
-  // energy above (1 + max_energy_growth) times the lowest seen since the driving stopped.
+  // Blow-up detection, every check_interval steps: non-finite values; a relative overlap
+  // delta / min(r_i, r_j) above relative_overlap_limit; without driving (box held, no gravity) a
+  // total energy above (1 + max_energy_growth) times the lowest seen since the driving stopped.
+  // The limit 1 is where the smaller sphere's centre reaches the other's surface. A stable dense
+  // packing of linear springs comes far beyond one half: its largest relative overlap is static
+  // (0.37-0.40 in relaxed nu = 0.812 states, N = 1000) and grows with N as the extreme of more
+  // contacts (0.42-0.46 at N = 1000, 0.488 at N = 9261, 0.502 at N = 2000 over a shear), while
+  // an unstable run grows exponentially and passes any limit within a few checks
+  // (docs/hard_cases.md, HardShear.DenseShearBeyondHalfTheSmallerRadius).
   std::int64_t check_interval = 200;
-  double max_overlap_fraction = 0.5;
+  double relative_overlap_limit = 1.0;
   double max_energy_growth = 0.1;
 };
 

@@ -4,6 +4,7 @@
 // docs/hard_cases.md lists each case and what it found.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -114,8 +115,7 @@ void compress_to_082(double w) {
   const auto m = measure_file(dir.file("dense.h5"));
   EXPECT_NEAR(m.at(column::volume_fraction), 0.82, 1e-9);
   // Overlaps bounded: at nu = 0.82 (P* ~ 0.1) the mean overlap is ~10 % of <r> and the largest
-  // (relative to the smaller radius; 0.34-0.36 found) stays below the engine's blow-up limit
-  // of half the smaller radius, which the run checks every step interval.
+  // (relative to the smaller radius) 0.34-0.36.
   EXPECT_LT(m.at(column::max_relative_overlap), 0.5);
   EXPECT_LT(m.at(column::mean_overlap) / m.at(column::mean_radius), 0.15);
   EXPECT_GT(m.at(column::scaled_pressure), 0.0);
@@ -304,7 +304,38 @@ TEST(HardShear, LongIsochoricShearToTheBoxLimit) {
   EXPECT_EQ(engine, touching_pairs(end));
   EXPECT_GT(engine.size(), 100u);
   const auto m = measure_file(dir.file("end.h5"));
-  EXPECT_LT(m.at(column::max_relative_overlap), 0.5);  // the engine's limit; 0.19 found at 1000/s
+  EXPECT_LT(m.at(column::max_relative_overlap), 0.5);  // 0.19 found at 1000/s
+}
+
+// A stable dense packing whose largest overlap passes half the smaller radius: compressed to
+// nu = 0.93 and sheared, its small spheres pressed between large ones reach 0.50-0.53 of their
+// radius while every value stays finite and the volume exact. The engine's former limit of one
+// half refused this compression as unstable (at step 51 400); at the paper's densest state the
+// same happens over long shears at N >= 2000 (0.502 at N = 2000, nu = 0.812).
+TEST(HardShear, DenseShearBeyondHalfTheSmallerRadius) {
+  ScratchDir dir;
+  ASSERT_NO_FATAL_FAILURE(make_gas(dir.file("gas.h5"), 150, 3.0, 0.45, 2));
+  const ToolResult compressed =
+      run_limited("compress", {"--in", dir.file("gas.h5"), "--nu", "0.93", "--rate", "3000",
+                               "--out", dir.file("dense.h5"), "--series", dir.file("c.h5")});
+  ASSERT_EQ(compressed.exit_code, 0) << compressed.err;
+  const ToolResult sheared =
+      run_limited("shear", {"--in", dir.file("dense.h5"), "--to", "0.3", "--rate", "3000", "--out",
+                            dir.file("sheared.h5"), "--series", dir.file("s.h5")});
+  ASSERT_EQ(sheared.exit_code, 0) << sheared.err;
+  double largest = 0.0;
+  for (const char* series_file : {"c.h5", "s.h5"}) {
+    const Series series = read_series_hdf5(dir.file(series_file));
+    ASSERT_NO_FATAL_FAILURE(expect_all_finite(series));
+    for (double ratio : series.column(column::max_relative_overlap))
+      largest = std::max(largest, ratio);
+  }
+  std::cout << "largest relative overlap along the run: " << largest << "\n";
+  EXPECT_GT(largest, 0.5);  // the regime the former limit refused
+  EXPECT_LT(largest, 1.0);  // the engine's limit: the smaller centre at the other's surface
+  const auto m = measure_file(dir.file("sheared.h5"));
+  EXPECT_NEAR(m.at(column::volume_fraction), 0.93, 1e-9);
+  EXPECT_GT(m.at(column::scaled_pressure), 0.0);
 }
 
 // --- degenerate inputs ---------------------------------------------------------------------

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <string>
@@ -44,6 +45,29 @@ TEST(BlowUp, TooLargeTimeStepIsDetected) {
   EXPECT_NE(message.find("time step"), std::string::npos) << message;
 }
 
+// The overlap limit can sit far above what a stable packing reaches because an unstable run
+// grows exponentially: doubling the limit from one half to one delays the detection by a few
+// checks only.
+TEST(BlowUp, DoublingTheOverlapLimitDelaysDetectionByAFewChecks) {
+  const PackingState state = dense_packing(100, 3.0, 0.70, 41);
+  const Scene scene = paper_scene();
+  const auto detected_at = [&](double limit) {
+    SimulationOptions options;
+    options.time_step = 1.5 * Simulation(state, scene).smallest_contact_duration();
+    options.relative_overlap_limit = limit;
+    options.check_interval = 10;
+    Simulation simulation(state, scene, options);
+    const std::string message = failure_of(simulation, 100000);
+    EXPECT_NE(message.find("of the smaller radius"), std::string::npos) << message;
+    return simulation.step();
+  };
+  const std::int64_t at_half = detected_at(0.5);
+  const std::int64_t at_one = detected_at(1.0);
+  std::cout << "detected at step " << at_half << " (limit 0.5), " << at_one << " (limit 1)\n";
+  EXPECT_GE(at_one, at_half);
+  EXPECT_LE(at_one - at_half, 3 * 10);
+}
+
 TEST(BlowUp, StableRunIsNotFlagged) {
   const PackingState state = dense_packing(100, 3.0, 0.70, 41);
   Simulation simulation(state, paper_scene());
@@ -57,7 +81,7 @@ TEST(BlowUp, EnergyGrowthWithoutDrivingIsDetected) {
   const Scene scene = paper_scene(/*contact_damping=*/false, /*background=*/false);
   SimulationOptions options;
   options.time_step = 0.7 * Simulation(state, scene).smallest_contact_duration();
-  options.max_overlap_fraction = std::numeric_limits<double>::infinity();
+  options.relative_overlap_limit = std::numeric_limits<double>::infinity();
   options.check_interval = 10;
   Simulation simulation(state, scene, options);
   const std::string message = failure_of(simulation, 100000);
@@ -82,14 +106,14 @@ TEST(BlowUp, LargestOverlapIsThatOfTheContactList) {
                                                            particles.radius[contact.j]));
   ASSERT_GT(contacts.size(), 600u);
   ASSERT_GT(largest, 0.0);
-  EXPECT_EQ(loop->largest_overlap_ratio(input, particles), largest);
+  EXPECT_EQ(loop->largest_relative_overlap(input, particles), largest);
 }
 
 TEST(BlowUp, OverlapAboveTheLimitNamesThePair) {
   // A limit below the packing's own largest overlap: the first check names a pair.
   const PackingState state = jammed_600();
   SimulationOptions options;
-  options.max_overlap_fraction = 1e-6;
+  options.relative_overlap_limit = 1e-6;
   options.check_interval = 1;
   Simulation simulation(state, paper_scene(), options);
   const std::string message = failure_of(simulation, 1);

@@ -93,7 +93,7 @@ TEST_P(NeighborSearch, ContactsMatchBruteForceBeforeAndAfterLargeShear) {
   scene.normal = std::make_shared<LinearSpringDashpot>(1e-9, 0.0);
   SimulationOptions options;
   options.time_step = 1e-6;
-  options.max_overlap_fraction = std::numeric_limits<double>::infinity();
+  options.relative_overlap_limit = std::numeric_limits<double>::infinity();
   Simulation simulation(state, scene, options);
   expect_same_contacts(simulation.contacts(), simulation.state(), w);
   // Undrained shear to aspect ratio L_x / L_y = exp(2 eps) = 4.
