@@ -270,6 +270,28 @@ def self_test():
             problems, _, folders = check_all(reference, repo)
             if problems or folders != 2:
                 failures.append(f"a --files folder fails: {problems} ({folders} folders)")
+        # a study without a Table 1 (bench/unloading_rate.py): kept with --files, table1 empty
+        study = os.path.join(scratch, "study")
+        os.makedirs(study)
+        for name, text in (("runs.csv", "rate,nu_c\n10,0.66\n"),
+                           ("benchmarks.csv", "rule,job,s,max_rss_MB,cpu_time_s\nu,a,2,,1.5\n")):
+            with open(os.path.join(study, name), "w") as f:
+                f.write(text)
+        kept = subprocess.run([sys.executable, KEEP, study, "--checkout", repo, "--started",
+                               "2026-12-19T10:00:00Z", "--finished", "2026-12-19T10:20:00Z",
+                               "--files", "runs.csv", "--files", "benchmarks.csv", "--out",
+                               os.path.join(reference, "study")], capture_output=True, text=True)
+        if kept.returncode:
+            failures.append(f"keep_reference.py on a study failed: {kept.stderr.strip()}")
+        else:
+            with open(os.path.join(reference, "study", "provenance.yaml")) as f:
+                provenance = yaml.safe_load(f)
+            if provenance["table1"] != {} or provenance["jobs"] != 1:
+                failures.append(f"a study's table1 {provenance['table1']}, jobs "
+                                f"{provenance['jobs']}")
+            problems, _, folders = check_all(reference, repo)
+            if problems or folders != 3:
+                failures.append(f"a study's folder fails: {problems} ({folders} folders)")
         nothing = subprocess.run([sys.executable, KEEP, run, "--checkout", repo, "--started",
                                   "2026-12-19T10:00:00Z", "--finished", "2026-12-19T10:20:00Z",
                                   "--files", "figures/F99*.png", "--out",

@@ -20,6 +20,7 @@ HDF5 states and logs stay behind. Writes provenance.yaml beside them:
   machine                  CPU model, cores, memory, OS and kernel of this machine
   jobs, cpu_time_s         from benchmarks.csv
   table1                   per calibration: quantities counted and agreeing with the paper
+                           (empty for a run without fit/table.csv)
   note                     --note: what a reader should know of how the run went (optional)
   files                    every copied file with its size and sha256 (tests/workflow/
                            check_reference.py checks them, that they parse, and that the commit is
@@ -185,7 +186,9 @@ def main():
         "machine": machine(),
         "jobs": jobs,
         "cpu_time_s": cpu,
-        "table1": table1_counts(os.path.join(run, "fit", "table.csv")),
+        # a run without a Table 1 (a study kept with --files) counts none
+        "table1": (table1_counts(os.path.join(run, "fit", "table.csv"))
+                   if os.path.isfile(os.path.join(run, "fit", "table.csv")) else {}),
         "files": files,
     }
     if args.note:
