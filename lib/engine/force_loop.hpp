@@ -5,19 +5,20 @@
 // disabled effect is neither a branch in the inner loop nor memory.
 //
 // Pair pass: one per normal law (scene/laws/: linear_spring_dashpot, Eq. (contactmodel); hertz),
-//   listed in NormalLaws of force_loop.cpp; the law is a final class, so its force is inlined.
+//   listed in NormalLaws of scene/laws/registry.hpp; the law is a final class, so its force is
+//   inlined. The passes are templates in engine/force_passes.hpp.
 // Body effects, one per file under engine/effects/ (after LAMMPS' one-style-per-file
 // registration):
 //   background_damping.hpp     f_b = -gamma_b v (scene.background_damping)
 //   gravity.hpp                m g              (scene.gravity)
 // A body effect is a struct with `name`, `static bool listed(const Scene&)`, a constructor from
 // the Scene and `add_force(mass, velocity, force)`; adding one means writing its file and
-// naming it in the BodyEffects list of force_loop.cpp (as MercuryDPM composes
+// naming it in the BodyEffects list of engine/effects/registry.hpp (as MercuryDPM composes
 // Species<NormalSpecies, ...> from independent parts). docs/contact_laws.md says how a normal
 // or tangential law plugs in.
 // Tangential pass: only for a scene with a tangential law, one per law (TangentialLaws of
-// force_loop.cpp), between the two: it adds the tangential forces to the pair forces and sets
-// the torques. A frictionless scene has none, and its pair and body passes are unchanged.
+// scene/laws/registry.hpp), between the two: it adds the tangential forces to the pair forces and
+// sets the torques. A frictionless scene has none, and its pair and body passes are unchanged.
 #pragma once
 
 #include <array>

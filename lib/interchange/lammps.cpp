@@ -14,8 +14,6 @@
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "measures/packing.hpp"
-#include "scene/laws/hertz.hpp"
-#include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 
 namespace anisogran {
 
@@ -122,81 +120,15 @@ void keep_rotation(Particles& particles, std::vector<Vec3>& angular) {
     particles.angular_velocity = std::move(angular);
 }
 
-// LAMMPS' tsuji damping turns its restitution argument e_L into alpha by the polynomial fit of
-// Tsuji's curve below, but multiplies alpha by sqrt(m' k_n) (our convention), where the fit's
-// values are ours / sqrt(2): given e_L = e itself, LAMMPS' collision would rebound with 0.928
-// instead of 0.9 (measured). So the argument is the e_L whose fitted alpha is the law's alpha
-// (bisection; the fit decreases from 1.2728 at e_L = 0 to 0 at 1), which LAMMPS then turns back
-// into that alpha, to the fit's 0.3 %.
-double lammps_tsuji_argument(const HertzTsuji& law) {
-  const auto fit = [](double e) {
-    return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) +
-           27.467 * std::pow(e, 4) - 18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
-  };
-  const double alpha = law.damping_ratio();
-  if (alpha == 0.0) return 1.0;
-  if (alpha > fit(0.0))
-    throw Error("LAMMPS commands: hertz e = " + exact_number(law.restitution) + " (alpha = " +
-                exact_number(alpha) + ") is beyond LAMMPS' tsuji damping (alpha <= 1.2728)");
-  double low = 0.0, high = 1.0;
-  for (int iteration = 0; iteration < 60; ++iteration) {
-    const double middle = 0.5 * (low + high);
-    (fit(middle) > alpha ? low : high) = middle;
-  }
-  return 0.5 * (low + high);
-}
-
-// LAMMPS' granular normal and damping sub-models of a normal law.
-struct LammpsNormalModel {
-  std::string normal;   // "hooke k gamma"
-  std::string damping;  // "velocity"
-};
-
-LammpsNormalModel lammps_normal_model(const NormalLaw& law) {
-  if (const auto* linear = dynamic_cast<const LinearSpringDashpot*>(&law))
-    return {"hooke " + exact_number(linear->stiffness) + " " + exact_number(linear->damping),
-            "velocity"};
-  // hertz/material takes E, e and nu of one material (E* = E / (2 (1 - nu^2))) and computes
-  // k_n delta^(3/2) with k_n = (4/3) E* sqrt(R'), as the law does.
-  if (const auto* hertz = dynamic_cast<const HertzTsuji*>(&law))
-    return {"hertz/material " + exact_number(hertz->youngs_modulus) + " " +
-                exact_number(lammps_tsuji_argument(*hertz)) + " " +
-                exact_number(hertz->poisson_ratio),
-            "tsuji"};
-  throw Error(std::string("LAMMPS commands: no LAMMPS pair_coeff for the contact law '") +
-              law.name() + "'");
-}
-
-// LAMMPS' tangential sub-model: `linear_history k_t x_gamma_t mu` is the law's spring, dashpot
-// and Coulomb limit (|f_t| <= mu |f^n| with the total normal force, as the law), with the
-// dashpot given as a multiple x_gamma_t of the normal damping prefactor, gamma_n for `damping
-// velocity`. Without a tangential law, linear_nohistory with zero coefficients: frictionless.
-std::string lammps_tangential_model(const Scene& scene) {
-  if (!scene.tangential) return "linear_nohistory 0 0";
-  const auto* coulomb = dynamic_cast<const LinearSpringDashpotCoulomb*>(scene.tangential.get());
-  if (!coulomb)
-    throw Error(std::string("LAMMPS commands: no LAMMPS tangential model for the law '") +
-                scene.tangential->name() + "'");
-  double ratio = 0.0;
-  if (coulomb->damping > 0.0) {
-    const auto* linear = dynamic_cast<const LinearSpringDashpot*>(scene.normal.get());
-    if (!linear || !(linear->damping > 0.0))
-      throw Error(std::string("LAMMPS commands: the tangential damping gamma_t = ") +
-                  exact_number(coulomb->damping) +
-                  " kg/s has no LAMMPS form with this normal law: linear_history scales the "
-                  "normal damping prefactor, a constant only for a damped linear_spring_dashpot");
-    ratio = coulomb->damping / linear->damping;
-  }
-  return "linear_history " + exact_number(coulomb->stiffness) + " " + exact_number(ratio) + " " +
-         exact_number(coulomb->coefficient);
-}
-
 }  // namespace
 
 std::string lammps_scene_commands(const Scene& scene) {
-  const LammpsNormalModel model = lammps_normal_model(*scene.normal);
+  const LammpsNormalModel model = scene.normal->lammps_model();
+  // Without a tangential law, linear_nohistory with zero coefficients: frictionless.
+  const std::string tangential =
+      scene.tangential ? scene.tangential->lammps_model(model) : "linear_nohistory 0 0";
   std::string commands = "pair_style granular\npair_coeff * * " + model.normal + " tangential " +
-                         lammps_tangential_model(scene) + " damping " + model.damping + "\n";
+                         tangential + " damping " + model.damping + "\n";
   if (scene.background_damping)
     commands += "fix background all viscous " + exact_number(*scene.background_damping) + "\n";
   if (scene.gravity && scene.gravity->norm() > 0)

@@ -4,7 +4,7 @@
 
 #include "core/state.hpp"
 #include "measures/contact.hpp"
-#include "scene/contact_law.hpp"
+#include "scene/normal_law.hpp"
 
 namespace anisogran {
 

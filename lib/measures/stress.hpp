@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "measures/contact.hpp"
-#include "scene/contact_law.hpp"
+#include "scene/normal_law.hpp"
 
 namespace anisogran {
 

@@ -4,40 +4,16 @@
 #include <fstream>
 #include <sstream>
 
-#include "scene/laws/hertz.hpp"
-#include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 #include "scene/scene_reader.hpp"
 
 namespace anisogran {
 
 namespace {
 
-// A law a scene can name: its YAML name and the function that reads its keys.
-template <class Interface>
-struct LawEntry {
-  const char* name;
-  std::shared_ptr<const Interface> (*parse)(const SceneReader&, const YAML::Node&,
-                                            const std::string&);
-};
-
-// The normal laws a scene can name (contact.normal.law), each reading its own keys; the engine's
-// force loop lists the same classes (engine/force_loop.cpp).
-constexpr LawEntry<NormalLaw> kNormalLaws[] = {
-    {LinearSpringDashpot::kName, &LinearSpringDashpot::parse},
-    {HertzTsuji::kName, &HertzTsuji::parse},
-};
-
-// The tangential laws a scene can name (contact.tangential.law); the engine's force loop lists
-// the same classes (TangentialLaws in engine/force_loop.cpp).
-constexpr LawEntry<TangentialLaw> kTangentialLaws[] = {
-    {LinearSpringDashpotCoulomb::kName, &LinearSpringDashpotCoulomb::parse},
-};
-
-// The law of `node` (contact.normal or contact.tangential) from a registry of entries with a
-// name and a parse function.
-template <class Entry, std::size_t Count>
+// The law of `node` (contact.normal or contact.tangential) from the entries of one kind.
+template <class Entry>
 auto parse_law(const SceneReader& reader, const YAML::Node& node, const std::string& key,
-               const Entry (&registry)[Count]) {
+               const std::vector<Entry>& registry) {
   std::string names;
   for (const Entry& entry : registry)
     names += (names.empty() ? "" : ", ") + std::string(entry.name);
@@ -51,7 +27,12 @@ auto parse_law(const SceneReader& reader, const YAML::Node& node, const std::str
 
 }  // namespace
 
-Scene parse_scene(const std::string& yaml_text, const std::string& source) {
+const LawTable& registered_laws() {
+  static const LawTable table = law_table(NormalLaws{}, TangentialLaws{});
+  return table;
+}
+
+Scene parse_scene(const std::string& yaml_text, const std::string& source, const LawTable& laws) {
   const SceneReader reader(source);
   YAML::Node root;
   try {
@@ -71,9 +52,9 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source) {
   const YAML::Node contact = reader.require(root, "", "contact", "the contact law");
   reader.expect_mapping(contact, "contact", {"normal", "tangential"});
   const YAML::Node normal = reader.require(contact, "contact", "normal", "the normal contact law");
-  scene.normal = parse_law(reader, normal, "contact.normal", kNormalLaws);
+  scene.normal = parse_law(reader, normal, "contact.normal", laws.normal);
   if (const YAML::Node tangential = contact["tangential"])
-    scene.tangential = parse_law(reader, tangential, "contact.tangential", kTangentialLaws);
+    scene.tangential = parse_law(reader, tangential, "contact.tangential", laws.tangential);
 
   if (const YAML::Node damping = root["background_damping"])
     scene.background_damping = reader.number_in(

@@ -7,9 +7,7 @@
 #include <string>
 
 #include "core/types.hpp"
-#include "scene/contact_law.hpp"
-#include "scene/laws/linear_spring_dashpot.hpp"
-#include "scene/tangential_law.hpp"
+#include "scene/law_table.hpp"
 
 namespace anisogran {
 
@@ -27,8 +25,9 @@ struct Scene {
 };
 
 // Parses scene YAML; source names the file in error messages. Unknown keys,
-// missing parameters and non-physical values are errors.
-Scene parse_scene(const std::string& yaml_text, const std::string& source);
+// missing parameters and non-physical values are errors. The contact laws are those of `laws`.
+Scene parse_scene(const std::string& yaml_text, const std::string& source,
+                  const LawTable& laws = registered_laws());
 Scene load_scene(const std::string& path);
 
 // Integration time step, s: time_step_fraction * t_c of the fastest pair, two particles of the

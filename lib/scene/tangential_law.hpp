@@ -1,12 +1,12 @@
-// The tangential (frictional) contact law as a unit, beside NormalLaw (scene/contact_law.hpp):
+// The tangential (frictional) contact law as a unit, beside NormalLaw (scene/normal_law.hpp):
 // a scene that names contact.tangential gets one; a scene without it is frictionless and the
 // engine then computes and stores nothing of friction (no angular velocities, no contact
 // history, no extra file datasets). Each law is one final class in scene/laws/
-// (docs/contact_laws.md, "Tangential law"); the engine's tangential pass is instantiated once
-// per law (TangentialLaws in engine/force_loop.cpp), so laws add instantiations, never multiply.
+// (docs/contact_laws.md, "Tangential law"), listed once in scene/laws/registry.hpp; the engine's
+// tangential pass is instantiated once per law, so laws add instantiations, never multiply.
 #pragma once
 
-#include "scene/contact_law.hpp"
+#include "scene/normal_law.hpp"
 
 namespace anisogran {
 
@@ -34,6 +34,9 @@ class TangentialLaw {
   // Half period of the sticking tangential oscillation of a pair (spring against the effective
   // tangential mass m_t, rotation included), s: the time step resolves it like t_c.
   virtual double contact_duration(const ContactPair& pair) const = 0;
+  // `tangential <model>` of LAMMPS' pair granular beside the normal law's model; throws Error
+  // where LAMMPS has no equivalent.
+  virtual std::string lammps_model(const LammpsNormalModel& normal) const = 0;
 };
 
 }  // namespace anisogran

@@ -69,4 +69,8 @@ double LinearSpringDashpot::stiffness_scale(double mean_radius) const {
   return stiffness / (2.0 * mean_radius);
 }
 
+LammpsNormalModel LinearSpringDashpot::lammps_model() const {
+  return {"hooke " + exact_number(stiffness) + " " + exact_number(damping), "velocity", damping};
+}
+
 }  // namespace anisogran

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "scene/contact_law.hpp"
+#include "scene/normal_law.hpp"
 
 namespace YAML {
 class Node;
@@ -17,6 +17,9 @@ class SceneReader;
 class LinearSpringDashpot final : public NormalLaw {
  public:
   static constexpr const char* kName = "linear_spring_dashpot";
+  // The paper's law (config/scenes/paper.yaml).
+  static constexpr const char* kExample =
+      "{law: linear_spring_dashpot, stiffness: 1.0e8, damping: 1.0}";
 
   // Throws Error unless k > 0 and gamma >= 0, both finite.
   LinearSpringDashpot(double stiffness, double damping);
@@ -56,6 +59,8 @@ class LinearSpringDashpot final : public NormalLaw {
   double restitution_coefficient(const ContactPair& pair) const final;
   // k* = k / (2 <r>).
   double stiffness_scale(double mean_radius) const final;
+  // `hooke k gamma` with `damping velocity` (f^n = k delta + gamma d(delta)/dt).
+  LammpsNormalModel lammps_model() const final;
 };
 
 }  // namespace anisogran

@@ -45,4 +45,20 @@ double LinearSpringDashpotCoulomb::contact_duration(const ContactPair& pair) con
   return std::numbers::pi * std::sqrt(mass / stiffness);
 }
 
+// |f_t| <= mu |f^n| with the total normal force, as the law; the dashpot is given as a multiple
+// x_gamma_t of the normal damping prefactor, gamma_n for `damping velocity`.
+std::string LinearSpringDashpotCoulomb::lammps_model(const LammpsNormalModel& normal) const {
+  double ratio = 0.0;
+  if (damping > 0.0) {
+    if (!normal.velocity_damping || !(*normal.velocity_damping > 0.0))
+      throw Error(std::string("LAMMPS commands: the tangential damping gamma_t = ") +
+                  exact_number(damping) +
+                  " kg/s has no LAMMPS form with this normal law: linear_history scales the "
+                  "normal damping prefactor, a constant only for a damped linear_spring_dashpot");
+    ratio = damping / *normal.velocity_damping;
+  }
+  return "linear_history " + exact_number(stiffness) + " " + exact_number(ratio) + " " +
+         exact_number(coefficient);
+}
+
 }  // namespace anisogran

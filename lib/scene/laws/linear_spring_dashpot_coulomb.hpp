@@ -19,6 +19,10 @@ class SceneReader;
 class LinearSpringDashpotCoulomb final : public TangentialLaw {
  public:
   static constexpr const char* kName = "linear_spring_dashpot_coulomb";
+  // config/scenes/frictional.yaml's law: k_t = (2/7) k, gamma_t = (2/7) gamma of the paper's.
+  static constexpr const char* kExample =
+      "{law: linear_spring_dashpot_coulomb, stiffness: 2.857142857142857e7, "
+      "damping: 0.2857142857142857, friction_coefficient: 0.3}";
 
   // Throws Error unless k_t > 0, gamma_t >= 0 and mu >= 0, all finite.
   LinearSpringDashpotCoulomb(double stiffness, double damping, double friction_coefficient);
@@ -40,6 +44,9 @@ class LinearSpringDashpotCoulomb final : public TangentialLaw {
   }
   // pi sqrt(m_t / k_t) (the undamped half period; damping only lengthens it).
   double contact_duration(const ContactPair& pair) const final;
+  // `linear_history k_t x_gamma_t mu`: the dashpot as a multiple of the normal damping
+  // prefactor, so only beside a normal law with a constant one when gamma_t > 0.
+  std::string lammps_model(const LammpsNormalModel& normal) const final;
 
   // The tangential force on i, f_t = -k_t xi - gamma_t v_t, for the spring stretch `stretch`
   // (already on the tangent plane and advanced by this step's slip), the tangential relative

@@ -9,7 +9,7 @@
 
 #include "core/state.hpp"
 #include "engine/simulation.hpp"
-#include "scene/laws/hertz.hpp"
+#include "scene/laws/hertz_tsuji.hpp"
 #include "scene/scene.hpp"
 #include "support/test_support.hpp"
 

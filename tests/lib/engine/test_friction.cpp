@@ -254,16 +254,6 @@ TEST(Friction, SlidingContactDissipatesTheCoulombWork) {
   EXPECT_GT(cycle.work, -limit * slip_length * (1 + 1e-9));
 }
 
-// A small dense frictional packing relaxing from overlaps: the state after `steps` steps.
-PackingState frictional_run(const SimulationOptions& options, int steps,
-                            const PackingState& start) {
-  Scene scene = frictional_scene(2.0 / 7.0 * kNormalStiffness, 0.5, 1.0, 0.5);
-  scene.background_damping = 0.1;
-  Simulation simulation(start, scene, options);
-  simulation.advance(steps);
-  return simulation.state();
-}
-
 // A jammed packing (the paper's scene, compressed to nu = 0.66), stirred and spun.
 PackingState overlapping_packing() {
   static const PackingState jammed =
@@ -273,41 +263,6 @@ PackingState overlapping_packing() {
   for (std::size_t i = 0; i < state.particles.size(); ++i)
     state.particles.angular_velocity.push_back(Vec3(10.0 * static_cast<double>(i % 3), -20.0, 5.0));
   return state;
-}
-
-double largest_difference(const PackingState& a, const PackingState& b) {
-  double difference = 0;
-  for (std::size_t i = 0; i < a.particles.size(); ++i)
-    difference = std::max(
-        difference, a.box.minimum_image(a.particles.position[i] - b.particles.position[i]).norm());
-  return difference;
-}
-
-// The history is keyed by the pair's ids: the skin (how often the list is rebuilt) and the
-// reordering change only the summation order, so the runs agree to round-off; a history lost at
-// a rebuild would change them at once.
-TEST(Friction, HistorySurvivesRebuildsAndReorders) {
-  const PackingState start = overlapping_packing();
-  SimulationOptions often, rarely;
-  often.skin_in_mean_radii = 0.02;
-  rarely.skin_in_mean_radii = 1.0;
-  rarely.reorder_interval = 0;
-  const int steps = 1500;
-  const PackingState a = frictional_run(often, steps, start);
-  const PackingState b = frictional_run(rarely, steps, start);
-  ASSERT_GT(a.contact_history.size(), 50u);
-  EXPECT_EQ(a.contact_history.ids, b.contact_history.ids);
-  EXPECT_LT(largest_difference(a, b), 1e-12 * kRadius);
-  double stretch = 0, stretch_difference = 0;
-  for (std::size_t c = 0; c < a.contact_history.size(); ++c) {
-    stretch = std::max(stretch, a.contact_history.tangential_displacement[c].norm());
-    stretch_difference =
-        std::max(stretch_difference, (a.contact_history.tangential_displacement[c] -
-                                      b.contact_history.tangential_displacement[c])
-                                         .norm());
-  }
-  EXPECT_GT(stretch, 0.0);
-  EXPECT_LT(stretch_difference, 1e-8 * stretch);
 }
 
 // engine_state() / restore(): the continuation is bit for bit the uninterrupted run's.

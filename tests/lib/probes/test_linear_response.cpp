@@ -16,7 +16,7 @@
 #include "measures/invariants.hpp"
 #include "measures/stress.hpp"
 #include "probes/linear_response.hpp"
-#include "scene/laws/hertz.hpp"
+#include "scene/laws/hertz_tsuji.hpp"
 #include "scene/laws/linear_spring_dashpot.hpp"
 
 namespace anisogran {

@@ -1,13 +1,14 @@
-// Hertz's normal law with Tsuji's damping (scene/laws/hertz.hpp) against closed forms: the
-// elastic collision's duration (Gamma functions), energy, force and stiffness consistent with
-// each other, Tsuji's alpha(e) inverting the integrated collision and agreeing with the published
-// fit, and the time scales of config/scenes/hertz.yaml (its keys' errors: test_scene.cpp).
+// Hertz's normal law with Tsuji's damping (scene/laws/hertz_tsuji.hpp) against closed forms: the
+// elastic collision's duration (Gamma functions), the force, energy and dashpot, Tsuji's alpha(e)
+// inverting the integrated collision and agreeing with the published fit, and the time scales of
+// config/scenes/hertz.yaml (its keys' errors: test_scene.cpp; what every law owes:
+// tests/lib/engine/test_law_contract.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "scene/laws/hertz.hpp"
+#include "scene/laws/hertz_tsuji.hpp"
 #include "scene/scene.hpp"
 #include "support/test_support.hpp"
 
@@ -95,7 +96,9 @@ TEST(HertzCollision, DampingRatioAgreesWithThePublishedFit) {
   }
 }
 
-TEST(HertzLaw, ForceEnergyAndStiffnessAreConsistent) {
+// Hertz's closed forms (the consistency of force, energy and stiffness, which every law owes, is
+// the contract test's: tests/lib/engine/test_law_contract.cpp).
+TEST(HertzLaw, ForceAndDashpotAreHertzAndTsuji) {
   const HertzTsuji law(1.36e12, 0.2, 0.7, 1.0);
   const ContactPair pair{0.5e-3, 1.5e-3, sphere_mass(0.5e-3), sphere_mass(1.5e-3)};
   const double r = pair.effective_radius();
@@ -103,14 +106,8 @@ TEST(HertzLaw, ForceEnergyAndStiffnessAreConsistent) {
   EXPECT_DOUBLE_EQ(law.effective_modulus(), 1.36e12 / (2.0 * (1.0 - 0.04)));
   for (const double delta : {1e-7, 3e-6, 2e-5}) {
     EXPECT_NEAR(law.elastic_force(delta, r), k_n * std::pow(delta, 1.5), 1e-12 * k_n * delta);
-    EXPECT_DOUBLE_EQ(law.force(delta, 0.0, pair), law.elastic_force(delta, r));
-    const double h = 1e-4 * delta;
-    const double energy_slope =
-        (law.elastic_energy(delta + h, r) - law.elastic_energy(delta - h, r)) / (2 * h);
-    EXPECT_NEAR(energy_slope, law.elastic_force(delta, r), 1e-7 * law.elastic_force(delta, r));
-    const double force_slope =
-        (law.elastic_force(delta + h, r) - law.elastic_force(delta - h, r)) / (2 * h);
-    EXPECT_NEAR(force_slope, law.elastic_stiffness(delta, r), 1e-7 * force_slope);
+    EXPECT_NEAR(law.elastic_energy(delta, r), 0.4 * k_n * std::pow(delta, 2.5),
+                1e-12 * k_n * delta * delta);
     // Tsuji's dashpot: alpha sqrt(m' k_n) delta^(1/4) d(delta)/dt.
     const double rate = -0.3;
     const double dashpot =
@@ -119,20 +116,7 @@ TEST(HertzLaw, ForceEnergyAndStiffnessAreConsistent) {
                 1e-9 * std::fabs(dashpot));
   }
   EXPECT_EQ(law.stiffness_scale(1e-3), law.effective_modulus());
-}
-
-// elastic_exponent() is the power of f(delta): f(2 delta) = 2^beta f(delta), for both laws.
-TEST(HertzLaw, ElasticExponentIsThePowerOfTheForce) {
-  for (const char* file : {"config/scenes/hertz.yaml", "config/scenes/paper.yaml"}) {
-    const Scene scene = load_scene(testing::source_path(file));
-    const NormalLaw& law = *scene.normal;
-    const double delta = 1e-5, radius = 0.5e-3;
-    EXPECT_NEAR(law.elastic_force(2 * delta, radius) / law.elastic_force(delta, radius),
-                std::pow(2.0, law.elastic_exponent()), 1e-12)
-        << file;
-  }
-  EXPECT_EQ(load_scene(testing::source_path("config/scenes/hertz.yaml")).normal->elastic_exponent(),
-            1.5);
+  EXPECT_EQ(law.elastic_exponent(), 1.5);
 }
 
 TEST(HertzLaw, RejectsNonPhysicalParameters) {

@@ -7,8 +7,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "scene/head_on_collision.hpp"
-#include "scene/laws/hertz.hpp"
+#include "scene/laws/hertz_tsuji.hpp"
 #include "scene/laws/linear_spring_dashpot_coulomb.hpp"
 #include "scene/scene.hpp"
 #include "support/linear_law.hpp"
@@ -57,24 +56,6 @@ TEST(Scene, PaperTimeScales) {
 TEST(Scene, ReducedMass) {
   EXPECT_DOUBLE_EQ(reduced_mass(2.0, 2.0), 1.0);
   EXPECT_DOUBLE_EQ(reduced_mass(1.0, 3.0), 0.75);
-}
-
-// One collision, m' x'' = -k x - gamma x' with x the overlap, integrated with
-// RK4 from first touch (x = 0, x' = 1) until the overlap is gone: its duration
-// is t_c and the ratio of separation to approach speeds is e.
-TEST(Scene, ContactDurationAndRestitutionMatchOneIntegratedCollision) {
-  const LinearSpringDashpot law{1e8, 1.0};
-  const ContactPair pair{0.7e-3, 1.3e-3, sphere_mass(0.7e-3), sphere_mass(1.3e-3)};
-  const double mass = reduced_mass(sphere_mass(0.7e-3), sphere_mass(1.3e-3));
-  const double expected_duration = law.contact_duration(pair);
-  const double dt = expected_duration / 200000.0;
-  const auto acceleration = [&](double x, double v) {
-    return (-law.stiffness * x - law.damping * v) / mass;
-  };
-  const auto collision = integrate_head_on_collision(acceleration, dt, 100.0 * expected_duration);
-  ASSERT_TRUE(collision.has_value());
-  EXPECT_NEAR(collision->duration, expected_duration, 1e-5 * expected_duration);
-  EXPECT_NEAR(collision->restitution, law.restitution_coefficient(pair), 1e-5);
 }
 
 TEST(Scene, UndampedSceneIsElastic) {

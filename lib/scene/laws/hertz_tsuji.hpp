@@ -10,8 +10,8 @@
 #include <memory>
 #include <string>
 
-#include "scene/contact_law.hpp"
 #include "scene/head_on_collision.hpp"
+#include "scene/normal_law.hpp"
 
 namespace YAML {
 class Node;
@@ -35,6 +35,10 @@ double tsuji_damping_ratio(double restitution);
 class HertzTsuji final : public NormalLaw {
  public:
   static constexpr const char* kName = "hertz";
+  // config/scenes/hertz.yaml's law: k = 1e8 N/m for the average pair at 1 % overlap.
+  static constexpr const char* kExample =
+      "{law: hertz, youngs_modulus: 1.36e12, poisson_ratio: 0.2, restitution_coefficient: 0.9, "
+      "impact_speed: 635.0}";
 
   // E (Pa) > 0, -1 < nu < 1/2, e in [0.05, 1] and the impact speed (m/s) > 0 at which the
   // contact duration is reported and sets the time step; throws Error otherwise.
@@ -83,8 +87,11 @@ class HertzTsuji final : public NormalLaw {
   double contact_duration_at(const ContactPair& pair, double speed) const;
   // e, for every pair and speed.
   double restitution_coefficient(const ContactPair& /*pair*/) const final { return restitution; }
+  double collision_speed() const final { return impact_speed; }
   // k* = E*: the stress scale of a Hertzian packing (P / E* ~ (delta/R)^(3/2)).
   double stiffness_scale(double mean_radius) const final;
+  // `hertz/material E e_L nu` with `damping tsuji`, e_L chosen so that LAMMPS' alpha is ours.
+  LammpsNormalModel lammps_model() const final;
 
  private:
   // s = f / delta = (4/3) E* sqrt(R' delta), N/m.

@@ -2,9 +2,12 @@
 // restitution and energy live with the law, and LAMMPS' granular sub-models, one class per
 // model registered by name): everything the engine, the measures, the relaxation and the linear
 // response need of a normal contact law is one small interface, NormalLaw. Each law is one final
-// class in scene/laws/ (docs/contact_laws.md); only scene/, the force loop's list of pair passes
-// and the LAMMPS export (which translates each law) name a concrete law.
+// class in scene/laws/ (docs/contact_laws.md), listed once in scene/laws/registry.hpp; only the
+// law's own files and that list name a concrete law.
 #pragma once
+
+#include <optional>
+#include <string>
 
 namespace anisogran {
 
@@ -28,6 +31,16 @@ struct ContactPair {
   static ContactPair equal(double radius, double mass) { return {radius, radius, mass, mass}; }
   double effective_radius() const { return anisogran::effective_radius(radius_i, radius_j); }
   double reduced_mass() const { return anisogran::reduced_mass(mass_i, mass_j); }
+};
+
+// A normal law as LAMMPS' pair granular writes it: `pair_coeff * * <normal> ... damping
+// <damping>` (interchange/lammps.cpp puts the sub-models together).
+struct LammpsNormalModel {
+  std::string normal;   // e.g. "hooke k gamma"
+  std::string damping;  // e.g. "velocity"
+  // The constant damping prefactor gamma_n, kg/s, of `damping velocity`, which the tangential
+  // linear_history's damping multiplies; none where the prefactor depends on the pair.
+  std::optional<double> velocity_damping;
 };
 
 // A normal contact law: the force along n = l/|l| as a function of the overlap
@@ -58,9 +71,15 @@ class NormalLaw {
   virtual double contact_duration(const ContactPair& pair) const = 0;
   // Restitution coefficient of that collision: separation over approach speed.
   virtual double restitution_coefficient(const ContactPair& pair) const = 0;
+  // That speed, m/s: the one the law's parameters name, or any (1 m/s) for a law whose collision
+  // does not depend on it.
+  virtual double collision_speed() const { return 1.0; }
   // The stress scale k*, Pa, of P* = P / k* and sigma*_dev = sigma_dev / k*, for particles of
   // mean radius <r> (m).
   virtual double stiffness_scale(double mean_radius) const = 0;
+  // The law in LAMMPS (the LAMMPS export and the cross-checks); throws Error where LAMMPS has no
+  // equivalent of these parameters.
+  virtual LammpsNormalModel lammps_model() const = 0;
 };
 
 }  // namespace anisogran

@@ -1,4 +1,4 @@
-#include "scene/laws/hertz.hpp"
+#include "scene/laws/hertz_tsuji.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -106,5 +106,42 @@ double HertzTsuji::contact_duration_at(const ContactPair& pair, double speed) co
 }
 
 double HertzTsuji::stiffness_scale(double /*mean_radius*/) const { return effective_modulus(); }
+
+namespace {
+
+// LAMMPS' tsuji damping turns its restitution argument e_L into alpha by the polynomial fit of
+// Tsuji's curve below, but multiplies alpha by sqrt(m' k_n) (our convention), where the fit's
+// values are ours / sqrt(2): given e_L = e itself, LAMMPS' collision would rebound with 0.928
+// instead of 0.9 (measured). So the argument is the e_L whose fitted alpha is the law's alpha
+// (bisection; the fit decreases from 1.2728 at e_L = 0 to 0 at 1), which LAMMPS then turns back
+// into that alpha, to the fit's 0.3 %.
+double lammps_tsuji_argument(const HertzTsuji& law) {
+  const auto fit = [](double e) {
+    return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) +
+           27.467 * std::pow(e, 4) - 18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
+  };
+  const double alpha = law.damping_ratio();
+  if (alpha == 0.0) return 1.0;
+  if (alpha > fit(0.0))
+    throw Error("LAMMPS commands: hertz e = " + exact_number(law.restitution) + " (alpha = " +
+                exact_number(alpha) + ") is beyond LAMMPS' tsuji damping (alpha <= 1.2728)");
+  double low = 0.0, high = 1.0;
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double middle = 0.5 * (low + high);
+    (fit(middle) > alpha ? low : high) = middle;
+  }
+  return 0.5 * (low + high);
+}
+
+}  // namespace
+
+// hertz/material takes E, e and nu of one material (E* = E / (2 (1 - nu^2))) and computes
+// k_n delta^(3/2) with k_n = (4/3) E* sqrt(R'), as the law does; tsuji's prefactor depends on
+// the pair, so there is no constant velocity damping.
+LammpsNormalModel HertzTsuji::lammps_model() const {
+  return {"hertz/material " + exact_number(youngs_modulus) + " " +
+              exact_number(lammps_tsuji_argument(*this)) + " " + exact_number(poisson_ratio),
+          "tsuji", std::nullopt};
+}
 
 }  // namespace anisogran

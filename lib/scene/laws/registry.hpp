@@ -1,0 +1,31 @@
+// The contact laws a scene can name, one list per kind. The scene parser (scene/scene.cpp), the
+// force loop (engine/force_loop.cpp) and the tests typed over the laws (tests/lib/scene/
+// test_law_contract.cpp) all read these lists; each law carries its own name (kName), keys
+// (parse), an example of them (kExample: the contract tests' instance) and its LAMMPS form
+// (lammps_model). A new law is its files in scene/laws/ and
+// one entry here (docs/contact_laws.md, "Adding a law").
+#pragma once
+
+#include "scene/laws/hertz_tsuji.hpp"
+#include "scene/laws/linear_spring_dashpot.hpp"
+#include "scene/laws/linear_spring_dashpot_coulomb.hpp"
+
+namespace anisogran {
+
+template <class... Laws>
+struct LawList {};
+
+using NormalLaws = LawList<LinearSpringDashpot, HertzTsuji>;
+using TangentialLaws = LawList<LinearSpringDashpotCoulomb>;
+
+// A list with one law more (a test's law beside the registered ones).
+template <class List, class Law>
+struct WithLawOf;
+template <class... Laws, class Law>
+struct WithLawOf<LawList<Laws...>, Law> {
+  using type = LawList<Laws..., Law>;
+};
+template <class List, class Law>
+using WithLaw = typename WithLawOf<List, Law>::type;
+
+}  // namespace anisogran
