@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Workflow smoke test: `snakemake --lint` is clean, the whole DAG runs on config/tiny.yaml into a
+# Workflow smoke test: `snakemake --lint` is clean (tests/workflow/lint.py), the whole DAG runs on config/tiny.yaml into a
 # temporary folder, every expected output exists and is well formed (check_outputs.py: figures,
 # Table 1, HDF5 files, the workflow's offline report.html), a second dry run has nothing to do,
 # and `snakemake --report` writes Snakemake's report (skipped when offline: Snakemake 7.21
@@ -77,8 +77,9 @@ fi
 
 smk=("${workflow[@]}" --configfile "$top/config/tiny.yaml" "${settings[@]}")
 
-echo "smoke: snakemake --lint" >&2
-(cd "$top" && snakemake --lint) > "$tmp/lint.txt" 2>&1 || { cat "$tmp/lint.txt" >&2; echo "smoke: lint FAILED" >&2; exit 1; }
+echo "smoke: snakemake --lint (tests/workflow/lint.py)" >&2
+"$top/tests/workflow/lint.py" "$top" > "$tmp/lint.txt" 2>&1 || { cat "$tmp/lint.txt" >&2; echo "smoke: lint FAILED" >&2; exit 1; }
+cat "$tmp/lint.txt" >&2
 
 run_dag "the DAG on config/tiny.yaml" "${smk[@]}"
 nothing_to_do "${smk[@]}"

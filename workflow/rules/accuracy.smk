@@ -25,8 +25,6 @@ rule study_scene:
         SCENE,
     output:
         f"{SDIR}/scenes/dt{{dt}}_gb{{gb}}.yaml",
-    conda:
-        "../envs/python.yaml"
     log:
         log("study_scene", "dt{dt}_gb{gb}"),
     threads: 1
@@ -45,14 +43,12 @@ rule study_prepare:
         bin=BIN,
         folder=lambda wc: f"{SDIR}/prep/n{wc.n}/s{wc.seed}/c{wc.crate}",
         w=W_MAIN,
-        gas_nu=cfg("gas", "nu", default=0.3),
+        gas_nu=cfg("gas", "nu"),
         nu0=NU0,
         nu_max=NU_MAX,
         nu=fmt(STUDY.get("nu", 0.706)),
-        gas_rate=cfg("compression", "gas_rate", default=1000),
+        gas_rate=cfg("compression", "gas_rate"),
         initial=options(("compression", "initial_options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("study_prepare", "n{n}_s{seed}_c{crate}"),
     benchmark:
@@ -83,8 +79,6 @@ rule study_shear:
     params:
         bin=BIN,
         to=fmt(STUDY.get("strain", 0.3)),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("study_shear", "n{n}_s{seed}_c{crate}_dt{dt}_r{srate}"),
     benchmark:
@@ -107,8 +101,6 @@ rule study_relax:
     params:
         bin=BIN,
         extra=lambda wc: options(("study", "relaxations", wc.relaxation, "options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("study_relax", "n{n}_s{seed}_c{crate}_dt{dt}_r{srate}_{relaxation}"),
     benchmark:
@@ -128,8 +120,6 @@ rule study_moduli:
         f"{SDIR}/moduli/n{{n}}/s{{seed}}/c{{crate}}/dt{{dt}}/r{{srate}}/{{relaxation}}/a{{amp}}_p{{steps}}.h5",
     params:
         bin=BIN,
-    conda:
-        "../envs/tools.yaml"
     log:
         log("study_moduli", "n{n}_s{seed}_c{crate}_dt{dt}_r{srate}_{relaxation}_a{amp}_p{steps}"),
     benchmark:
@@ -168,8 +158,6 @@ rule study_gather:
         bench_dir=BENCH,
         steady_from=STUDY.get("steady_from", 0.2),
         reference=study_setting(),
-    conda:
-        "../envs/python.yaml"
     log:
         log("study_gather"),
     threads: 1

@@ -16,11 +16,20 @@ def fmt(value):
     return "%.6g" % float(value)
 
 
-def cfg(*keys, default=None):
-    """config[k1][k2]... or default when a key is missing (None counts as missing)."""
+_REQUIRED = object()
+
+
+def cfg(*keys, default=_REQUIRED):
+    """config[k1][k2]... Every key of the default run has its value in config/config.yaml, which
+    Snakemake reads before any --configfile: the defaults live there, once, and a missing key
+    (None counts as missing) is an error naming it. A key that config.yaml leaves out (an optional
+    part, or a default derived from another key) is read with its default."""
     node = config
     for key in keys:
         if not isinstance(node, dict) or node.get(key) is None:
+            if default is _REQUIRED:
+                raise WorkflowError(f"config key {'.'.join(keys)}: missing (config/config.yaml "
+                                    "gives every key of the default run its value)")
             return default
         node = node[key]
     return node
@@ -69,9 +78,9 @@ PAPER_VALUES = os.path.normpath(os.path.join(workflow.basedir, "..", "config", "
 
 
 # --- folders -----------------------------------------------------------------------------------
-NAME = cfg("name", default="default")
-RES = os.path.join(cfg("results_root", default="results"), NAME)
-BIN = cfg("bin", default="build/bin")
+NAME = cfg("name")
+RES = os.path.join(cfg("results_root"), NAME)
+BIN = cfg("bin")
 LOGS = f"{RES}/logs"
 BENCH = f"{RES}/benchmarks"
 SCENE = cfg("scene")
@@ -90,8 +99,8 @@ def scene_is_frictional():
 
 
 NO_LINEAR_RESPONSE = "--no-linear-response" if scene_is_frictional() else ""
-THREADS_SIM = int(cfg("threads", "simulation", default=1))
-THREADS_PROBE = int(cfg("threads", "probe", default=1))
+THREADS_SIM = int(cfg("threads", "simulation"))
+THREADS_PROBE = int(cfg("threads", "probe"))
 
 # --- realizations ------------------------------------------------------------------------------
 # Independent preparations (generate --seed seed, seed + 1, ...) run through the whole chain.
@@ -99,7 +108,7 @@ THREADS_PROBE = int(cfg("threads", "probe", default=1))
 # the default run's files stay where they were, "r<k>/" with several (results/<name>/r<k>/...).
 # With several, the figures read the realizations' means (rule realization_mean, under mean/)
 # and fit/params.yaml is the pooled fit with the realization-to-realization scatter.
-REALIZATIONS = int(cfg("realizations", default=1))
+REALIZATIONS = int(cfg("realizations"))
 ENSEMBLE = REALIZATIONS > 1
 REALS = [f"r{k}/" for k in range(1, REALIZATIONS + 1)] if ENSEMBLE else [""]
 # what the figures and the model lines read: the one realization, or the means
@@ -125,7 +134,7 @@ def mean_of(path):
 
 def realization_seed(real):
     """generate --seed of a realization ("" or "r<k>/"): seed + k - 1."""
-    return int(cfg("seed", default=1)) + (int(real[1:-1]) - 1 if real else 0)
+    return int(cfg("seed")) + (int(real[1:-1]) - 1 if real else 0)
 
 
 # The figures, by id: file name, script, report title, inputs (workflow/figures.yaml).
@@ -133,38 +142,38 @@ with open(os.path.join(workflow.basedir, "figures.yaml")) as figures_file:
     FIGURES = yaml.safe_load(figures_file)
 # a figure with `needs: KEY` is drawn by default only where the config sets KEY (F15, the cyclic
 # test beyond the paper, where cyclic_independent is set)
-ENABLED = cfg("figures", default=[f for f, e in FIGURES.items() if "needs" not in e or cfg(e["needs"])])
+ENABLED = cfg("figures", default=[f for f, e in FIGURES.items() if "needs" not in e or cfg(e["needs"], default=None)])
 
 # --- the grid ----------------------------------------------------------------------------------
-W_MAIN = fmt(cfg("polydispersity", default=3))
-NU0 = float(cfg("compression", "nu0", default=0.640))
-NU_MAX = float(cfg("compression", "nu_max", default=0.82))
+W_MAIN = fmt(cfg("polydispersity"))
+NU0 = float(cfg("compression", "nu0"))
+NU_MAX = float(cfg("compression", "nu_max"))
 
-NU_MAIN = [fmt(v) for v in _unique(cfg("nu_main", default=[]))]  # F1, F3, F10-F13
-NU_CHANGE = [fmt(v) for v in _unique(cfg("nu_change", default=[]) + cfg("nu_main", default=[]))]
-STATE_STRAINS = [fmt(v) for v in _unique(cfg("states", "strains", default=[]))]
-STEADY_FROM = float(cfg("states", "steady_from", default=0.2))
-INITIAL_UP_TO = float(cfg("states", "initial_up_to", default=0.0065))
+NU_MAIN = [fmt(v) for v in _unique(cfg("nu_main"))]  # F1, F3, F10-F13
+NU_CHANGE = [fmt(v) for v in _unique(cfg("nu_change") + cfg("nu_main"))]
+STATE_STRAINS = [fmt(v) for v in _unique(cfg("states", "strains"))]
+STEADY_FROM = float(cfg("states", "steady_from"))
+INITIAL_UP_TO = float(cfg("states", "initial_up_to"))
 
-NU_SWEEP = fmt(cfg("sweep", "nu", default=0.706))  # F5, F6-F8, panels (a) of F10-F13
-SWEEP_STRAINS = [fmt(v) for v in _unique(cfg("sweep", "strains", default=[0.0065, 0.31]))]
-SWEEP_AMPLITUDES = [fmt(v) for v in _unique(cfg("sweep", "amplitudes", default=[]))]
-SWEEP_SIGNS = [{"+": "pos", "-": "neg"}[str(s)] for s in cfg("sweep", "signs", default=["+"])]
-PATH_AMPLITUDES = [fmt(v) for v in _unique(cfg("sweep", "path_amplitudes", default=[]))]
+NU_SWEEP = fmt(cfg("sweep", "nu"))  # F5, F6-F8, panels (a) of F10-F13
+SWEEP_STRAINS = [fmt(v) for v in _unique(cfg("sweep", "strains"))]
+SWEEP_AMPLITUDES = [fmt(v) for v in _unique(cfg("sweep", "amplitudes"))]
+SWEEP_SIGNS = [{"+": "pos", "-": "neg"}[str(s)] for s in cfg("sweep", "signs")]
+PATH_AMPLITUDES = [fmt(v) for v in _unique(cfg("sweep", "path_amplitudes"))]
 
-LU_NUS = [fmt(v) for v in _unique(cfg("load_unload", "nu", default=[]))]  # F9
-LU_STRAIN = fmt(cfg("load_unload", "strain", default=0.31))
+LU_NUS = [fmt(v) for v in _unique(cfg("load_unload", "nu"))]  # F9
+LU_STRAIN = fmt(cfg("load_unload", "strain"))
 LU_AMPLITUDES = {
-    str(k): fmt(v) for k, v in (cfg("load_unload", "amplitudes", default={}) or {}).items()
+    str(k): fmt(v) for k, v in (cfg("load_unload", "amplitudes") or {}).items()
 }
 
-FAB_NU = fmt(cfg("fabric_comparison", "nu", default=0.685))  # F4
-FAB_WS = [fmt(v) for v in cfg("fabric_comparison", "w", default=[1, 2, 3])]
+FAB_NU = fmt(cfg("fabric_comparison", "nu"))  # F4
+FAB_WS = [fmt(v) for v in cfg("fabric_comparison", "w")]
 
-CYC_NU = fmt(cfg("cyclic", "nu", default=0.711))  # F14
-CYC_TURNING = [float(v) for v in cfg("cyclic", "turning_points", default=[0.3, -0.3, 0.0])]
+CYC_NU = fmt(cfg("cyclic", "nu"))  # F14
+CYC_TURNING = [float(v) for v in cfg("cyclic", "turning_points")]
 # a second cyclic test the paper did not run (F15), predicted with the same calibration
-IND_NU = fmt(cfg("cyclic_independent", "nu")) if cfg("cyclic_independent") else None
+IND_NU = fmt(cfg("cyclic_independent", "nu")) if cfg("cyclic_independent", default=None) else None
 # eps_dev turning points of each cyclic test, by its volume fraction (the tests' folders)
 CYCLIC_TURNING = {CYC_NU: CYC_TURNING}
 if IND_NU:
@@ -181,7 +190,7 @@ def cyclic_turning_points(nu):
 def cyclic_model_path(nu):
     """predict --path along the cyclic test at nu: cyclic.model_path for F14's, else the
     increments between the turning points."""
-    if nu == CYC_NU and cfg("cyclic", "model_path"):
+    if nu == CYC_NU and cfg("cyclic", "model_path", default=None):
         return cfg("cyclic", "model_path")
     points = cyclic_turning_points(nu)
     return ",".join("dev:%+g" % (b - a) for a, b in zip([0.0] + points[:-1], points))
@@ -189,10 +198,10 @@ def cyclic_model_path(nu):
 MODES = ["isotropic", "deviatoric"]
 SIGN_CHAR = {"pos": "+", "neg": "-"}
 
-SHEAR_TO = float(cfg("shear", "to", default=0.4))
+SHEAR_TO = float(cfg("shear", "to"))
 # shear series given to fit (s_dev^max, F_dev^max, beta_F and their nu-relations): nu_main
 # unless fit.shear_nu lists others (each must be one of nu_main or nu_change)
-FIT_SHEAR_NUS = [fmt(v) for v in _unique(cfg("fit", "shear_nu", default=cfg("nu_main", default=[])))]
+FIT_SHEAR_NUS = [fmt(v) for v in _unique(cfg("fit", "shear_nu", default=cfg("nu_main")))]
 
 
 def unloading_nus(w):
@@ -260,7 +269,7 @@ def _check_grid():
     for fid in ENABLED:
         if fid not in FIGURES:
             problems.append(f"figures: {fid} is not a figure of workflow/figures.yaml")
-        elif "needs" in FIGURES[fid] and not cfg(FIGURES[fid]["needs"]):
+        elif "needs" in FIGURES[fid] and not cfg(FIGURES[fid]["needs"], default=None):
             problems.append(f"figures: {fid} needs the config key {FIGURES[fid]['needs']}")
     if IND_NU == CYC_NU:
         problems.append(f"cyclic_independent.nu {IND_NU} is cyclic.nu: the tests would share a folder")
@@ -283,6 +292,19 @@ wildcard_constraints:
 
 
 # --- paths -------------------------------------------------------------------------------------
+# Every file of a run, once. A rule passes wildcard placeholders ("{real}", "{w}", ...), which
+# come back as the rule's pattern; a function of the DAG passes values. real is "" or "r<k>/"
+# (a realization), SUMMARY the realizations' mean or the single run.
+def gas_file(real, w):
+    return f"{RES}/{real}gas/w{w}.h5"
+
+
+def compress_file(real, w, name):
+    """name: initial (the relaxed gas at nu0) and gas_compression (its series), loaded and
+    loading, unloaded and unloading (the branches' end states and series)."""
+    return f"{RES}/{real}compress/w{w}/{name}.h5"
+
+
 def states_dir(real, w):
     return f"{RES}/{real}compress/w{w}/states"
 
@@ -291,8 +313,13 @@ def unloading_state(real, w, nu):
     return f"{states_dir(real, w)}/nu{nu}.h5"
 
 
+def shear_file(real, w, nu, name):
+    """name: series (the shear's measurements) or final (its end state)."""
+    return f"{RES}/{real}shear/w{w}/nu{nu}/{name}.h5"
+
+
 def shear_series(real, w, nu):
-    return f"{RES}/{real}shear/w{w}/nu{nu}/series.h5"
+    return shear_file(real, w, nu, "series")
 
 
 def snapshots_dir(real, w, nu):
@@ -301,6 +328,20 @@ def snapshots_dir(real, w, nu):
 
 def snapshot_file(real, w, nu, eps):
     return f"{snapshots_dir(real, w, nu)}/eps{eps}.h5"
+
+
+def relaxed_state(real, w, nu, eps):
+    return f"{RES}/{real}relaxed/w{w}/nu{nu}/eps{eps}.h5"
+
+
+def measure_file(real, w, nu, eps, relaxed):
+    """The measurement of a shear's snapshot, relaxed or as the shear left it."""
+    return f"{RES}/{real}measure/w{w}/nu{nu}/eps{eps}.{'' if relaxed else 'un'}relaxed.h5"
+
+
+def cyclic_file(real, w, nu, name):
+    """name: series and final (the DEM test), initial_measure (its start), model (predict)."""
+    return f"{RES}/{real}cyclic/w{w}/nu{nu}/{name}.h5"
 
 
 def moduli_file(real, w, nu, eps):
@@ -315,6 +356,11 @@ def probe_sweep(real, w, nu, eps, mode):
     return f"{RES}/{real}probe/w{w}/nu{nu}/eps{eps}/{mode}.h5"
 
 
+def load_unload_table(real, w, nu, eps, mode, amp):
+    """A load-unload probe's table (probe --mode load-unload)."""
+    return f"{RES}/{real}loadunload/w{w}/nu{nu}/eps{eps}/{mode}/a{amp}.h5"
+
+
 def load_unload_file(real, w, nu, eps, mode, amp):
     """The series along a load-unload probe's path (probe --series)."""
     return f"{RES}/{real}loadunload/w{w}/nu{nu}/eps{eps}/{mode}/a{amp}.path.h5"
@@ -324,11 +370,21 @@ def path_table(real, w, nu):
     return f"{RES}/{real}path/w{w}/nu{nu}.h5"
 
 
+def fit_file(real, name):
+    """name: params.yaml, params.h5, table.csv, table.md; pooled/<name>: the pooled fit."""
+    return f"{RES}/{real}fit/{name}"
+
+
+def model_file(w, name):
+    """The model's files at polydispersity w: unloading_smoothed, <states>_<source>."""
+    return f"{RES}/model/w{w}/{name}.h5"
+
+
 def moduli_states(wildcards):
     """The states predict --moduli-at evaluates: the smoothed unloading branch, or the probed
     states along the path at one nu (path table; the realizations' mean table with several)."""
     if wildcards.states == "unloading":
-        return f"{RES}/model/w{wildcards.w}/unloading_smoothed.h5"
+        return model_file(wildcards.w, "unloading_smoothed")
     return path_table(SUMMARY, wildcards.w, wildcards.states[len("nu") :])
 
 
@@ -337,7 +393,7 @@ def fit_inputs(real):
     (and the scene, whose contact law sets the form of P* and Eq. (B))."""
     return {
         "scene": [SCENE] if SCENE else [],
-        "compression": f"{RES}/{real}compress/w{W_MAIN}/unloading.h5",
+        "compression": compress_file(real, W_MAIN, "unloading"),
         "moduli": [path_table(real, W_MAIN, nu) for nu in NU_MAIN],
         "shear": [shear_series(real, W_MAIN, nu) for nu in FIT_SHEAR_NUS],
     }
@@ -356,13 +412,13 @@ FIT_SHELL = (
 )
 
 
-FIT_PARAMS = f"{RES}/fit/params.yaml"
-TABLE_PREFIX = f"{RES}/fit/table"
+FIT_PARAMS = fit_file("", "params.yaml")
+TABLE_PREFIX = fit_file("", "table")
 TABLE_FILES = [f"{TABLE_PREFIX}.md", f"{TABLE_PREFIX}.csv"]
-CYC_DEM = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{CYC_NU}/series.h5"
-CYC_MODEL = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{CYC_NU}/model.h5"
-IND_DEM = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{IND_NU}/series.h5" if IND_NU else []
-IND_MODEL = f"{RES}/{SUMMARY}cyclic/w{W_MAIN}/nu{IND_NU}/model.h5" if IND_NU else []
+CYC_DEM = cyclic_file(SUMMARY, W_MAIN, CYC_NU, "series")
+CYC_MODEL = cyclic_file(SUMMARY, W_MAIN, CYC_NU, "model")
+IND_DEM = cyclic_file(SUMMARY, W_MAIN, IND_NU, "series") if IND_NU else []
+IND_MODEL = cyclic_file(SUMMARY, W_MAIN, IND_NU, "model") if IND_NU else []
 
 def figure(fid, ext):
     return f"{RES}/figures/{fid}_{FIGURES[fid]['name']}.{ext}"
@@ -377,7 +433,7 @@ def bench(rule_name, pattern=""):
 
 
 def all_targets():
-    if cfg("study"):  # config/accuracy.yaml: the accuracy-cost study only (rules/accuracy.smk)
+    if cfg("study", default=None):  # config/accuracy.yaml: the accuracy-cost study only (rules/accuracy.smk)
         return study_targets()
     targets = [figure(f, ext) for f in ENABLED for ext in ("png", "pdf")]
     targets.extend(TABLE_FILES)

@@ -6,7 +6,7 @@ if ENSEMBLE:
     # The means, in two jobs: the unloading branch that the pooled fit reads, and the files the
     # enabled figures read (FIGURE_FILES; the model's cyclic test among them needs the fit).
     MEAN_GROUPS = {
-        "unloading": [mean_of(f"{RES}/{SUMMARY}compress/w{W_MAIN}/unloading.h5")],
+        "unloading": [mean_of(compress_file(SUMMARY, W_MAIN, "unloading"))],
         "figures": [
             mean_of(path)
             for path in sorted(
@@ -39,8 +39,6 @@ if ENSEMBLE:
                 [mean for mean, _, _ in means],
             params:
                 means=means,
-            conda:
-                "../envs/python.yaml"
             log:
                 log(f"realization_mean_{group}"),
             benchmark:
@@ -55,22 +53,20 @@ if ENSEMBLE:
         one compression series; the realizations share the path in nu, so least squares on the
         mean is least squares on the pooled rows)."""
         input:
-            compression=f"{RES}/{SUMMARY}compress/w{W_MAIN}/unloading.h5",
+            compression=compress_file(SUMMARY, W_MAIN, "unloading"),
             moduli=[f for real in REALS for f in fit_inputs(real)["moduli"]],
             shear=[f for real in REALS for f in fit_inputs(real)["shear"]],
             scene=[SCENE] if SCENE else [],
         output:
-            params=f"{RES}/fit/pooled/params.yaml",
-            h5=f"{RES}/fit/pooled/params.h5",
-            table=f"{RES}/fit/pooled/table.csv",
-            markdown=f"{RES}/fit/pooled/table.md",
+            params=fit_file("", "pooled/params.yaml"),
+            h5=fit_file("", "pooled/params.h5"),
+            table=fit_file("", "pooled/table.csv"),
+            markdown=fit_file("", "pooled/table.md"),
         params:
             bin=BIN,
             prefix=lambda wildcards, output: output.markdown[: -len(".md")],
             scene=FIT_SCENE,
             extra=options(("fit", "options")),
-        conda:
-            "../envs/tools.yaml"
         log:
             log("fit_pooled"),
         benchmark:
@@ -86,16 +82,14 @@ if ENSEMBLE:
         input:
             pooled=rules.fit_pooled.output.params,
             pooled_table=rules.fit_pooled.output.table,
-            realizations=[f"{RES}/{real}fit/params.yaml" for real in REALS],
-            realization_tables=[f"{RES}/{real}fit/table.csv" for real in REALS],
+            realizations=[fit_file(real, "params.yaml") for real in REALS],
+            realization_tables=[fit_file(real, "table.csv") for real in REALS],
         output:
             params=FIT_PARAMS,
             table=report(TABLE_FILES[1], caption="../report/T1.rst", category="T1 fit parameters"),
             markdown=TABLE_FILES[0],
         params:
             seeds=[realization_seed(real) for real in REALS],
-        conda:
-            "../envs/python.yaml"
         log:
             log("fit_ensemble"),
         benchmark:

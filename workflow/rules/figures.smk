@@ -44,9 +44,9 @@ FIGURE_FILES = {
     "path_probes_isotropic": path_probes("isotropic"),
     "path_probes_deviatoric": path_probes("deviatoric"),
     "fit_params": FIT_PARAMS,
-    "unloading_branch_fit": f"{RES}/model/w{W_MAIN}/unloading_fit.h5",
-    "unloading_branch_paper": f"{RES}/model/w{W_MAIN}/unloading_paper.h5",
-    "model_states_fit": [f"{RES}/model/w{W_MAIN}/nu{nu}_fit.h5" for nu in NU_MAIN],
+    "unloading_branch_fit": model_file(W_MAIN, "unloading_fit"),
+    "unloading_branch_paper": model_file(W_MAIN, "unloading_paper"),
+    "model_states_fit": [model_file(W_MAIN, f"nu{nu}_fit") for nu in NU_MAIN],
     "cyclic_dem": CYC_DEM,
     "cyclic_model": CYC_MODEL,
     "independent_cyclic_dem": IND_DEM,
@@ -76,8 +76,6 @@ for figure_id, entry in FIGURES.items():
             **{**PLOT_PARAMS, **{k: PLOT_PARAMS[v] for k, v in entry.get("params", {}).items()}},
             figure_id=figure_id,
             script=entry["script"],
-        conda:
-            "../envs/python.yaml"
         log:
             log(f"figure_{figure_id}"),
         benchmark:
@@ -97,8 +95,6 @@ rule timings:
     params:
         bench_dir=lambda wildcards, output: os.path.join(os.path.dirname(output.csv), "benchmarks"),
         config_name=NAME,
-    conda:
-        "../envs/python.yaml"
     log:
         log("timings"),
     threads: 1
@@ -123,8 +119,6 @@ rule report_html:
         config_name=NAME,
         # the run's folder (the report's own): the run records of every HDF5 file under it
         results=lambda wildcards, output: os.path.dirname(output[0]),
-    conda:
-        "../envs/python.yaml"
     log:
         log("report_html"),
     threads: 1

@@ -9,21 +9,19 @@ rule fit:
     input:
         unpack(lambda wc: fit_inputs(wc.real)),
     output:
-        params=f"{RES}/{{real}}fit/params.yaml",
-        h5=f"{RES}/{{real}}fit/params.h5",
+        params=fit_file("{real}", "params.yaml"),
+        h5=fit_file("{real}", "params.h5"),
         table=report(
-            f"{RES}/{{real}}fit/table.csv",
+            fit_file("{real}", "table.csv"),
             caption="../report/T1.rst",
             category="T1 fit parameters",
         ),
-        markdown=f"{RES}/{{real}}fit/table.md",
+        markdown=fit_file("{real}", "table.md"),
     params:
         bin=BIN,
         prefix=lambda wildcards, output: output.markdown[: -len(".md")],
         scene=FIT_SCENE,
         extra=options(("fit", "options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("fit", "{real}main"),
     benchmark:
@@ -38,15 +36,13 @@ rule predict_cyclic:
     realization (with the run's fit: the pooled one with several realizations)."""
     input:
         params=FIT_PARAMS,
-        initial=f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/initial_measure.h5",
+        initial=cyclic_file("{real}", "{w}", "{nu}", "initial_measure"),
     output:
-        f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/model.h5",
+        cyclic_file("{real}", "{w}", "{nu}", "model"),
     params:
         bin=BIN,
         path=lambda wc: cyclic_model_path(wc.nu),
         extra=options(("cyclic", "predict_options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("predict_cyclic", "{real}w{w}_nu{nu}"),
     benchmark:
@@ -62,12 +58,10 @@ rule smooth_unloading_branch:
     a cubic in ln(nu) through the rows from 1 % above the fitted nu_c (row-to-row gradients of a
     finite packing are noise). With several realizations: their mean branch (realization_mean)."""
     input:
-        compression=f"{RES}/{SUMMARY}compress/w{{w}}/unloading.h5",
+        compression=compress_file(SUMMARY, "{w}", "unloading"),
         fit=FIT_PARAMS,
     output:
-        f"{RES}/model/w{{w}}/unloading_smoothed.h5",
-    conda:
-        "../envs/python.yaml"
+        model_file("{w}", "unloading_smoothed"),
     log:
         log("smooth_unloading_branch", "w{w}"),
     benchmark:
@@ -84,7 +78,7 @@ rule model_moduli:
         states=moduli_states,
         fit=FIT_PARAMS,
     output:
-        f"{RES}/model/w{{w}}/{{states}}_{{source}}.h5",
+        model_file("{w}", "{states}_{source}"),
     wildcard_constraints:
         states="unloading|nu[0-9.]+",
         source="fit|paper",
@@ -93,8 +87,6 @@ rule model_moduli:
         parameters=lambda wildcards, input: (
             "--paper-table" if wildcards.source == "paper" else f"--params {input.fit}"
         ),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("model_moduli", "w{w}_{states}_{source}"),
     benchmark:

@@ -7,18 +7,16 @@ rule generate:
     input:
         scene=[SCENE] if SCENE else [],
     output:
-        f"{RES}/{{real}}gas/w{{w}}.h5",
+        gas_file("{real}", "{w}"),
     params:
         bin=BIN,
-        n=cfg("particles", default=1000),
-        nu=cfg("gas", "nu", default=0.3),
-        radius=cfg("radius", default=1.0e-3),
-        density=cfg("density", default=2000),
-        velocity=cfg("gas", "velocity", default=0.1),
+        n=cfg("particles"),
+        nu=cfg("gas", "nu"),
+        radius=cfg("radius"),
+        density=cfg("density"),
+        velocity=cfg("gas", "velocity"),
         seed=lambda wc: realization_seed(wc.real),
         scene=f"--scene {SCENE}" if SCENE else "",
-    conda:
-        "../envs/tools.yaml"
     log:
         log("generate", "{real}w{w}"),
     benchmark:
@@ -33,18 +31,16 @@ rule generate:
 rule compress_initial:
     """Isotropic compression of the gas to nu0 (below jamming), then relaxation."""
     input:
-        f"{RES}/{{real}}gas/w{{w}}.h5",
+        gas_file("{real}", "{w}"),
     output:
-        state=f"{RES}/{{real}}compress/w{{w}}/initial.h5",
-        series=f"{RES}/{{real}}compress/w{{w}}/gas_compression.h5",
+        state=compress_file("{real}", "{w}", "initial"),
+        series=compress_file("{real}", "{w}", "gas_compression"),
     params:
         bin=BIN,
         nu=NU0,
         rate=cfg("compression", "gas_rate", default=cfg("compression", "rate")),
-        interval=cfg("compression", "series_interval", default=0),
+        interval=cfg("compression", "series_interval"),
         extra=options(("compression", "initial_options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("compress_initial", "{real}w{w}"),
     benchmark:
@@ -59,18 +55,16 @@ rule compress_initial:
 rule compress_load:
     """Loading branch: isotropic compression from nu0 to nu_max (series: C*, phi_r, P*, F_v)."""
     input:
-        f"{RES}/{{real}}compress/w{{w}}/initial.h5",
+        compress_file("{real}", "{w}", "initial"),
     output:
-        state=f"{RES}/{{real}}compress/w{{w}}/loaded.h5",
-        series=f"{RES}/{{real}}compress/w{{w}}/loading.h5",
+        state=compress_file("{real}", "{w}", "loaded"),
+        series=compress_file("{real}", "{w}", "loading"),
     params:
         bin=BIN,
         nu=NU_MAX,
         rate=cfg("compression", "rate"),
-        interval=cfg("compression", "series_interval", default=0),
+        interval=cfg("compression", "series_interval"),
         extra=options(("compression", "options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("compress_load", "{real}w{w}"),
     benchmark:
@@ -86,22 +80,20 @@ rule compress_unload:
     """Unloading branch from nu_max back to nu0; the relaxed state at each nu_i goes to
     states/nu<nu_i>.h5 (the starting points of the shear tests)."""
     input:
-        f"{RES}/{{real}}compress/w{{w}}/loaded.h5",
+        compress_file("{real}", "{w}", "loaded"),
     output:
-        state=f"{RES}/{{real}}compress/w{{w}}/unloaded.h5",
-        series=f"{RES}/{{real}}compress/w{{w}}/unloading.h5",
-        states=directory(f"{RES}/{{real}}compress/w{{w}}/states"),
+        state=compress_file("{real}", "{w}", "unloaded"),
+        series=compress_file("{real}", "{w}", "unloading"),
+        states=directory(states_dir("{real}", "{w}")),
     params:
         bin=BIN,
         nu=NU0,
         rate=cfg("compression", "rate"),
-        interval=cfg("compression", "series_interval", default=0),
+        interval=cfg("compression", "series_interval"),
         extra=options(("compression", "options")),
         snapshots=lambda wc: " ".join(
             f"--snapshot {nu}={unloading_state(wc.real, wc.w, nu)}" for nu in unloading_nus(wc.w)
         ),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("compress_unload", "{real}w{w}"),
     benchmark:
@@ -117,14 +109,12 @@ rule compress_unload:
 rule measure_unloading_state:
     """The measurement of one unloading state (the initial state of the model prediction)."""
     input:
-        f"{RES}/{{real}}compress/w{{w}}/states",
+        states_dir("{real}", "{w}"),
     output:
-        f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/initial_measure.h5",
+        cyclic_file("{real}", "{w}", "{nu}", "initial_measure"),
     params:
         bin=BIN,
         state=lambda wc: unloading_state(wc.real, wc.w, wc.nu),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("measure_unloading_state", "{real}w{w}_nu{nu}"),
     benchmark:

@@ -6,15 +6,13 @@
 rule probe_moduli:
     """B, A1, A2, G^oct of one relaxed state (DEM probes +/- and linear response)."""
     input:
-        f"{RES}/{{real}}relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+        relaxed_state("{real}", "{w}", "{nu}", "{eps}"),
     output:
-        f"{RES}/{{real}}moduli/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+        moduli_file("{real}", "{w}", "{nu}", "{eps}"),
     params:
         bin=BIN,
-        amplitude=cfg("moduli", "amplitude", default=1e-6),
+        amplitude=cfg("moduli", "amplitude"),
         extra=" ".join(filter(None, (options(("moduli", "options")), NO_LINEAR_RESPONSE))),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("probe_moduli", "{real}w{w}_nu{nu}_eps{eps}"),
     benchmark:
@@ -28,15 +26,13 @@ rule probe_moduli:
 rule probe:
     """One strain probe (mode, sign, amplitude) of a relaxed state, measured after relaxation."""
     input:
-        f"{RES}/{{real}}relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+        relaxed_state("{real}", "{w}", "{nu}", "{eps}"),
     output:
-        f"{RES}/{{real}}probe/w{{w}}/nu{{nu}}/eps{{eps}}/{{mode}}/{{sign}}{{amp}}.h5",
+        probe_file("{real}", "{w}", "{nu}", "{eps}", "{mode}", "{sign}", "{amp}"),
     params:
         bin=BIN,
         sign=lambda wc: SIGN_CHAR[wc.sign],
         extra=options(("probe", "options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("probe", "{real}w{w}_nu{nu}_eps{eps}_{mode}_{sign}{amp}"),
     benchmark:
@@ -55,9 +51,7 @@ rule gather_probes:
             for amp, sign in probe_amplitudes(wc.nu, wc.eps, wc.mode)
         ],
     output:
-        f"{RES}/{{real}}probe/w{{w}}/nu{{nu}}/eps{{eps}}/{{mode}}.h5",
-    conda:
-        "../envs/python.yaml"
+        probe_sweep("{real}", "{w}", "{nu}", "{eps}", "{mode}"),
     log:
         log("gather_probes", "{real}w{w}_nu{nu}_eps{eps}_{mode}"),
     benchmark:
@@ -71,15 +65,13 @@ rule probe_load_unload:
     """Loading then unloading probe of one amplitude (Fig. elas): the table (response and
     residual) and the series along the probe's path (--series)."""
     input:
-        f"{RES}/{{real}}relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+        relaxed_state("{real}", "{w}", "{nu}", "{eps}"),
     output:
-        table=f"{RES}/{{real}}loadunload/w{{w}}/nu{{nu}}/eps{{eps}}/{{mode}}/a{{amp}}.h5",
-        series=f"{RES}/{{real}}loadunload/w{{w}}/nu{{nu}}/eps{{eps}}/{{mode}}/a{{amp}}.path.h5",
+        table=load_unload_table("{real}", "{w}", "{nu}", "{eps}", "{mode}", "{amp}"),
+        series=load_unload_file("{real}", "{w}", "{nu}", "{eps}", "{mode}", "{amp}"),
     params:
         bin=BIN,
         extra=options(("probe", "options"), ("load_unload", "options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("probe_load_unload", "{real}w{w}_nu{nu}_eps{eps}_{mode}_a{amp}"),
     benchmark:
@@ -96,21 +88,19 @@ rule gather_path:
     measurement and the moduli, one row each (columns prefixed unrelaxed_, relaxed_, moduli_)."""
     input:
         unrelaxed=lambda wc: [
-            f"{RES}/{wc.real}measure/w{wc.w}/nu{wc.nu}/eps{e}.unrelaxed.h5"
+            measure_file(wc.real, wc.w, wc.nu, e, relaxed=False)
             for e in snapshot_strains(wc.w, wc.nu)
         ],
         relaxed=lambda wc: [
-            f"{RES}/{wc.real}measure/w{wc.w}/nu{wc.nu}/eps{e}.relaxed.h5"
+            measure_file(wc.real, wc.w, wc.nu, e, relaxed=True)
             for e in snapshot_strains(wc.w, wc.nu)
         ],
         moduli=lambda wc: [moduli_file(wc.real, wc.w, wc.nu, e) for e in snapshot_strains(wc.w, wc.nu)],
     output:
-        f"{RES}/{{real}}path/w{{w}}/nu{{nu}}.h5",
+        path_table("{real}", "{w}", "{nu}"),
     params:
         strains=lambda wc: [float(e) for e in snapshot_strains(wc.w, wc.nu)],
         nu=lambda wc: float(wc.nu),
-    conda:
-        "../envs/python.yaml"
     log:
         log("gather_path", "{real}w{w}_nu{nu}"),
     benchmark:

@@ -6,24 +6,22 @@ rule shear:
     """Shear at constant volume from the unloading state nu_i to eps_dev = shear.to; series of
     every measured quantity and (unrelaxed) snapshots at the configured eps_dev."""
     input:
-        f"{RES}/{{real}}compress/w{{w}}/states",
+        states_dir("{real}", "{w}"),
     output:
-        series=f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/series.h5",
-        state=f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/final.h5",
-        snapshots=directory(f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/snapshots"),
+        series=shear_file("{real}", "{w}", "{nu}", "series"),
+        state=shear_file("{real}", "{w}", "{nu}", "final"),
+        snapshots=directory(snapshots_dir("{real}", "{w}", "{nu}")),
     params:
         bin=BIN,
         state=lambda wc: unloading_state(wc.real, wc.w, wc.nu),
         rate=cfg("shear", "rate"),
         to=SHEAR_TO,
-        interval=cfg("shear", "series_interval", default=0),
+        interval=cfg("shear", "series_interval"),
         extra=options(("shear", "options")),
         snapshots=lambda wc: " ".join(
             f"--snapshot {eps}={snapshot_file(wc.real, wc.w, wc.nu, eps)}"
             for eps in snapshot_strains(wc.w, wc.nu)
         ),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("shear", "{real}w{w}_nu{nu}"),
     benchmark:
@@ -40,19 +38,17 @@ rule shear_cyclic:
     """The DEM cyclic shear test (loading, reversal, reloading) at cyclic.nu (Fig. cyclic), or the
     test beyond the paper at cyclic_independent.nu (F15)."""
     input:
-        f"{RES}/{{real}}compress/w{{w}}/states",
+        states_dir("{real}", "{w}"),
     output:
-        series=f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/series.h5",
-        state=f"{RES}/{{real}}cyclic/w{{w}}/nu{{nu}}/final.h5",
+        series=cyclic_file("{real}", "{w}", "{nu}", "series"),
+        state=cyclic_file("{real}", "{w}", "{nu}", "final"),
     params:
         bin=BIN,
         state=lambda wc: unloading_state(wc.real, wc.w, wc.nu),
         rate=cfg("cyclic", "rate", default=cfg("shear", "rate")),
         turning=lambda wc: ",".join(fmt(t) for t in cyclic_turning_points(wc.nu)),
-        interval=cfg("cyclic", "series_interval", default=cfg("shear", "series_interval", default=0)),
+        interval=cfg("cyclic", "series_interval", default=cfg("shear", "series_interval")),
         extra=options(("shear", "options")),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("shear_cyclic", "{real}w{w}_nu{nu}"),
     benchmark:
@@ -68,15 +64,13 @@ rule shear_cyclic:
 rule relax:
     """Relaxation of one state along the shear path (kinetic energy dissipated)."""
     input:
-        f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/snapshots",
+        snapshots_dir("{real}", "{w}", "{nu}"),
     output:
-        f"{RES}/{{real}}relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+        relaxed_state("{real}", "{w}", "{nu}", "{eps}"),
     params:
         bin=BIN,
         state=lambda wc: snapshot_file(wc.real, wc.w, wc.nu, wc.eps),
         extra=options(("relax",)),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("relax", "{real}w{w}_nu{nu}_eps{eps}"),
     benchmark:
@@ -90,14 +84,12 @@ rule relax:
 rule measure_unrelaxed:
     """Measurement of a state on the shear path as reached (before relaxation)."""
     input:
-        f"{RES}/{{real}}shear/w{{w}}/nu{{nu}}/snapshots",
+        snapshots_dir("{real}", "{w}", "{nu}"),
     output:
-        f"{RES}/{{real}}measure/w{{w}}/nu{{nu}}/eps{{eps}}.unrelaxed.h5",
+        measure_file("{real}", "{w}", "{nu}", "{eps}", relaxed=False),
     params:
         bin=BIN,
         state=lambda wc: snapshot_file(wc.real, wc.w, wc.nu, wc.eps),
-    conda:
-        "../envs/tools.yaml"
     log:
         log("measure_unrelaxed", "{real}w{w}_nu{nu}_eps{eps}"),
     benchmark:
@@ -110,13 +102,11 @@ rule measure_unrelaxed:
 rule measure_relaxed:
     """Measurement of a relaxed state on the shear path."""
     input:
-        f"{RES}/{{real}}relaxed/w{{w}}/nu{{nu}}/eps{{eps}}.h5",
+        relaxed_state("{real}", "{w}", "{nu}", "{eps}"),
     output:
-        f"{RES}/{{real}}measure/w{{w}}/nu{{nu}}/eps{{eps}}.relaxed.h5",
+        measure_file("{real}", "{w}", "{nu}", "{eps}", relaxed=True),
     params:
         bin=BIN,
-    conda:
-        "../envs/tools.yaml"
     log:
         log("measure_relaxed", "{real}w{w}_nu{nu}_eps{eps}"),
     benchmark:
