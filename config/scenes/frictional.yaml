@@ -18,10 +18,10 @@ contact:
     # dashpot lengthens t_c a little).
     stiffness: 2.857142857142857e7      # k_t [kg/s^2]
     damping: 0.2857142857142857         # gamma_t [kg/s] = (2/7) gamma: the same damping ratio
-    # mu. 0.3 rather than 0.5: with mu = 0.5, config/tiny.yaml's fast compression leaves the
-    # nu = 0.812 state with overlaps of 0.48 of the smaller radius, and the shear of the
-    # nu = 0.75 and 0.812 states (and the frictionless scene's from the 0.812 one) stops at the
-    # engine's limit of 0.5; with 0.3 the whole tiny workflow runs (109 jobs, 3 minutes on 2 cores).
+    # mu. 0.3 was chosen while the engine's blow-up guard stood at 0.5 of the smaller radius,
+    # which mu = 0.5 tripped in config/tiny.yaml's nu = 0.75 and 0.812 shears (overlaps of 0.48
+    # after its fast compression): a false alarm of a stable packing, since removed (the guard is
+    # at 1, docs/hard_cases.md). Kept, so that the frictional results stay comparable.
     friction_coefficient: 0.3
 background_damping: 0.1          # gamma_b [kg/s]: f_b = -gamma_b v on every particle; omit to switch off
 time_step:

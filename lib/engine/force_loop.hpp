@@ -4,7 +4,8 @@
 // effects, so choosing a law and choosing effects add instantiations, never multiply them. A
 // disabled effect is neither a branch in the inner loop nor memory.
 //
-// Pair pass: one per normal law (scene/laws/: linear_spring_dashpot, Eq. (contactmodel); hertz),
+// Pair pass: one per normal law (scene/laws/: linear_spring_dashpot, Eq. (contactmodel);
+//   hertz_tsuji),
 //   listed in NormalLaws of scene/laws/registry.hpp; the law is a final class, so its force is
 //   inlined. The passes are templates in engine/force_passes.hpp.
 // Body effects, one per file under engine/effects/ (after LAMMPS' one-style-per-file

@@ -18,11 +18,9 @@
 namespace anisogran {
 
 // The LAMMPS input commands of a scene (one per line, after read_data): pair_style granular with
-// the scene's normal law, frictionless (tangential linear_nohistory 0 0), plus fix viscous / fix
-// gravity for its effects. linear_spring_dashpot: hooke with velocity damping, which is
-// Eq. (contactmodel) exactly (f^n = k delta + gamma d(delta)/dt, unclipped); hertz:
-// hertz/material E e_L nu with tsuji damping, e_L chosen so that LAMMPS' alpha(e_L) is the law's
-// alpha (to 0.3 %). Throws Error for a law without a LAMMPS equivalent.
+// the normal and tangential sub-models each law gives (lammps_model(); a frictionless scene
+// tangential linear_nohistory 0 0), plus fix viscous / fix gravity for its effects. Throws Error
+// for a law without a LAMMPS equivalent.
 std::string lammps_scene_commands(const Scene& scene);
 
 // Writes atomically; a data file lists the state's scene as LAMMPS commands in header comments.

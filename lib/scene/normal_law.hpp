@@ -3,7 +3,7 @@
 // model registered by name): everything the engine, the measures, the relaxation and the linear
 // response need of a normal contact law is one small interface, NormalLaw. Each law is one final
 // class in scene/laws/ (docs/contact_laws.md), listed once in scene/laws/registry.hpp; only the
-// law's own files and that list name a concrete law.
+// law's own files, that list and the Scene's default law name a concrete law.
 #pragma once
 
 #include <optional>

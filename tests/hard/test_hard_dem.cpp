@@ -308,7 +308,7 @@ TEST(HardShear, LongIsochoricShearToTheBoxLimit) {
 }
 
 // A stable dense packing whose largest overlap passes half the smaller radius: compressed to
-// nu = 0.93 and sheared, its small spheres pressed between large ones reach 0.50-0.53 of their
+// nu = 0.93 and sheared, its small spheres pressed between large ones reach 0.55 of their
 // radius while every value stays finite and the volume exact. The engine's former limit of one
 // half refused this compression as unstable (at step 51 400); at the paper's densest state the
 // same happens over long shears at N >= 2000 (0.502 at N = 2000, nu = 0.812).

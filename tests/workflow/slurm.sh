@@ -175,7 +175,7 @@ run() {
   echo "slurm: the $what run done in $(( $(date +%s) - start )) s" >&2
 }
 
-settings=(--snakefile "$top/workflow/Snakefile" --configfile "$top/config/tiny.yaml"
+settings=(--snakefile "$top/workflow/Snakefile" --configfile "$top/config/config.yaml" "$top/config/tiny.yaml"
           --config "bin=$bin" "scene=$top/config/scenes/paper.yaml")
 trial=(sbatch --quiet --wait --output=/dev/null --wrap=true)
 "${trial[@]}" || { echo "slurm: a trivial sbatch job failed" >&2; exit 1; }

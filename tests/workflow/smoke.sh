@@ -65,7 +65,7 @@ settings=(--config "results_root=$tmp/results" "bin=$bin"
           "scene=$(cd "$top" && realpath "${SMOKE_SCENE:-config/scenes/paper.yaml}")")
 
 if [ "$ensemble" = --ensemble ]; then
-  smk=("${workflow[@]}" --configfile "$top/config/tiny.yaml" "$top/config/tiny_ensemble.yaml"
+  smk=("${workflow[@]}" --configfile "$top/config/config.yaml" "$top/config/tiny.yaml" "$top/config/tiny_ensemble.yaml"
        "${settings[@]}")
   run_dag "the DAG of two realizations (config/tiny_ensemble.yaml)" "${smk[@]}"
   nothing_to_do "${smk[@]}"
@@ -75,7 +75,7 @@ if [ "$ensemble" = --ensemble ]; then
   exit 0
 fi
 
-smk=("${workflow[@]}" --configfile "$top/config/tiny.yaml" "${settings[@]}")
+smk=("${workflow[@]}" --configfile "$top/config/config.yaml" "$top/config/tiny.yaml" "${settings[@]}")
 
 echo "smoke: snakemake --lint (tests/workflow/lint.py)" >&2
 "$top/tests/workflow/lint.py" "$top" > "$tmp/lint.txt" 2>&1 || { cat "$tmp/lint.txt" >&2; echo "smoke: lint FAILED" >&2; exit 1; }
@@ -101,7 +101,7 @@ fi
 
 # The accuracy-cost study (config/accuracy.yaml) at smoke-test size: every rule of
 # rules/accuracy.smk runs, and its table, runs and figures are well formed.
-study=("${workflow[@]}" --configfile "$top/config/tiny.yaml" "$top/config/accuracy.yaml"
+study=("${workflow[@]}" --configfile "$top/config/config.yaml" "$top/config/tiny.yaml" "$top/config/accuracy.yaml"
        "$top/config/accuracy_tiny.yaml" "${settings[@]}")
 run_dag "the accuracy study on config/accuracy_tiny.yaml" "${study[@]}"
 /usr/bin/python3 "$top/tests/workflow/check_study.py" "$tmp/results/accuracy_tiny/study" \

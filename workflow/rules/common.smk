@@ -21,9 +21,11 @@ _REQUIRED = object()
 
 def cfg(*keys, default=_REQUIRED):
     """config[k1][k2]... Every key of the default run has its value in config/config.yaml, which
-    Snakemake reads before any --configfile: the defaults live there, once, and a missing key
-    (None counts as missing) is an error naming it. A key that config.yaml leaves out (an optional
-    part, or a default derived from another key) is read with its default."""
+    the Snakefile reads before any --configfile when run from the repository root (a run with
+    --directory elsewhere names it as its first --configfile, tests/workflow/smoke.sh): the
+    defaults live there, once, and a missing key (None counts as missing) is an error naming it.
+    A key that config.yaml leaves out (an optional part, or a default derived from another key)
+    is read with its default."""
     node = config
     for key in keys:
         if not isinstance(node, dict) or node.get(key) is None:

@@ -38,7 +38,7 @@ rule compress_initial:
     params:
         bin=BIN,
         nu=NU0,
-        rate=cfg("compression", "gas_rate", default=cfg("compression", "rate")),
+        rate=cfg("compression", "gas_rate"),
         interval=cfg("compression", "series_interval"),
         extra=options(("compression", "initial_options")),
     log:

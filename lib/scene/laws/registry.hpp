@@ -1,5 +1,5 @@
 // The contact laws a scene can name, one list per kind. The scene parser (scene/scene.cpp), the
-// force loop (engine/force_loop.cpp) and the tests typed over the laws (tests/lib/scene/
+// force loop (engine/force_loop.cpp) and the tests typed over the laws (tests/lib/engine/
 // test_law_contract.cpp) all read these lists; each law carries its own name (kName), keys
 // (parse), an example of them (kExample: the contract tests' instance) and its LAMMPS form
 // (lammps_model). A new law is its files in scene/laws/ and

@@ -45,27 +45,34 @@ TEST(BlowUp, TooLargeTimeStepIsDetected) {
   EXPECT_NE(message.find("time step"), std::string::npos) << message;
 }
 
-// The overlap limit can sit far above what a stable packing reaches because an unstable run
-// grows exponentially: doubling the limit from one half to one delays the detection by a few
-// checks only.
-TEST(BlowUp, DoublingTheOverlapLimitDelaysDetectionByAFewChecks) {
+// The overlap limit can sit far above what a stable packing reaches because an unstable run is
+// caught anyway: at a barely unstable step (0.66 t_c of the smallest pair, just above Verlet's
+// (2/pi) t_c = 0.637 t_c) and beyond, held (the energy criterion stops it) or sheared (the
+// overlap does), the limit 1 stops the run at most one check (200 steps) after the limit 0.5.
+// Measured: held, energy at step 400, 200, 200 for 0.66, 0.7, 0.8 t_c with either limit;
+// sheared, overlap at 8000 against 8200 for 0.66 t_c, at the first check beyond.
+TEST(BlowUp, RaisingTheOverlapLimitToOneDelaysDetectionByAtMostOneCheck) {
   const PackingState state = dense_packing(100, 3.0, 0.70, 41);
   const Scene scene = paper_scene();
-  const auto detected_at = [&](double limit) {
-    SimulationOptions options;
-    options.time_step = 1.5 * Simulation(state, scene).smallest_contact_duration();
-    options.relative_overlap_limit = limit;
-    options.check_interval = 10;
-    Simulation simulation(state, scene, options);
-    const std::string message = failure_of(simulation, 100000);
-    EXPECT_NE(message.find("of the smaller radius"), std::string::npos) << message;
-    return simulation.step();
-  };
-  const std::int64_t at_half = detected_at(0.5);
-  const std::int64_t at_one = detected_at(1.0);
-  std::cout << "detected at step " << at_half << " (limit 0.5), " << at_one << " (limit 1)\n";
-  EXPECT_GE(at_one, at_half);
-  EXPECT_LE(at_one - at_half, 3 * 10);
+  const SimulationOptions defaults;
+  for (const double fraction : {0.66, 0.7, 0.8})
+    for (const bool sheared : {false, true}) {
+      const auto detected_after = [&](double limit) -> std::int64_t {
+        SimulationOptions options;
+        options.time_step = fraction * Simulation(state, scene).smallest_contact_duration();
+        options.relative_overlap_limit = limit;
+        Simulation simulation(state, scene, options);
+        if (sheared) simulation.set_strain_path(StrainPath::undrained_shear(10.0, 1.0));
+        if (failure_of(simulation, 50000).empty()) return -1;
+        return simulation.step() - state.step;
+      };
+      const std::int64_t at_half = detected_after(0.5), at_one = detected_after(1.0);
+      std::cout << fraction << " t_c, " << (sheared ? "sheared" : "held") << ": detected after "
+                << at_half << " (limit 0.5) and " << at_one << " (limit 1) steps\n";
+      ASSERT_GT(at_half, 0) << fraction << (sheared ? " sheared" : " held");
+      ASSERT_GT(at_one, 0) << fraction << (sheared ? " sheared" : " held");
+      EXPECT_LE(at_one - at_half, defaults.check_interval) << fraction;
+    }
 }
 
 TEST(BlowUp, StableRunIsNotFlagged) {

@@ -87,11 +87,13 @@ struct GTestTypesOf<LawList<Laws...>> {
   using type = ::testing::Types<Laws...>;
 };
 
-// A scene of the given laws' examples (flow mappings, so they fit as values).
+// A scene of the given laws' examples (flow mappings, so they fit as values); a frictional one
+// with background damping, whose spin part the tangential pass applies.
 Scene example_scene(const std::string& normal, const std::string& tangential = "") {
-  const std::string text = "name: contract\ncontact:\n  normal: " + normal + "\n" +
-                           (tangential.empty() ? "" : "  tangential: " + tangential + "\n") +
-                           "time_step: {fraction_of_contact_duration: 0.02}\n";
+  const std::string text =
+      "name: contract\ncontact:\n  normal: " + normal + "\n" +
+      (tangential.empty() ? "" : "  tangential: " + tangential + "\nbackground_damping: 0.1\n") +
+      "time_step: {fraction_of_contact_duration: 0.02}\n";
   return parse_scene(text, "the contract scene", test_laws());
 }
 
@@ -135,9 +137,8 @@ TYPED_TEST(NormalLawContract, ForceIsTheEnergysSlopeAndTheStiffnessTheForcesSlop
     const double force_slope =
         (law.elastic_force(delta + h, radius) - law.elastic_force(delta - h, radius)) / (2 * h);
     EXPECT_NEAR(force_slope / law.elastic_stiffness(delta, radius), 1.0, 1e-7) << relative;
-    EXPECT_NEAR(law.elastic_force(2 * delta, radius) / f, std::pow(2.0, law.elastic_exponent()),
-                1e-12 * f)
-        << relative;
+    const double doubling = std::pow(2.0, law.elastic_exponent());
+    EXPECT_NEAR(law.elastic_force(2 * delta, radius) / f, doubling, 1e-12 * doubling) << relative;
   }
   EXPECT_GT(law.stiffness_scale(1e-3), 0.0);
   EXPECT_TRUE(std::isfinite(law.stiffness_scale(1e-3)));
@@ -186,6 +187,23 @@ TYPED_TEST(NormalLawContract, ForceLoopOfTheListAppliesTheLaw) {
   }
 }
 
+// The registered force loop refuses a law it has no pass for, saying where to list it.
+TEST(LawRegistry, ForceLoopOfTheRegisteredLawsRefusesAnUnlistedLaw) {
+  const Scene scene = example_scene(QuadraticSpring::kExample);
+  try {
+    make_force_loop(scene);
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("quadratic_spring"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("scene/laws/registry.hpp"), std::string::npos);
+  }
+  EXPECT_THROW(
+      parse_scene("name: x\ncontact:\n  normal: " + std::string(QuadraticSpring::kExample) +
+                      "\ntime_step: {fraction_of_contact_duration: 0.02}\n",
+                  "a scene"),
+      Error);  // nor does the registered parser know it
+}
+
 // Where LAMMPS has the law: a normal and a damping sub-model; where not, an Error that says so.
 TYPED_TEST(NormalLawContract, LammpsFormOrAClearRefusal) {
   try {
@@ -221,8 +239,13 @@ TYPED_TEST(TangentialLawContract, CoulombLimitAndTheSpringsEnergy) {
   const double small = 1e-3 * limit / law.elastic_stiffness();
   double stretch[3] = {small, 0.0, 0.0}, force[3];
   law.force(stretch, slip, normal_force, force);
-  EXPECT_EQ(stretch[0], small);  // sticking: the stretch is kept
+  EXPECT_EQ(stretch[0], small);  // sticking: the stretch is kept, the force below the limit
   EXPECT_LE(std::hypot(force[0], force[1], force[2]), limit);
+  const double zero_slip[3] = {0.0, 0.0, 0.0};
+  double spring[3];
+  law.force(stretch, zero_slip, normal_force, spring);  // without slip: the spring alone
+  EXPECT_NEAR(spring[0], -law.elastic_stiffness() * small, 1e-12 * limit);
+  EXPECT_EQ(spring[1], 0.0);
   const double h = 1e-4 * small;
   const double slope = (law.elastic_energy((small + h) * (small + h)) -
                         law.elastic_energy((small - h) * (small - h))) /
