@@ -11,7 +11,7 @@ state, so a difference is the rate's alone.
 
     /usr/bin/python3 bench/unloading_rate.py --bin build/bin \
         --realization results/n1000/r1 --realization results/n1000/r2 ... \
-        --rates 100 28.39 10 3 1 --out results/unloading_rate
+        --rates 100 28.39 10 3 --out results/unloading_rate
 
 Writes, as it goes (a cut run resumes where it stopped: finished decompressions are kept):
   <out>/runs.csv          one row per realization and rate: N, rate, nu_c, C0, phi_c, g3, rows
@@ -146,9 +146,11 @@ def main():
     parser.add_argument("--bin", required=True, help="folder of the built tools (build/bin)")
     parser.add_argument("--realization", action="append", required=True,
                         help="a finished realization's folder, results/<name>/r<k> (repeat)")
-    parser.add_argument("--rates", type=float, nargs="+", default=[100, 28.39, 10, 3, 1],
+    parser.add_argument("--rates", type=float, nargs="+", default=[100, 28.39, 10, 3],
                         help="true volumetric decompression rates [1/s]")
-    parser.add_argument("--from-nu", type=float, default=0.685,
+    # 0.75, not the lowest state 0.685: from 0.685 the branch above jamming is too short for
+    # C* = C0 + C1 (nu/nu_c - 1)^alpha at slow rates (fit refuses: J^T J's condition ~1e15)
+    parser.add_argument("--from-nu", type=float, default=0.75,
                         help="the relaxed unloading state each decompression starts from")
     parser.add_argument("--to-nu", type=float, default=0.64, help="where it ends (below jamming)")
     parser.add_argument("--w", type=float, default=3, help="polydispersity of the states")

@@ -2,7 +2,9 @@
 """workflow/scripts/n_series.py on made-up runs at three N with known numbers: one quantity per
 trend verdict (agrees at the paper's size, converges towards the paper, converges elsewhere, not
 determined), a quantity Table 1 does not count kept and marked, the counts and the cost per N it
-writes, and its errors for two runs at one N and a malformed argument.
+writes, the expected scatter of one-realization runs scaled from the N = 1000 run's four
+realizations (which turns a "not determined" by the fit's own small errors into "converges
+elsewhere"), and its errors for two runs at one N and a malformed argument.
 tests/workflow/check_n_series.py; exit 0 pass, 1 fail."""
 
 import csv
@@ -27,11 +29,17 @@ CASES = {
                                         ("0.6648", "0.0005", "no (+1 %)")]),
     "beta_F at nu = 0.711": (("40.04", ""), [("45", "1", "no (+12 %)"), ("30", "1", "no (-25 %)"),
                                               ("50", "1", "no (+25 %)")]),
+    # 2000 and 9261 differ by 0.0235 > 2 hypot(0.003, 0.003) by the fit's errors, but within
+    # twice their expected scatter 0.011 * 2 * sqrt(1000 / N) (0.0156, 0.0072)
+    "phi_c (rattlers at jamming)": (("0.13", ""), [("0.118", "0.011", "yes"),
+                                                   ("0.125", "0.003", "yes"),
+                                                   ("0.1485", "0.003", "no (+14 %)")]),
 }
 EXPECTED_TREND = {"p0 (Eq. (B))": "agrees at the paper's size",
                   "g_I (Eq. (G))": "converges towards the paper",
                   "nu_c (Eq. (B))": "converges elsewhere",
-                  "beta_F at nu = 0.711": "not determined"}
+                  "beta_F at nu = 0.711": "not determined",
+                  "phi_c (rattlers at jamming)": "converges elsewhere"}
 
 
 def main():
@@ -47,6 +55,9 @@ def main():
             rows.append(magnitude)
             directory = os.path.join(work, f"n{n}")
             write_run(directory, rows, [n / 10])
+            if n == 1000:  # four realizations, as a kept folder's provenance says
+                with open(os.path.join(directory, "provenance.yaml"), "w") as f:
+                    f.write("config_overrides: [particles=1000, realizations=4]\n")
             arguments.append(f"{n}={directory}")
         out = os.path.join(work, "out")
         run = subprocess.run([sys.executable, SCRIPT, *reversed(arguments), "--out", out],
@@ -63,6 +74,11 @@ def main():
         got = table.get(("g_I (Eq. (G))", "2000"), {})
         if got.get("value") != "110" or got.get("relative_deviation") != "%.4f" % (-20 / 130):
             failures.append(f"g_I at N = 2000: {got}")
+        scatter = table.get(("phi_c (rattlers at jamming)", "9261"), {}).get("expected_scatter")
+        if scatter != "%.3g" % (0.011 * 2 * (1000 / 9261) ** 0.5):
+            failures.append(f"phi_c's expected scatter at 9261: {scatter!r}")
+        if table.get(("phi_c (rattlers at jamming)", "1000"), {}).get("expected_scatter") != "":
+            failures.append("a run of four realizations got an expected scatter")
         if table.get(("p0 (Eq. (B))", "9261"), {}).get("cpu_time_s") != "926":
             failures.append(f"cpu time at 9261: {table.get(('p0 (Eq. (B))', '9261'))}")
         for quantity, trend in EXPECTED_TREND.items():
@@ -70,7 +86,7 @@ def main():
             if f"| {trend} (" not in line:
                 failures.append(f"{quantity}: trend line {line!r}, expected {trend!r}")
         for text in ("| a_I against the magnitude F_dev (not counted) |",
-                     "N = 1000: 0 of 4; N = 2000: 0 of 4; N = 9261: 1 of 4",
+                     "N = 1000: 1 of 5; N = 2000: 1 of 5; N = 9261: 1 of 5",
                      "| 9261 | ? | 1 | 0.26 |"):
             if text not in markdown:
                 failures.append(f"n_series.md lacks {text!r}")

@@ -25,6 +25,12 @@ The trend verdict of a quantity and calibration (docs/fidelity.md):
   converges elsewhere          the two largest N agree within twice their combined error (the
                                value has settled) and differ from the paper;
   not determined               none of these (or a single N).
+A run of one realization carries only the fit's own error, which knows nothing of the
+packing-to-packing scatter. For the trend rules its error is therefore at least the scatter that
+the run with the most realizations shows, scaled to its size as N^-1/2 (self-averaging: the
+standard deviation of the realizations' values times sqrt(N_ref / N)); n_series.md shows that
+expected scatter in brackets and n_series.csv in expected_scatter. Fit's ✓/✗ verdicts are
+unchanged.
 """
 import argparse
 import math
@@ -64,6 +70,30 @@ def paper_distance(q):
     return (q["value"] - nearest) / abs(low)
 
 
+def trend_error(q):
+    """The error the trend rules use: the run's own, or at least its expected scatter."""
+    return max(q["error"] or 0.0, q.get("scatter") or 0.0)
+
+
+def add_expected_scatter(runs):
+    """Sets q["scatter"] of each one-realization run from the run with the most realizations:
+    its realizations' standard deviation scaled by sqrt(N_ref / N)."""
+    several = [r for r in runs if (r["realizations"] or 1) >= 2]
+    if not several:
+        return None
+    reference = max(several, key=lambda r: (r["realizations"], -r["particles"]))
+    spread = math.sqrt(reference["realizations"])  # standard error -> standard deviation
+    for run in runs:
+        if (run["realizations"] or 1) >= 2:
+            continue
+        scale = math.sqrt(reference["particles"] / run["particles"])
+        for key, q in run["quantities"].items():
+            ref = reference["quantities"].get(key)
+            if ref and ref["error"]:
+                q["scatter"] = ref["error"] * spread * scale
+    return reference
+
+
 def trend(points):
     """points: [(N, quantity record)] by N; the trend verdict and a short reason."""
     largest = points[-1][1]
@@ -73,13 +103,13 @@ def trend(points):
         return UNDETERMINED, "one N only"
     (n0, first), (n1, last) = points[0], points[-1]
     d0, d1 = abs(paper_distance(first)), abs(paper_distance(last))
-    e0 = (first["error"] or 0.0) / abs(first["paper"])
-    e1 = (last["error"] or 0.0) / abs(last["paper"])
+    e0 = trend_error(first) / abs(first["paper"])
+    e1 = trend_error(last) / abs(last["paper"])
     if d0 - d1 > 2 * math.hypot(e0, e1):
         return TOWARDS, f"|deviation| {100 * d0:.1f} % at N = {n0}, {100 * d1:.1f} % at N = {n1}"
     (n2, second) = points[-2]
     step = abs(last["value"] - second["value"])
-    bound = 2 * math.hypot(last["error"] or 0.0, second["error"] or 0.0)
+    bound = 2 * math.hypot(trend_error(last), trend_error(second))
     if step <= bound:
         return ELSEWHERE, (f"N = {n2} and {n1} within {step:.3g} <= {bound:.3g}; "
                            f"{100 * paper_distance(last):+.1f} % from the paper")
@@ -126,9 +156,10 @@ def main():
     if not keys:
         raise common.WorkflowDataError("no Table-1 quantity in any run: " + ", ".join(args.runs))
     calibrations = list(dict.fromkeys(c for _, c in keys))
+    scatter_reference = add_expected_scatter(runs)
 
-    lines = ["quantity,calibration,particles,realizations,value,standard_error,paper_value,"
-             "verdict,relative_deviation,relative_deviation_error,cpu_time_s"]
+    lines = ["quantity,calibration,particles,realizations,value,standard_error,expected_scatter,"
+             "paper_value,verdict,relative_deviation,relative_deviation_error,cpu_time_s"]
     verdicts = {}
     for key in keys:
         points = [(r["particles"], r["quantities"][key]) for r in runs if key in r["quantities"]]
@@ -141,7 +172,7 @@ def main():
             lines.append(",".join([
                 f'"{key[0]}"', key[1], str(run["particles"]), str(run["realizations"] or ""),
                 "%.6g" % q["value"], "" if q["error"] is None else "%.3g" % q["error"],
-                "%.6g" % q["paper"], f'"{q["verdict"]}"', "%.4f" % deviation, "%.4f" % error,
+                "%.3g" % q["scatter"] if q.get("scatter") else "", "%.6g" % q["paper"], f'"{q["verdict"]}"', "%.4f" % deviation, "%.4f" % error,
                 "%.0f" % run["cpu_s"]]))
     os.makedirs(args.out, exist_ok=True)
     common.write_text(os.path.join(args.out, "n_series.csv"), "\n".join(lines) + "\n")
@@ -167,6 +198,7 @@ def main():
                     continue
                 paper = q["paper"]
                 cell = "%.4g" % q["value"] + (" ± %.2g" % q["error"] if q["error"] else "")
+                cell += " [± %.2g]" % q["scatter"] if q.get("scatter") else ""
                 cells.append(cell + (" ✓" if q["verdict"] == "yes" else " ✗"))
             verdict, reason = verdicts[key]
             name = key[0] + ("" if runs[-1]["quantities"].get(key, {}).get("counted", True)
@@ -182,6 +214,11 @@ def main():
         text += "\nAgreements with the paper (counted quantities): " + "; ".join(counts) + "\n"
     text += ("\n✓/✗: fit's verdict against the paper (within twice the combined standard error, "
              "or 10 % where the paper writes ≈). Trend: workflow/scripts/n_series.py.\n")
+    if scatter_reference:
+        text += (f"[± s]: a run of one realization, its expected scatter: the N = "
+                 f"{scatter_reference['particles']} realizations' standard deviation scaled by "
+                 "sqrt(N_ref / N); the trend rules take it where it exceeds the fit's own "
+                 "error.\n")
     common.write_text(os.path.join(args.out, "n_series.md"), text)
 
     common.start(argparse.Namespace(log=None))
@@ -203,7 +240,7 @@ def main():
                 reference = points[-1][1]
                 shift = 1.0 + 0.04 * (k - (len(shown) - 1) / 2)  # side by side on the log axis
                 ax.errorbar([n * shift for n, _ in points], [q["value"] for _, q in points],
-                            yerr=[q["error"] or 0.0 for _, q in points], fmt="o-", ms=3, lw=0.8,
+                            yerr=[trend_error(q) for _, q in points], fmt="o-", ms=3, lw=0.8,
                             color=colours[calibration], capsize=2, label=calibration)
             low, high = reference["paper"], reference["paper_high"] or reference["paper"]
             tolerance = reference["paper_error"] or 0.0
