@@ -26,8 +26,8 @@ inline Scene paper_scene(bool background = true, bool gravity = false) {
   Scene scene;
   scene.name = "paper";
   scene.normal = std::make_shared<LinearSpringDashpot>(1e8, 1.0);
-  if (background) scene.background_damping = 0.1;
-  if (gravity) scene.gravity = Vec3(0.0, 0.0, -9.81);
+  if (background) scene.set_effect(std::make_shared<BackgroundDamping>(0.1));
+  if (gravity) scene.set_effect(std::make_shared<Gravity>(Vec3(0.0, 0.0, -9.81)));
   return scene;
 }
 

@@ -8,15 +8,13 @@
 //   hertz_tsuji),
 //   listed in NormalLaws of scene/laws/registry.hpp; the law is a final class, so its force is
 //   inlined. The passes are templates in engine/force_passes.hpp.
-// Body effects, one per file under engine/effects/ (after LAMMPS' one-style-per-file
-// registration):
-//   background_damping.hpp     f_b = -gamma_b v (scene.background_damping)
-//   gravity.hpp                m g              (scene.gravity)
-// A body effect is a struct with `name`, `static bool listed(const Scene&)`, a constructor from
-// the Scene and `add_force(mass, velocity, force)`; adding one means writing its file and
-// naming it in the BodyEffects list of engine/effects/registry.hpp (as MercuryDPM composes
-// Species<NormalSpecies, ...> from independent parts). docs/contact_laws.md says how a normal
-// or tangential law plugs in.
+// Body effects, one class per effect under scene/effects/ (after LAMMPS' one-fix-per-file
+// registration): background_damping (f_b = -gamma_b v), gravity (m g). Each is a final
+// BodyEffect with its key (kName, parse), an inline add_force(mass, velocity, force), its spin
+// drag and its LAMMPS commands; adding one means writing its files and naming it in BodyEffects
+// of scene/effects/registry.hpp (as MercuryDPM composes Species<NormalSpecies, ...> from
+// independent parts; docs/engine.md "Adding an effect"). docs/contact_laws.md says how a
+// normal or tangential law plugs in.
 // Tangential pass: only for a scene with a tangential law, one per law (TangentialLaws of
 // scene/laws/registry.hpp), between the two: it adds the tangential forces to the pair forces and
 // sets the torques. A frictionless scene has none, and its pair and body passes are unchanged.

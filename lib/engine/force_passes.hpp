@@ -10,10 +10,10 @@
 #include <string>
 #include <tuple>
 
-#include "engine/effects/registry.hpp"
 #include "engine/force_loop.hpp"
 #include "engine/parallel.hpp"
 #include "measures/packing.hpp"
+#include "scene/effects/registry.hpp"
 #include "scene/laws/registry.hpp"
 
 namespace anisogran::force_passes {
@@ -159,11 +159,9 @@ class TangentialPass {
 template <class Law>
 class TangentialPassOf final : public TangentialPass {
  public:
-  // The scene's background damping gamma_b also damps the spins, with the torque
-  // -gamma_b (I/m) w = -(2/5) gamma_b r^2 w: a spin decays at the rate of a velocity,
-  // exp(-gamma_b t / m), so that a rattler's spin does not outlive every relaxation.
-  TangentialPassOf(const Law& law, double background_damping)
-      : law_(law), spin_damping_(0.4 * background_damping) {}
+  // spin_drag, kg/s: the listed effects' drag on the spins, torque -spin_drag r^2 w
+  // (Scene::spin_drag; background damping's is (2/5) gamma_b), added in the torque sum below.
+  TangentialPassOf(const Law& law, double spin_drag) : law_(law), spin_damping_(spin_drag) {}
 
   // Within a time step (history_time_step = dt) the forces see the predicted velocities, as the
   // normal dashpot does, and the stretch grows by the slip of the step, dt times the
@@ -289,7 +287,7 @@ class TangentialPassOf final : public TangentialPass {
 
  private:
   Law law_;
-  double spin_damping_;  // (2/5) gamma_b, kg/s
+  double spin_damping_;  // the effects' spin drag, kg/s
 };
 
 template <class Law>
@@ -381,7 +379,7 @@ class BodyPass {
 template <class... Body>
 class BodyPassOf final : public BodyPass {
  public:
-  explicit BodyPassOf(const Scene& scene) : body_(Body(scene)...) {}
+  explicit BodyPassOf(const Scene& scene) : body_(*scene.effect<Body>()...) {}
 
   void compute(const ForceInput& input, const std::vector<double>& velocity,
                ParticleArrays& particles, const std::vector<double>& pair_force) const override {
@@ -405,7 +403,7 @@ class BodyPassOf final : public BodyPass {
 
   std::string names() const override {
     std::string out;
-    ((out += std::string(" + ") + Body::name), ...);
+    ((out += std::string(" + ") + Body::kName), ...);
     return out;
   }
 
@@ -485,25 +483,30 @@ std::unique_ptr<Pass> select_law(const Interface& law, LawList<Next, Rest...>,
 // the chosen set: every subset is compiled here, once.
 template <class... Chosen>
 std::unique_ptr<BodyPass> select_body(const Scene& scene, EffectList<>) {
+  // An effect the list lacks is an error, never dropped physics.
+  if (sizeof...(Chosen) != scene.effects.size())
+    for (const auto& listed : scene.effects)
+      if (((std::string(listed->name()) != Chosen::kName) && ...))
+        throw Error(std::string("force loop: the engine has no pass for the effect '") +
+                    listed->name() + "' (list its class in scene/effects/registry.hpp)");
   return std::make_unique<BodyPassOf<Chosen...>>(scene);
 }
 template <class... Chosen, class Next, class... Rest>
 std::unique_ptr<BodyPass> select_body(const Scene& scene, EffectList<Next, Rest...>) {
-  if (Next::listed(scene)) return select_body<Chosen..., Next>(scene, EffectList<Rest...>{});
+  if (scene.effect<Next>()) return select_body<Chosen..., Next>(scene, EffectList<Rest...>{});
   return select_body<Chosen...>(scene, EffectList<Rest...>{});
 }
 
 // The force loop of `scene` from the given lists of laws and effects: make_force_loop's are the
-// registered ones (scene/laws/registry.hpp, engine/effects/registry.hpp); a test may add one.
+// registered ones (scene/laws/registry.hpp, scene/effects/registry.hpp); a test may add one.
 template <class Normal, class Tangential, class Effects = BodyEffects>
 std::unique_ptr<ForceLoop> make_force_loop_of(const Scene& scene) {
   if (!scene.normal) throw Error("force loop: the scene '" + scene.name + "' has no normal law");
   return std::make_unique<ComposedForceLoop>(
       select_law<PairPassOf, PairPass>(*scene.normal, Normal{}),
-      scene.tangential
-          ? select_law<TangentialPassOf, TangentialPass>(*scene.tangential, Tangential{},
-                                                         scene.background_damping.value_or(0.0))
-          : nullptr,
+      scene.tangential ? select_law<TangentialPassOf, TangentialPass>(
+                             *scene.tangential, Tangential{}, scene.spin_drag())
+                       : nullptr,
       select_body<>(scene, Effects{}));
 }
 

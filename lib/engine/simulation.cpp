@@ -273,7 +273,7 @@ void Simulation::check_blow_up() {
   // An undriven run needs the contact list for its energy, and takes the largest overlap from
   // it; a driven one takes the largest overlap in one parallel pass (no allocation, no serial
   // pass over the pairs) and builds the list only to name a pair over the limit.
-  const bool driven = rate_ != Vec3::Zero() || scene_.gravity.has_value();
+  const bool driven = rate_ != Vec3::Zero() || scene_.driven_by_effects();
   const bool list_needed =
       !driven || force_loop_->largest_relative_overlap(force_input(), particles_) >
                      options_.relative_overlap_limit;

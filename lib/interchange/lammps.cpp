@@ -129,11 +129,7 @@ std::string lammps_scene_commands(const Scene& scene) {
       scene.tangential ? scene.tangential->lammps_model(model) : "linear_nohistory 0 0";
   std::string commands = "pair_style granular\npair_coeff * * " + model.normal + " tangential " +
                          tangential + " damping " + model.damping + "\n";
-  if (scene.background_damping)
-    commands += "fix background all viscous " + exact_number(*scene.background_damping) + "\n";
-  if (scene.gravity && scene.gravity->norm() > 0)
-    commands += "fix gravity all gravity " + exact_number(scene.gravity->norm()) + " vector " +
-                vector_text(*scene.gravity / scene.gravity->norm()) + "\n";
+  for (const auto& effect : scene.effects) commands += effect->lammps_commands();
   return commands;
 }
 

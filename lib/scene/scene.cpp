@@ -27,12 +27,33 @@ auto parse_law(const SceneReader& reader, const YAML::Node& node, const std::str
 
 }  // namespace
 
-const LawTable& registered_laws() {
-  static const LawTable table = law_table(NormalLaws{}, TangentialLaws{});
+const SceneTable& registered_parts() {
+  static const SceneTable table = scene_table(NormalLaws{}, TangentialLaws{}, BodyEffects{});
   return table;
 }
 
-Scene parse_scene(const std::string& yaml_text, const std::string& source, const LawTable& laws) {
+void Scene::set_effect(std::shared_ptr<const BodyEffect> effect) {
+  remove_effect(effect->name());
+  effects.push_back(std::move(effect));
+}
+
+void Scene::remove_effect(const std::string& name) {
+  std::erase_if(effects, [&](const auto& listed) { return name == listed->name(); });
+}
+
+bool Scene::driven_by_effects() const {
+  return std::any_of(effects.begin(), effects.end(),
+                     [](const auto& listed) { return listed->drives(); });
+}
+
+double Scene::spin_drag() const {
+  double drag = 0.0;
+  for (const auto& listed : effects) drag += listed->spin_drag();
+  return drag;
+}
+
+Scene parse_scene(const std::string& yaml_text, const std::string& source,
+                  const SceneTable& parts) {
   const SceneReader reader(source);
   YAML::Node root;
   try {
@@ -40,8 +61,10 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source, const
   } catch (const YAML::Exception& e) {
     reader.fail("not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
-  reader.expect_mapping(root, "",
-                        {"name", "contact", "background_damping", "gravity", "time_step"});
+  std::vector<std::string> keys = {"name", "contact"};
+  for (const auto& entry : parts.effects) keys.push_back(entry.name);
+  keys.push_back("time_step");
+  reader.expect_mapping(root, "", keys);
 
   Scene scene;
   scene.yaml = yaml_text;
@@ -52,24 +75,13 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source, const
   const YAML::Node contact = reader.require(root, "", "contact", "the contact law");
   reader.expect_mapping(contact, "contact", {"normal", "tangential"});
   const YAML::Node normal = reader.require(contact, "contact", "normal", "the normal contact law");
-  scene.normal = parse_law(reader, normal, "contact.normal", laws.normal);
+  scene.normal = parse_law(reader, normal, "contact.normal", parts.normal);
   if (const YAML::Node tangential = contact["tangential"])
-    scene.tangential = parse_law(reader, tangential, "contact.tangential", laws.tangential);
+    scene.tangential = parse_law(reader, tangential, "contact.tangential", parts.tangential);
 
-  if (const YAML::Node damping = root["background_damping"])
-    scene.background_damping = reader.number_in(
-        damping, "background_damping", [](double gamma_b) { return gamma_b >= 0.0; },
-        "gamma_b >= 0 kg/s (omit the key to switch background damping off)");
-
-  if (const YAML::Node gravity = root["gravity"]) {
-    if (!gravity.IsSequence() || gravity.size() != 3)
-      reader.fail("'gravity' must be a list of three numbers [g_x, g_y, g_z] in m/s^2");
-    Vec3 g;
-    for (int a = 0; a < 3; ++a)
-      g[a] =
-          reader.number(gravity[static_cast<std::size_t>(a)], "gravity[" + std::to_string(a) + "]");
-    scene.gravity = g;
-  }
+  for (const auto& entry : parts.effects)
+    if (const YAML::Node value = root[entry.name])
+      scene.effects.push_back(entry.parse(reader, value, entry.name));
 
   const YAML::Node step = reader.require(root, "", "time_step", "the integration time step");
   reader.expect_mapping(step, "time_step", {"fraction_of_contact_duration"});

@@ -3,11 +3,11 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/types.hpp"
-#include "scene/law_table.hpp"
+#include "scene/scene_table.hpp"
 
 namespace anisogran {
 
@@ -18,16 +18,33 @@ struct Scene {
   // The tangential law (contact.tangential.law); absent: frictionless (the paper's scene), and the
   // engine then has no angular velocities, torques or contact history at all.
   std::shared_ptr<const TangentialLaw> tangential;
-  std::optional<double> background_damping;  // gamma_b, kg/s: f_b = -gamma_b v (absent: off)
-  std::optional<Vec3> gravity;               // m/s^2 (absent: off; the paper has none)
-  double time_step_fraction = 1.0 / 50.0;    // dt = fraction * t_c of the smallest pair
-  std::string yaml;                          // verbatim source, stored in every state
+  // The body effects the scene lists (scene/effects/: background_damping, f_b = -gamma_b v;
+  // gravity), in the registry's order; none listed: none computed.
+  std::vector<std::shared_ptr<const BodyEffect>> effects;
+  double time_step_fraction = 1.0 / 50.0;  // dt = fraction * t_c of the smallest pair
+  std::string yaml;                        // verbatim source, stored in every state
+
+  // The listed effect of class Effect, or nullptr.
+  template <class Effect>
+  const Effect* effect() const {
+    for (const auto& listed : effects)
+      if (const auto* found = dynamic_cast<const Effect*>(listed.get())) return found;
+    return nullptr;
+  }
+  // Lists `effect`, replacing one of its name; remove_effect takes one off the list.
+  void set_effect(std::shared_ptr<const BodyEffect> effect);
+  void remove_effect(const std::string& name);
+  // Whether a listed effect drives the particles from outside (BodyEffect::drives).
+  bool driven_by_effects() const;
+  // The summed spin drag of the listed effects, kg/s (BodyEffect::spin_drag).
+  double spin_drag() const;
 };
 
 // Parses scene YAML; source names the file in error messages. Unknown keys,
-// missing parameters and non-physical values are errors. The contact laws are those of `laws`.
+// missing parameters and non-physical values are errors. The contact laws and effects are those
+// of `parts`.
 Scene parse_scene(const std::string& yaml_text, const std::string& source,
-                  const LawTable& laws = registered_laws());
+                  const SceneTable& parts = registered_parts());
 Scene load_scene(const std::string& path);
 
 // Integration time step, s: time_step_fraction * t_c of the fastest pair, two particles of the

@@ -27,7 +27,7 @@ inline Scene paper_scene(bool contact_damping = true, bool background = true) {
   Scene scene;
   scene.name = "paper";
   scene.normal = std::make_shared<LinearSpringDashpot>(1e8, contact_damping ? 1.0 : 0.0);
-  if (background) scene.background_damping = 0.1;
+  if (background) scene.set_effect(std::make_shared<BackgroundDamping>(0.1));
   return scene;
 }
 
@@ -38,7 +38,7 @@ inline Scene hertz_scene(double restitution, bool background = true) {
   const auto& law = dynamic_cast<const HertzTsuji&>(*scene.normal);
   scene.normal = std::make_shared<HertzTsuji>(law.youngs_modulus, law.poisson_ratio, restitution,
                                               law.impact_speed);
-  if (!background) scene.background_damping.reset();
+  if (!background) scene.remove_effect(BackgroundDamping::kName);
   return scene;
 }
 

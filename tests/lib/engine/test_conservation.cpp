@@ -78,7 +78,7 @@ TEST(Conservation, BackgroundDampingAloneDecaysExponentially) {
   add_particle(state, 1.5e-3, Vec3(30e-3, 10e-3, 30e-3), Vec3(0.0, 0.0, -0.4));
   const Scene scene = paper_scene(/*contact_damping=*/true, /*background=*/true);
   Simulation simulation(state, scene);
-  const double gamma_b = *scene.background_damping;
+  const double gamma_b = scene.effect<BackgroundDamping>()->coefficient;
   const double decay_time = state.particles.mass[0] / gamma_b;  // smallest particle
   simulation.advance(static_cast<std::int64_t>(decay_time / simulation.time_step()));
   const PackingState now = simulation.state();

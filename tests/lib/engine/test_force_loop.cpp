@@ -17,12 +17,12 @@ namespace {
 TEST(ForceLoop, AssembledFromTheListedEffectsOnly) {
   Scene scene = paper_scene(true, false);
   EXPECT_EQ(make_force_loop(scene)->description(), "linear_spring_dashpot");
-  scene.background_damping = 0.1;
+  scene.set_effect(std::make_shared<BackgroundDamping>(0.1));
   EXPECT_EQ(make_force_loop(scene)->description(), "linear_spring_dashpot + background_damping");
-  scene.gravity = Vec3(0, 0, -9.81);
+  scene.set_effect(std::make_shared<Gravity>(Vec3(0, 0, -9.81)));
   EXPECT_EQ(make_force_loop(scene)->description(),
             "linear_spring_dashpot + background_damping + gravity");
-  scene.background_damping.reset();
+  scene.remove_effect(BackgroundDamping::kName);
   EXPECT_EQ(make_force_loop(scene)->description(), "linear_spring_dashpot + gravity");
 }
 
@@ -32,7 +32,7 @@ TEST(ForceLoop, GravityGivesUniformAccelerationExactly) {
   add_particle(state, 1e-3, Vec3(10e-3, 10e-3, 10e-3), Vec3(0.01, 0, 0));
   Scene scene = paper_scene(true, false);
   const Vec3 g(0.0, 0.0, -9.81);
-  scene.gravity = g;
+  scene.set_effect(std::make_shared<Gravity>(g));
   Simulation simulation(state, scene);
   simulation.advance(1000);
   const double t = simulation.time();

@@ -353,7 +353,7 @@ TEST(Friction, VersionOneStateStartsAFrictionalRun) {
 // (torque -gamma_b (I/m) w), so a rattler's spin decays like its motion.
 TEST(Friction, BackgroundDampingSlowsASpinLikeAVelocity) {
   Scene scene = frictional_scene(2.0 / 7.0 * kNormalStiffness, 0.5);
-  scene.background_damping = 0.1;
+  scene.set_effect(std::make_shared<BackgroundDamping>(0.1));
   PackingState state;
   state.box.lengths = Vec3::Constant(12e-3);
   add_particle(state, kRadius, Vec3::Constant(6e-3), Vec3(0.1, 0, 0));

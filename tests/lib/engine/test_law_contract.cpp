@@ -75,8 +75,8 @@ class QuadraticSpring final : public NormalLaw {
 
 // The one line that lists it.
 using TestNormalLaws = WithLaw<NormalLaws, QuadraticSpring>;
-const LawTable& test_laws() {
-  static const LawTable table = law_table(TestNormalLaws{}, TangentialLaws{});
+const SceneTable& test_laws() {
+  static const SceneTable table = scene_table(TestNormalLaws{}, TangentialLaws{}, BodyEffects{});
   return table;
 }
 
@@ -114,7 +114,7 @@ TYPED_TEST(NormalLawContract, ExampleParsesToTheLawOfItsName) {
   EXPECT_STREQ(this->law_.name(), TypeParam::kName);
   EXPECT_NE(dynamic_cast<const TypeParam*>(&this->law_), nullptr);
   const bool registered =
-      std::any_of(registered_laws().normal.begin(), registered_laws().normal.end(),
+      std::any_of(registered_parts().normal.begin(), registered_parts().normal.end(),
                   [](const auto& entry) { return std::string(entry.name) == TypeParam::kName; });
   EXPECT_EQ(registered, (!std::is_same_v<TypeParam, QuadraticSpring>));
 }

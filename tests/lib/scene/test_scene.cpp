@@ -29,9 +29,9 @@ TEST(Scene, PaperFileHasThePaperParameters) {
   EXPECT_EQ(scene.name, "paper");
   EXPECT_EQ(testing::linear_law(scene).stiffness, 1e8);
   EXPECT_EQ(testing::linear_law(scene).damping, 1.0);
-  ASSERT_TRUE(scene.background_damping.has_value());
-  EXPECT_EQ(*scene.background_damping, 0.1);
-  EXPECT_FALSE(scene.gravity.has_value());
+  ASSERT_NE(scene.effect<BackgroundDamping>(), nullptr);
+  EXPECT_EQ(scene.effect<BackgroundDamping>()->coefficient, 0.1);
+  EXPECT_EQ(scene.effect<Gravity>(), nullptr);
   EXPECT_EQ(scene.time_step_fraction, 0.02);
   std::ifstream in(testing::source_path("config/scenes/paper.yaml"));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -61,7 +61,7 @@ TEST(Scene, ReducedMass) {
 TEST(Scene, UndampedSceneIsElastic) {
   const Scene scene = load_scene(testing::source_path("config/scenes/undamped.yaml"));
   EXPECT_EQ(testing::linear_law(scene).damping, 0.0);
-  EXPECT_FALSE(scene.background_damping.has_value());
+  EXPECT_EQ(scene.effect<BackgroundDamping>(), nullptr);
   const double mass = 1e-6;
   const ContactPair pair = ContactPair::equal(1e-3, 2 * mass);  // m' = mass
   EXPECT_EQ(scene.normal->restitution_coefficient(pair), 1.0);
@@ -71,8 +71,8 @@ TEST(Scene, UndampedSceneIsElastic) {
 
 TEST(Scene, GravitySceneAddsGravity) {
   const Scene scene = load_scene(testing::source_path("config/scenes/gravity.yaml"));
-  ASSERT_TRUE(scene.gravity.has_value());
-  EXPECT_EQ(*scene.gravity, Vec3(0.0, 0.0, -9.81));
+  ASSERT_NE(scene.effect<Gravity>(), nullptr);
+  EXPECT_EQ(scene.effect<Gravity>()->vector(), Vec3(0.0, 0.0, -9.81));
   EXPECT_EQ(testing::linear_law(scene).stiffness, testing::linear_law(paper()).stiffness);
 }
 
