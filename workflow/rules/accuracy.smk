@@ -24,7 +24,7 @@ rule study_scene:
     input:
         SCENE,
     output:
-        f"{SDIR}/scenes/dt{{dt}}_gb{{gb}}.yaml",
+        study_scene_file("{dt}", "{gb}"),
     log:
         log("study_scene", "dt{dt}_gb{gb}"),
     threads: 1
@@ -37,16 +37,16 @@ rule study_prepare:
     input:
         scene=SCENE,
     output:
-        state=f"{SDIR}/prep/n{{n}}/s{{seed}}/c{{crate}}/state.h5",
-        loading=f"{SDIR}/prep/n{{n}}/s{{seed}}/c{{crate}}/loading.h5",
+        state=study_prep_file("{n}", "{seed}", "{crate}", "state"),
+        loading=study_prep_file("{n}", "{seed}", "{crate}", "loading"),
     params:
         bin=BIN,
-        folder=lambda wc: f"{SDIR}/prep/n{wc.n}/s{wc.seed}/c{wc.crate}",
+        folder=lambda wc: study_prep_dir(wc.n, wc.seed, wc.crate),
         w=W_MAIN,
         gas_nu=cfg("gas", "nu"),
         nu0=NU0,
         nu_max=NU_MAX,
-        nu=fmt(STUDY.get("nu", 0.706)),
+        nu=STUDY_NU,
         gas_rate=cfg("compression", "gas_rate"),
         initial=options(("compression", "initial_options")),
     log:
@@ -71,14 +71,14 @@ rule study_prepare:
 rule study_shear:
     """Undrained shear of one prepared state to study.strain at one time step and rate."""
     input:
-        state=f"{SDIR}/prep/n{{n}}/s{{seed}}/c{{crate}}/state.h5",
-        scene=lambda wc: f"{SDIR}/scenes/dt{wc.dt}_gb{study_base_damping()}.yaml",
+        state=study_prep_file("{n}", "{seed}", "{crate}", "state"),
+        scene=lambda wc: study_scene_file(wc.dt, study_base_damping()),
     output:
-        series=f"{SDIR}/shear/n{{n}}/s{{seed}}/c{{crate}}/dt{{dt}}/r{{srate}}/series.h5",
-        state=f"{SDIR}/shear/n{{n}}/s{{seed}}/c{{crate}}/dt{{dt}}/r{{srate}}/final.h5",
+        series=study_shear_file("{n}", "{seed}", "{crate}", "{dt}", "{srate}", "series"),
+        state=study_shear_file("{n}", "{seed}", "{crate}", "{dt}", "{srate}", "final"),
     params:
         bin=BIN,
-        to=fmt(STUDY.get("strain", 0.3)),
+        to=STUDY_STRAIN,
     log:
         log("study_shear", "n{n}_s{seed}_c{crate}_dt{dt}_r{srate}"),
     benchmark:
@@ -93,11 +93,11 @@ rule study_shear:
 rule study_relax:
     """One relaxation protocol applied to one sheared state, and the relaxed state's measurement."""
     input:
-        state=f"{SDIR}/shear/n{{n}}/s{{seed}}/c{{crate}}/dt{{dt}}/r{{srate}}/final.h5",
+        state=study_shear_file("{n}", "{seed}", "{crate}", "{dt}", "{srate}", "final"),
         scene=study_relax_scene,
     output:
-        state=f"{SDIR}/relax/n{{n}}/s{{seed}}/c{{crate}}/dt{{dt}}/r{{srate}}/{{relaxation}}.h5",
-        measure=f"{SDIR}/relax/n{{n}}/s{{seed}}/c{{crate}}/dt{{dt}}/r{{srate}}/{{relaxation}}.measure.h5",
+        state=study_relaxed_file("{n}", "{seed}", "{crate}", "{dt}", "{srate}", "{relaxation}"),
+        measure=study_relaxed_file("{n}", "{seed}", "{crate}", "{dt}", "{srate}", "{relaxation}", measure=True),
     params:
         bin=BIN,
         extra=lambda wc: options(("study", "relaxations", wc.relaxation, "options")),
@@ -115,9 +115,9 @@ rule study_relax:
 rule study_moduli:
     """probe --moduli (DEM probes and linear response) of one relaxed state."""
     input:
-        f"{SDIR}/relax/n{{n}}/s{{seed}}/c{{crate}}/dt{{dt}}/r{{srate}}/{{relaxation}}.h5",
+        study_relaxed_file("{n}", "{seed}", "{crate}", "{dt}", "{srate}", "{relaxation}"),
     output:
-        f"{SDIR}/moduli/n{{n}}/s{{seed}}/c{{crate}}/dt{{dt}}/r{{srate}}/{{relaxation}}/a{{amp}}_p{{steps}}.h5",
+        study_moduli_file("{n}", "{seed}", "{crate}", "{dt}", "{srate}", "{relaxation}", "{amp}", "{steps}"),
     params:
         bin=BIN,
     log:
@@ -136,13 +136,13 @@ rule study_gather:
     input:
         lambda wc: sorted({f for _, _, seed, s in study_runs() for f in study_files(s, seed).values()}),
     output:
-        csv=f"{SDIR}/accuracy.csv",
-        runs=f"{SDIR}/runs.csv",
-        md=f"{SDIR}/accuracy.md",
+        csv=study_summary_file("accuracy.csv"),
+        runs=study_summary_file("runs.csv"),
+        md=study_summary_file("accuracy.md"),
         figures=[
             report(path, caption="../report/accuracy_study.rst", category="Accuracy study")
             if path.endswith(".png") else path
-            for path in (f"{SDIR}/figures/{knob}.{ext}" for knob in STUDY_SWEEPS for ext in ("png", "pdf"))
+            for path in (study_figure(knob, ext) for knob in STUDY_SWEEPS for ext in ("png", "pdf"))
         ],
     params:
         runs=lambda wc: [
@@ -156,7 +156,7 @@ rule study_gather:
         stages=STUDY_KNOB_STAGE,
         repeats={k: [str(v) for v in sweep.get("repeats", []) or []] for k, sweep in STUDY_SWEEPS.items()},
         bench_dir=BENCH,
-        steady_from=STUDY.get("steady_from", 0.2),
+        steady_from=STUDY_STEADY_FROM,
         reference=study_setting(),
     log:
         log("study_gather"),

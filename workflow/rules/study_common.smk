@@ -4,7 +4,11 @@
 STUDY = cfg("study", default={})
 SDIR = f"{RES}/study"
 STUDY_REF = STUDY.get("reference", {})
-STUDY_SEEDS = [int(s) for s in STUDY.get("seeds", [1])]
+# the study's keys, read only when the config has a study (config/accuracy.yaml gives them)
+STUDY_SEEDS = [int(s) for s in cfg("study", "seeds")] if STUDY else []
+STUDY_NU = fmt(cfg("study", "nu")) if STUDY else None
+STUDY_STRAIN = fmt(cfg("study", "strain")) if STUDY else None
+STUDY_STEADY_FROM = cfg("study", "steady_from") if STUDY else None
 STUDY_RELAX = STUDY.get("relaxations", {}) or {}
 STUDY_SWEEPS = STUDY.get("sweeps", {}) or {}
 # knob -> the stage it changes (the gather script reads this through the rule's params)
@@ -72,20 +76,60 @@ def study_seeds(knob, value):
     return STUDY_SEEDS
 
 
-def study_shear_dir(s, seed):
-    return f"{SDIR}/shear/n{s['particles']}/s{seed}/c{s['compression_rate']}/dt{s['time_step']}/r{s['shear_rate']}"
+# --- the study's paths, each kind once: rules pass wildcard placeholders ("{n}", ...), functions
+# of the DAG values (as the main workflow's paths in rules/common.smk)
+def study_scene_file(dt, gb):
+    return f"{SDIR}/scenes/dt{dt}_gb{gb}.yaml"
+
+
+def study_prep_dir(n, seed, crate):
+    return f"{SDIR}/prep/n{n}/s{seed}/c{crate}"
+
+
+def study_prep_file(n, seed, crate, name):
+    """name: state (the prepared state) or loading (its compression series)."""
+    return f"{study_prep_dir(n, seed, crate)}/{name}.h5"
+
+
+def study_shear_path(n, seed, crate, dt, srate):
+    """The part of a shear's, relaxation's and probe's paths that names the setting."""
+    return f"n{n}/s{seed}/c{crate}/dt{dt}/r{srate}"
+
+
+def study_shear_file(n, seed, crate, dt, srate, name):
+    """name: series or final."""
+    return f"{SDIR}/shear/{study_shear_path(n, seed, crate, dt, srate)}/{name}.h5"
+
+
+def study_relaxed_file(n, seed, crate, dt, srate, relaxation, measure=False):
+    """The relaxed state, or with measure its measurement."""
+    tail = ".measure" if measure else ""
+    return f"{SDIR}/relax/{study_shear_path(n, seed, crate, dt, srate)}/{relaxation}{tail}.h5"
+
+
+def study_moduli_file(n, seed, crate, dt, srate, relaxation, amp, steps):
+    setting = study_shear_path(n, seed, crate, dt, srate)
+    return f"{SDIR}/moduli/{setting}/{relaxation}/a{amp}_p{steps}.h5"
+
+
+def study_summary_file(name):
+    """accuracy.csv, accuracy.md, runs.csv."""
+    return f"{SDIR}/{name}"
+
+
+def study_figure(knob, ext):
+    return f"{SDIR}/figures/{knob}.{ext}"
 
 
 def study_files(s, seed):
     """The outputs of one realization of one setting the gather step reads."""
-    shear = study_shear_dir(s, seed)
-    tail = shear[len(f"{SDIR}/shear/") :]
+    at = (s["particles"], seed, s["compression_rate"], s["time_step"], s["shear_rate"])
     return {
-        "prep_state": f"{SDIR}/prep/n{s['particles']}/s{seed}/c{s['compression_rate']}/state.h5",
-        "series": f"{shear}/series.h5",
-        "relaxed": f"{SDIR}/relax/{tail}/{s['relaxation']}.h5",
-        "relaxed_measure": f"{SDIR}/relax/{tail}/{s['relaxation']}.measure.h5",
-        "moduli": f"{SDIR}/moduli/{tail}/{s['relaxation']}/a{s['amplitude']}_p{s['probe_steps']}.h5",
+        "prep_state": study_prep_file(*at[:3], "state"),
+        "series": study_shear_file(*at, "series"),
+        "relaxed": study_relaxed_file(*at, s["relaxation"]),
+        "relaxed_measure": study_relaxed_file(*at, s["relaxation"], measure=True),
+        "moduli": study_moduli_file(*at, s["relaxation"], s["amplitude"], s["probe_steps"]),
     }
 
 
@@ -114,8 +158,8 @@ def study_runs():
 
 
 def study_targets():
-    return [f"{SDIR}/accuracy.csv", f"{SDIR}/accuracy.md"] + [
-        f"{SDIR}/figures/{knob}.{ext}" for knob in STUDY_SWEEPS for ext in ("png", "pdf")
+    return [study_summary_file("accuracy.csv"), study_summary_file("accuracy.md")] + [
+        study_figure(knob, ext) for knob in STUDY_SWEEPS for ext in ("png", "pdf")
     ]
 
 
@@ -130,7 +174,7 @@ def study_relax_scene(wc):
     """The scene of a relaxation: the shear's, with the protocol's background damping."""
     gamma_b = (STUDY_RELAX.get(wc.relaxation) or {}).get("background_damping")
     gb = fmt(gamma_b) if gamma_b is not None else study_base_damping()
-    return f"{SDIR}/scenes/dt{wc.dt}_gb{gb}.yaml"
+    return study_scene_file(wc.dt, gb)
 
 
 if STUDY:
