@@ -29,7 +29,12 @@ import subprocess
 import sys
 import time
 
+import h5py
 import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow",
+                                "scripts"))
+import common  # noqa: E402  (write_text: atomic)
 
 COLUMNS = ["realization", "particles", "rate", "nu_c", "C0", "phi_c", "g3", "rows_fitted",
            "rows_not_in_equilibrium", "wall_s", "cpu_s"]
@@ -57,11 +62,10 @@ def run(command, log):
 
 
 def particles_of(state):
-    out = subprocess.run(["h5ls", f"{state}/particles/id"], capture_output=True, text=True)
-    found = re.search(r"\{(\d+)", out.stdout)
-    if out.returncode != 0 or not found:
-        fail(f"{state}: no /particles/id (is it a packing state?)")
-    return int(found.group(1))
+    with h5py.File(state, "r") as f:
+        if "particles/id" not in f:
+            fail(f"{state}: no /particles/id (is it a packing state?)")
+        return f["particles/id"].shape[0]
 
 
 def label(realization):
@@ -98,13 +102,6 @@ def one(args, realization, rate, work):
             "rows_fitted": used.group(1) if used else "",
             "rows_not_in_equilibrium": unbalanced.group(1) if unbalanced else "0",
             "wall_s": f"{wall:.2f}", "cpu_s": f"{cpu:.2f}"}
-
-
-def write_atomically(path, text):
-    temporary = f"{path}.tmp{os.getpid()}"
-    with open(temporary, "w") as f:
-        f.write(text)
-    os.replace(temporary, path)
 
 
 def mean_and_error(values):
@@ -178,12 +175,12 @@ def main():
             print(f"{label(realization)} rate {rate:g}: nu_c {float(rows[-1]['nu_c']):.5f}, "
                   f"C0 {float(rows[-1]['C0']):.4f}, {rows[-1]['cpu_s']} CPU s", flush=True)
             table = [",".join(COLUMNS)] + [",".join(str(r[c]) for c in COLUMNS) for r in rows]
-            write_atomically(runs_csv, "\n".join(table) + "\n")
+            common.write_text(runs_csv, "\n".join(table) + "\n")
             bench = ["rule,job,s,max_rss_MB,cpu_time_s"] + [
                 f"unloading_rate,{r['realization']}/rate{r['rate']},{r['wall_s']},,{r['cpu_s']}"
                 for r in rows]
-            write_atomically(os.path.join(args.out, "benchmarks.csv"), "\n".join(bench) + "\n")
-            write_atomically(os.path.join(args.out, "unloading_rate.md"), summary(rows, args))
+            common.write_text(os.path.join(args.out, "benchmarks.csv"), "\n".join(bench) + "\n")
+            common.write_text(os.path.join(args.out, "unloading_rate.md"), summary(rows, args))
 
 
 if __name__ == "__main__":

@@ -38,6 +38,16 @@ YAML::Node SceneReader::require(const YAML::Node& map, const std::string& key,
   return node;
 }
 
+Vec3 SceneReader::vector(const YAML::Node& node, const std::string& key,
+                         const std::string& components) const {
+  if (!node.IsSequence() || node.size() != 3)
+    fail("'" + key + "' must be a list of three numbers " + components);
+  Vec3 v;
+  for (int a = 0; a < 3; ++a)
+    v[a] = number(node[static_cast<std::size_t>(a)], key + "[" + std::to_string(a) + "]");
+  return v;
+}
+
 double SceneReader::number(const YAML::Node& node, const std::string& key) const {
   if (!node.IsScalar()) fail("'" + key + "' must be a number");
   try {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/types.hpp"
+
 namespace anisogran {
 
 class SceneReader {
@@ -26,6 +28,9 @@ class SceneReader {
 
   // A finite number.
   double number(const YAML::Node& node, const std::string& key) const;
+  // Three finite numbers, e.g. gravity: [0, 0, -9.81]; `components` says what they are, as in
+  // "[g_x, g_y, g_z] in m/s^2".
+  Vec3 vector(const YAML::Node& node, const std::string& key, const std::string& components) const;
   // A number within the range that the caller's test accepts ("expected <expected>" otherwise).
   double number_in(const YAML::Node& node, const std::string& key, bool (*accept)(double),
                    const std::string& expected) const;

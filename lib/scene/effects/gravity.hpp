@@ -26,8 +26,6 @@ class Gravity final : public BodyEffect {
   static std::shared_ptr<const BodyEffect> parse(const SceneReader& reader, const YAML::Node& value,
                                                  const std::string& key);
 
-  Vec3 vector() const { return Vec3(acceleration[0], acceleration[1], acceleration[2]); }  // m/s^2
-
   const char* name() const final { return kName; }
   bool drives() const final { return true; }
   // fix gravity with the field's magnitude and direction (none for a zero field).
@@ -37,7 +35,7 @@ class Gravity final : public BodyEffect {
     for (int a = 0; a < 3; ++a) force[a] += mass * acceleration[a];
   }
 
-  double acceleration[3];  // g, m/s^2
+  const Vec3 acceleration;  // g, m/s^2
 };
 
 }  // namespace anisogran

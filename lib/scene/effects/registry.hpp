@@ -3,24 +3,15 @@
 // and one entry here (docs/engine.md, "Adding an effect").
 #pragma once
 
+#include "core/type_list.hpp"
 #include "scene/effects/background_damping.hpp"
 #include "scene/effects/gravity.hpp"
 
 namespace anisogran {
 
 template <class... Effects>
-struct EffectList {};
+using EffectList = TypeList<Effects...>;
 
 using BodyEffects = EffectList<BackgroundDamping, Gravity>;
-
-// A list with one effect more (a test's effect beside the registered ones).
-template <class List, class Effect>
-struct WithEffectOf;
-template <class... Effects, class Effect>
-struct WithEffectOf<EffectList<Effects...>, Effect> {
-  using type = EffectList<Effects..., Effect>;
-};
-template <class List, class Effect>
-using WithEffect = typename WithEffectOf<List, Effect>::type;
 
 }  // namespace anisogran

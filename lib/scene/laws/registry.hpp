@@ -6,6 +6,7 @@
 // one entry here (docs/contact_laws.md, "Adding a law").
 #pragma once
 
+#include "core/type_list.hpp"
 #include "scene/laws/hertz_tsuji.hpp"
 #include "scene/laws/linear_spring_dashpot.hpp"
 #include "scene/laws/linear_spring_dashpot_coulomb.hpp"
@@ -13,19 +14,9 @@
 namespace anisogran {
 
 template <class... Laws>
-struct LawList {};
+using LawList = TypeList<Laws...>;
 
 using NormalLaws = LawList<LinearSpringDashpot, HertzTsuji>;
 using TangentialLaws = LawList<LinearSpringDashpotCoulomb>;
-
-// A list with one law more (a test's law beside the registered ones).
-template <class List, class Law>
-struct WithLawOf;
-template <class... Laws, class Law>
-struct WithLawOf<LawList<Laws...>, Law> {
-  using type = LawList<Laws..., Law>;
-};
-template <class List, class Law>
-using WithLaw = typename WithLawOf<List, Law>::type;
 
 }  // namespace anisogran

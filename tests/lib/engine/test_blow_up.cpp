@@ -55,11 +55,12 @@ TEST(BlowUp, RaisingTheOverlapLimitToOneDelaysDetectionByAtMostOneCheck) {
   const PackingState state = dense_packing(100, 3.0, 0.70, 41);
   const Scene scene = paper_scene();
   const SimulationOptions defaults;
+  const double smallest = Simulation(state, scene).smallest_contact_duration();
   for (const double fraction : {0.66, 0.7, 0.8})
     for (const bool sheared : {false, true}) {
       const auto detected_after = [&](double limit) -> std::int64_t {
         SimulationOptions options;
-        options.time_step = fraction * Simulation(state, scene).smallest_contact_duration();
+        options.time_step = fraction * smallest;
         options.relative_overlap_limit = limit;
         Simulation simulation(state, scene, options);
         if (sheared) simulation.set_strain_path(StrainPath::undrained_shear(10.0, 1.0));

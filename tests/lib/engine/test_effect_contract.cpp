@@ -11,8 +11,8 @@
 #include <cmath>
 #include <string>
 
-#include "engine/force_passes.hpp"
 #include "engine_fixtures.hpp"
+#include "registry_fixtures.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -28,12 +28,7 @@ class UniformForce final : public BodyEffect {
   explicit UniformForce(const Vec3& force_) : force{force_[0], force_[1], force_[2]} {}
   static std::shared_ptr<const BodyEffect> parse(const SceneReader& reader, const YAML::Node& value,
                                                  const std::string& key) {
-    if (!value.IsSequence() || value.size() != 3)
-      reader.fail("'" + key + "' must be a list of three numbers [F_x, F_y, F_z] in N");
-    Vec3 f;
-    for (int a = 0; a < 3; ++a)
-      f[a] = reader.number(value[static_cast<std::size_t>(a)], key + "[" + std::to_string(a) + "]");
-    return std::make_shared<UniformForce>(f);
+    return std::make_shared<UniformForce>(reader.vector(value, key, "[F_x, F_y, F_z] in N"));
   }
 
   const char* name() const final { return kName; }
@@ -50,18 +45,11 @@ class UniformForce final : public BodyEffect {
 };
 
 // The one line that lists it.
-using TestEffects = WithEffect<BodyEffects, UniformForce>;
+using TestEffects = WithType<BodyEffects, UniformForce>;
 const SceneTable& test_parts() {
   static const SceneTable table = scene_table(NormalLaws{}, TangentialLaws{}, TestEffects{});
   return table;
 }
-
-template <class List>
-struct GTestTypesOf;
-template <class... Effects>
-struct GTestTypesOf<EffectList<Effects...>> {
-  using type = ::testing::Types<Effects...>;
-};
 
 // The paper's contact law, the effect's example as its key, nothing else.
 Scene scene_with(const std::string& key, const std::string& value) {
@@ -76,15 +64,9 @@ Vec3 force_on_a_free_particle(const Scene& scene, const Vec3& velocity) {
   PackingState state;
   state.box.lengths = Vec3::Constant(10e-3);
   add_particle(state, 1e-3, Vec3(5e-3, 5e-3, 5e-3), velocity);
-  ParticleArrays particles = ParticleArrays::from(state.particles);
-  NeighborList list(0.15e-3);
-  list.build(particles, state.box.lengths, /*reorder=*/false);
-  const auto loop =
-      force_passes::make_force_loop_of<NormalLaws, TangentialLaws, TestEffects>(scene);
-  const ForceInput input{list, NeighborList::image_shifts(state.box.lengths), Vec3::Zero()};
-  PairArrays pairs;
-  loop->compute(input, particles.velocity, particles, pairs);
-  return Vec3(particles.force[0], particles.force[1], particles.force[2]);
+  const std::vector<double> force =
+      forces_of<NormalLaws, TangentialLaws, TestEffects>(scene, state).particles.force;
+  return Vec3(force[0], force[1], force[2]);
 }
 
 template <class Effect>
@@ -142,9 +124,8 @@ TEST(EffectRegistry, TheRegisteredParserAndForceLoopDoNotKnowTheTestEffect) {
     EXPECT_NE(std::string(error.what()).find("scene/effects/registry.hpp"), std::string::npos)
         << error.what();
   }
-  using Extended = WithEffect<BodyEffects, UniformForce>;
   const auto extended =
-      force_passes::make_force_loop_of<NormalLaws, TangentialLaws, Extended>(scene);
+      force_passes::make_force_loop_of<NormalLaws, TangentialLaws, TestEffects>(scene);
   EXPECT_EQ(extended->description(), "linear_spring_dashpot + uniform_force");
 }
 

@@ -12,9 +12,9 @@
 #include <numbers>
 #include <string>
 
-#include "engine/force_passes.hpp"
 #include "engine/simulation.hpp"
 #include "engine_fixtures.hpp"
+#include "registry_fixtures.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_reader.hpp"
 #include "support/shared_state.hpp"
@@ -74,18 +74,11 @@ class QuadraticSpring final : public NormalLaw {
 };
 
 // The one line that lists it.
-using TestNormalLaws = WithLaw<NormalLaws, QuadraticSpring>;
+using TestNormalLaws = WithType<NormalLaws, QuadraticSpring>;
 const SceneTable& test_laws() {
   static const SceneTable table = scene_table(TestNormalLaws{}, TangentialLaws{}, BodyEffects{});
   return table;
 }
-
-template <class List>
-struct GTestTypesOf;
-template <class... Laws>
-struct GTestTypesOf<LawList<Laws...>> {
-  using type = ::testing::Types<Laws...>;
-};
 
 // A scene of the given laws' examples (flow mappings, so they fit as values); a frictional one
 // with background damping, whose spin part the tangential pass applies.
@@ -170,20 +163,15 @@ TYPED_TEST(NormalLawContract, ForceLoopOfTheListAppliesTheLaw) {
     const double separation = kPair.radius_i + kPair.radius_j + gap * kPair.effective_radius();
     add_particle(state, kPair.radius_i, Vec3(5e-3, 5e-3, 5e-3));
     add_particle(state, kPair.radius_j, Vec3(5e-3 + separation, 5e-3, 5e-3));
-    ParticleArrays particles = ParticleArrays::from(state.particles);
-    NeighborList list(0.15e-3);
-    list.build(particles, state.box.lengths, /*reorder=*/false);
-    const auto loop = force_passes::make_force_loop_of<TestNormalLaws, TangentialLaws>(this->scene);
-    const ForceInput input{list, NeighborList::image_shifts(state.box.lengths), Vec3::Zero()};
-    PairArrays pairs;
-    pairs.force.assign(3 * list.partner().size(), 0.0);
-    loop->compute(input, particles.velocity, particles, pairs);
+    const ForcesOfAState got =
+        forces_of<TestNormalLaws, TangentialLaws, BodyEffects>(this->scene, state);
+    const std::vector<double>& force = got.particles.force;
     const double expected =
         gap < 0 ? this->law_.force(-gap * kPair.effective_radius(), 0.0, kPair) : 0.0;
     // (not reordered: particle 0 is the left one, pushed towards -x)
-    EXPECT_NEAR(particles.force[0], -expected, 1e-12 * expected) << gap;
-    EXPECT_EQ(particles.force[0] + particles.force[3], 0.0) << gap;
-    EXPECT_EQ(loop->contacts(input, particles).size(), gap < 0 ? 1u : 0u) << gap;
+    EXPECT_NEAR(force[0], -expected, 1e-12 * expected) << gap;
+    EXPECT_EQ(force[0] + force[3], 0.0) << gap;
+    EXPECT_EQ(got.contacts, gap < 0 ? 1u : 0u) << gap;
   }
 }
 

@@ -72,7 +72,7 @@ TEST(Scene, UndampedSceneIsElastic) {
 TEST(Scene, GravitySceneAddsGravity) {
   const Scene scene = load_scene(testing::source_path("config/scenes/gravity.yaml"));
   ASSERT_NE(scene.effect<Gravity>(), nullptr);
-  EXPECT_EQ(scene.effect<Gravity>()->vector(), Vec3(0.0, 0.0, -9.81));
+  EXPECT_EQ(scene.effect<Gravity>()->acceleration, Vec3(0.0, 0.0, -9.81));
   EXPECT_EQ(testing::linear_law(scene).stiffness, testing::linear_law(paper()).stiffness);
 }
 
