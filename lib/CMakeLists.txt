@@ -1,7 +1,7 @@
 # The library every tool links (target `anisogran`), built from one static
 # library per folder so that each part of the paper can be built and tested
 # on its own. Folders map to the paper:
-#   core/      state, HDF5 format, provenance, command line          (infrastructure)
+#   core/      state, HDF5 format, provenance, output planning       (infrastructure)
 #   scene/     contact laws and effects a scene lists                (section 2, Eq. contactmodel)
 #   measures/  coordination, stress, fabric, invariants              (sections 2.1-2.3)
 #   engine/    neighbour search, force loop, integrator, deforming box, relaxation (sections 2-3)
@@ -10,6 +10,8 @@
 #              with series recording and progress reports
 #   probes/    strain probes and linear-response moduli              (section 4)
 #   model/     moduli relations, incremental model, fitting          (sections 4.3 and 5)
+#   app/       what the tools share: the command line (CLI11, linked here only), the start of a
+#              run on a packing state, run outputs and checkpoint options
 function(anisogran_module name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(sources)
@@ -24,7 +26,7 @@ function(anisogran_module name)
   endif()
 endfunction()
 
-anisogran_module(core Eigen3::Eigen hdf5::hdf5 CLI11::CLI11 yaml-cpp OpenMP::OpenMP_CXX)
+anisogran_module(core Eigen3::Eigen hdf5::hdf5 yaml-cpp OpenMP::OpenMP_CXX)
 target_include_directories(anisogran_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 # The column names and units of the tools' series: lib/core/columns.yaml (one source of truth, also
 # read by the workflow's scripts) becomes the header anisogran/columns.hpp.
@@ -56,5 +58,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/config/paper_values.yaml)
 target_sources(anisogran_model PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_values.cpp)
 
+# The library: every part of the paper, with no command line in it.
 add_library(anisogran INTERFACE)
 target_link_libraries(anisogran INTERFACE anisogran_probes anisogran_model anisogran_packing)
+# The tools' layer above it, the only one that links CLI11.
+anisogran_module(app anisogran CLI11::CLI11)

@@ -31,7 +31,7 @@ function(anisogran_test source library)
                        FIXTURES_REQUIRED test_cache)
 endfunction()
 
-foreach(module core scene packing measures engine interchange protocols probes model)
+foreach(module core scene packing measures engine interchange protocols probes model app)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${module}/test_*.cpp)
   foreach(source ${sources})
     anisogran_test(${source} anisogran_${module})

@@ -32,7 +32,7 @@ void write_file_atomically(const std::string& path,
 // written, and if one rename fails removes those it renamed before. A group that ends without
 // commit() removes the temporaries it holds; discard() also removes the files written at once
 // (WriteAtOnce) for it. So a failure late in a run (a full disk under its last output) leaves
-// none of the run's outputs, only its inputs. run_tool_main (core/cli.hpp) opens one around a
+// none of the run's outputs, only its inputs. run_tool_main (app/cli.hpp) opens one around a
 // tool's work; one group at a time, used from one thread. Outputs written through (a FIFO, a
 // device: write_text_output) cannot be held back and are not part of the group.
 class OutputGroup {

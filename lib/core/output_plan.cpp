@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.hpp"
-#include "core/cli.hpp"
+#include "core/types.hpp"
 
 namespace anisogran {
 

@@ -27,6 +27,14 @@ class Interrupted : public Error {
 };
 inline constexpr int kInterruptedExitCode = 3;
 
+// A command-line error found by the tool or the library (a value out of range, an output that
+// cannot be written, an unreachable rate): exit code 2, like the command-line parser's own checks
+// (docs/errors.md).
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
 // The shortest text that reads back as the same double ("1e-08", "0.4"), for attributes and
 // messages (std::to_string prints six decimals: 1e-8 -> "0.000000").
 inline std::string exact_number(double value) {

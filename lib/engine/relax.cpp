@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <sstream>
 
 #include "measures/packing.hpp"
 
@@ -180,6 +181,21 @@ RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteri
   result.stopped_by =
       holds(result.ratios, criteria) ? RelaxStop::equilibrium : RelaxStop::step_limit;
   return result;
+}
+
+std::string describe(const RelaxResult& result) {
+  std::ostringstream text;
+  text << (result.stopped_by == RelaxStop::equilibrium ? "equilibrium" : "step limit reached")
+       << " after " << result.steps << " steps (E_kin/E_el = " << result.ratios.kinetic_ratio
+       << ", max|f|/<f> = " << result.ratios.force_ratio << ")";
+  return text.str();
+}
+
+std::map<std::string, double> relax_run_record(const RelaxResult& result) {
+  return {{"relax_steps", static_cast<double>(result.steps)},
+          {"relax_equilibrium", result.stopped_by == RelaxStop::equilibrium ? 1.0 : 0.0},
+          {"relax_kinetic_ratio", result.ratios.kinetic_ratio},
+          {"relax_force_ratio", result.ratios.force_ratio}};
 }
 
 }  // namespace anisogran

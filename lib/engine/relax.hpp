@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "engine/checkpoint.hpp"
@@ -75,5 +76,11 @@ struct RelaxResult {
 // simulation's time step, which it restores.
 RelaxResult relax(Simulation& simulation, RelaxMethod method, const RelaxCriteria& criteria = {},
                   Checkpoints* checkpoints = nullptr);
+
+// One line: "equilibrium after 12000 steps (E_kin/E_el = 3e-9, max|f|/<f> = 8e-5)".
+std::string describe(const RelaxResult& result);
+// The same as the output's run record (docs/format.md): relax_steps, relax_equilibrium (1 or 0),
+// relax_kinetic_ratio, relax_force_ratio.
+std::map<std::string, double> relax_run_record(const RelaxResult& result);
 
 }  // namespace anisogran

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 #include "measures/packing.hpp"
-#include "protocols/command_line.hpp"
+#include "protocols/path_steps.hpp"
 #include "protocols/progress.hpp"
 #include "protocols/recorder.hpp"
 

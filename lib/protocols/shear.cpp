@@ -4,9 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/cli.hpp"
 #include "measures/invariants.hpp"
-#include "protocols/command_line.hpp"
+#include "protocols/path_steps.hpp"
 #include "protocols/progress.hpp"
 #include "protocols/recorder.hpp"
 

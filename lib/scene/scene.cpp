@@ -37,8 +37,8 @@ void Scene::set_effect(std::shared_ptr<const BodyEffect> effect) {
   effects.push_back(std::move(effect));
 }
 
-void Scene::remove_effect(const std::string& name) {
-  std::erase_if(effects, [&](const auto& listed) { return name == listed->name(); });
+void Scene::remove_effect(const std::string& effect_name) {
+  std::erase_if(effects, [&](const auto& listed) { return effect_name == listed->name(); });
 }
 
 bool Scene::driven_by_effects() const {

@@ -33,7 +33,7 @@ struct Scene {
   }
   // Lists `effect`, replacing one of its name; remove_effect takes one off the list.
   void set_effect(std::shared_ptr<const BodyEffect> effect);
-  void remove_effect(const std::string& name);
+  void remove_effect(const std::string& effect_name);
   // Whether a listed effect drives the particles from outside (BodyEffect::drives).
   bool driven_by_effects() const;
   // The summed spin drag of the listed effects, kg/s (BodyEffect::spin_drag).

@@ -33,7 +33,7 @@ ALLOWED = {
     "lib/protocols/checkpoint_file.cpp": ({"step", "time"}, "the checkpoint's engine attributes"),
     "lib/interchange/lammps.cpp": ({"step", "time"}, _STATE),
     "lib/interchange/xdmf.cpp": ({"contacts"}, "the per-particle dataset /particles/contacts"),
-    "lib/protocols/command_line.cpp": ({"relax_steps"}, "the /run attribute relax_steps"),
+    "lib/engine/relax.cpp": ({"relax_steps"}, "the /run attribute relax_steps"),
     "lib/protocols/shear.cpp": ({"strain_rate"}, "a series attribute"),
     "lib/probes/probe_table.cpp": ({"strain_rate"}, "a series attribute (the column is "
                                                     "column::strain_rate)"),

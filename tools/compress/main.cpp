@@ -5,14 +5,10 @@
 //   compress --in nu082.h5 --nu 0.64 --snapshot 0.81=s081.h5 --snapshot 0.70=s070.h5 --out end.h5
 #include <sstream>
 
-#include "core/cli.hpp"
-#include "core/output_plan.hpp"
-#include "core/provenance.hpp"
-#include "core/state_io.hpp"
-#include "protocols/checkpoint_file.hpp"
-#include "protocols/command_line.hpp"
+#include "app/checkpoint_command_line.hpp"
+#include "app/command_line.hpp"
+#include "app/tool.hpp"
 #include "protocols/compression.hpp"
-#include "scene/scene_of_state.hpp"
 
 namespace {
 
@@ -57,30 +53,23 @@ int main(int argc, char** argv) {
   return run_tool_main(app, argc, argv, [&] {
     outputs.state = common.out;
     OutputPlan plan;
-    plan.input("--in", common.in).input("--scene", common.scene);
     outputs.plan(plan);
     checkpoint_line.plan(plan, common.out);
-    plan.check();  // before anything is read or computed
-    const PackingState initial = read_state(common.in);
-    const Scene scene = scene_of_state(common.scene, initial, common.in);
-    std::vector<std::string> inputs{common.in};
-    if (!common.scene.empty()) inputs.push_back(common.scene);
-    const Provenance provenance = make_provenance("compress", argc, argv, inputs);
-
+    const StateInput input = read_state_input(app, argc, argv, common, plan);
     for (const auto& [nu, file] : outputs.snapshots())
       compression.snapshot_volume_fractions.push_back(nu);
     compression.relax_method = relax_line.method();
     compression.relax_criteria = relax_line.criteria;
     compression.quiet = common.quiet;
-    Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
+    Checkpoints checkpoints = checkpoint_line.start(app, common.out, input.inputs);
     const CompressionResult result = compress_isotropically(
-        initial, scene, compression,
+        input.state, input.scene, compression,
         [&](double nu, const PackingState& snapshot) {
-          outputs.write_snapshot(nu, snapshot, provenance);
+          outputs.write_snapshot(nu, snapshot, input.provenance);
           checkpoints.wrote(outputs.snapshots().at(nu));
         },
         &checkpoints);
-    outputs.write(result.state, result.series, provenance);
+    outputs.write(result.state, result.series, input.provenance);
     checkpoint_line.finish(common.out, plan);
     std::ostringstream summary;
     summary << "compress: wrote " << common.out << " at nu = " << compression.target_volume_fraction

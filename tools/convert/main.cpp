@@ -2,7 +2,7 @@
 //   convert --in state.h5 --out state.data        convert --in lammps.dump --scene S --out s.h5
 #include <filesystem>
 
-#include "core/cli.hpp"
+#include "app/cli.hpp"
 #include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"

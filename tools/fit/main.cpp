@@ -3,9 +3,9 @@
 // (docs/model.md), and shows them beside the paper's values.
 #include <iostream>
 
+#include "app/cli.hpp"
 #include "core/atomic_file.hpp"
 #include "core/atomic_text.hpp"
-#include "core/cli.hpp"
 #include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"

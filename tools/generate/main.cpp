@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/cli.hpp"
+#include "app/cli.hpp"
 #include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"

@@ -2,15 +2,11 @@
 //   measure --in dense.h5 --out dense-measure.h5 [--csv dense.csv] [--text]
 #include <iostream>
 
+#include "app/tool.hpp"
 #include "core/atomic_file.hpp"
-#include "core/cli.hpp"
-#include "core/output_plan.hpp"
-#include "core/provenance.hpp"
 #include "core/series.hpp"
-#include "core/state_io.hpp"
 #include "engine/contacts.hpp"
 #include "measures/measure.hpp"
-#include "scene/scene_of_state.hpp"
 
 int main(int argc, char** argv) {
   using namespace anisogran;
@@ -29,21 +25,16 @@ int main(int argc, char** argv) {
   app.add_flag("--text", text, "print the measurement as aligned text on stdout");
   return run_tool_main(app, argc, argv, [&] {
     OutputPlan plan;
-    plan.input("--in", common.in).input("--scene", common.scene);
     plan.output("--out", common.out).text_output("--csv", csv);
-    plan.check();  // before anything is read or computed
-    const PackingState state = read_state(common.in);
-    const Scene scene = scene_of_state(common.scene, state, common.in);
-    const Measurement measurement =
-        naming_input(common.in, [&] { return measure(state, find_contacts(state, scene), scene); });
+    const StateInput input = read_state_input(app, argc, argv, common, plan);
+    const Measurement measurement = naming_input(common.in, [&] {
+      return measure(input.state, find_contacts(input.state, input.scene), input.scene);
+    });
     Series series;
     for (const Column& c : measurement_columns()) series.add_column(c);
     series.append_row(measurement_row(measurement));
     series.attributes["source"] = common.in;
-    std::vector<std::string> inputs{common.in};
-    if (!common.scene.empty()) inputs.push_back(common.scene);
-    if (!common.out.empty())
-      write_series_hdf5(common.out, series, make_provenance("measure", argc, argv, inputs));
+    if (!common.out.empty()) write_series_hdf5(common.out, series, input.provenance);
     if (!csv.empty()) write_series_csv(csv, series);
     if (text || (common.out.empty() && csv.empty())) std::cout << format_measurement(measurement);
   });

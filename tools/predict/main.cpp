@@ -3,10 +3,11 @@
 // evaluates the moduli relations at given states (docs/model.md).
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 
+#include "app/cli.hpp"
 #include "core/atomic_file.hpp"
-#include "core/cli.hpp"
 #include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
@@ -15,6 +16,50 @@
 #include "model/parameters.hpp"
 
 using namespace anisogran;
+
+namespace {
+
+// The columns of --in, in the order of model::ModelState.
+const std::array<Column, 5> kInitialColumns{
+    column::scaled_pressure, column::scaled_deviatoric_stress, column::deviatoric_fabric,
+    column::isotropic_fabric, column::volume_fraction};
+
+// The initial state from a one-row measurement series (measure --out).
+model::ModelState measured_initial_state(const std::string& path) {
+  const model::SourcedSeries measured{path, read_series_hdf5(path)};
+  if (measured.series.rows() != 1)
+    throw Error(path + ": " + std::to_string(measured.series.rows()) +
+                " rows, expected one (a measurement of the initial state)");
+  const auto value = [&](const Column& name) { return model::checked_column(measured, name)[0]; };
+  return {value(kInitialColumns[0]), value(kInitialColumns[1]), value(kInitialColumns[2]),
+          value(kInitialColumns[3]), value(kInitialColumns[4])};
+}
+
+// The s_dev^max, F_dev^max and beta_F given on the command line, each replacing the fitted one.
+struct EvolutionOverrides {
+  std::optional<double> stress_ratio_max, fabric_max, fabric_rate;
+};
+
+// The parameters of Eq. (delevolutionprop) at the initial volume fraction. The overrides apply
+// first, so that the nu-relations of the evolution are not needed when all three are given.
+model::IncrementalParameters parameters_at(model::ModelParameters used,
+                                           const model::ModelState& initial,
+                                           const EvolutionOverrides& overrides) {
+  if (overrides.stress_ratio_max && overrides.fabric_max && overrides.fabric_rate) {
+    used.stress_ratio_max_vs_nu.reset();
+    used.evolution = {{initial.volume_fraction, *overrides.stress_ratio_max, *overrides.fabric_max,
+                       *overrides.fabric_rate}};
+  }
+  model::IncrementalParameters parameters =
+      model::incremental_parameters(used, initial.volume_fraction);
+  if (overrides.stress_ratio_max)
+    parameters.evolution.stress_ratio_max = *overrides.stress_ratio_max;
+  if (overrides.fabric_max) parameters.evolution.deviatoric_fabric_max = *overrides.fabric_max;
+  if (overrides.fabric_rate) parameters.evolution.fabric_rate = *overrides.fabric_rate;
+  return parameters;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Predict stress and fabric along a strain path with Eq. (delevolutionprop)",
@@ -38,12 +83,8 @@ int main(int argc, char** argv) {
                                 "relations at each (Eq. B, A_1/B, A_2/B, iso_GB, G/B; "
                                 "docs/model.md)")
                      ->check(CLI::ExistingFile);
-  // The columns of --in, in the order of model::ModelState.
-  const std::array<Column, 5> initial_columns{
-      column::scaled_pressure, column::scaled_deviatoric_stress, column::deviatoric_fabric,
-      column::isotropic_fabric, column::volume_fraction};
   std::string initial_column_list;
-  for (const Column& c : initial_columns)
+  for (const Column& c : kInitialColumns)
     initial_column_list += (initial_column_list.empty() ? "" : ", ") + std::string(c.name);
   auto* in = app.add_option("--in", options.in,
                             "initial state as a one-row measurement Series (HDF5) with columns " +
@@ -133,29 +174,12 @@ int main(int argc, char** argv) {
       return;
     }
 
-    if (!options.in.empty()) {
-      const model::SourcedSeries measured{options.in, read_series_hdf5(options.in)};
-      if (measured.series.rows() != 1)
-        throw Error(options.in + ": " + std::to_string(measured.series.rows()) +
-                    " rows, expected one (a measurement of the initial state)");
-      const auto value = [&](const Column& name) {
-        return model::checked_column(measured, name)[0];
-      };
-      initial = {value(initial_columns[0]), value(initial_columns[1]), value(initial_columns[2]),
-                 value(initial_columns[3]), value(initial_columns[4])};
-    }
-    // Overrides apply first, so that the nu-relations are not needed when all three are given.
-    model::ModelParameters used = fitted;
-    if (s_max->count() && f_max->count() && beta->count()) {
-      used.stress_ratio_max_vs_nu.reset();
-      used.evolution = {{initial.volume_fraction, stress_ratio_max, fabric_max, fabric_rate}};
-    }
-    model::IncrementalParameters parameters =
-        model::incremental_parameters(used, initial.volume_fraction);
-    if (s_max->count()) parameters.evolution.stress_ratio_max = stress_ratio_max;
-    if (f_max->count()) parameters.evolution.deviatoric_fabric_max = fabric_max;
-    if (beta->count()) parameters.evolution.fabric_rate = fabric_rate;
-
+    if (!options.in.empty()) initial = measured_initial_state(options.in);
+    EvolutionOverrides overrides;
+    if (s_max->count()) overrides.stress_ratio_max = stress_ratio_max;
+    if (f_max->count()) overrides.fabric_max = fabric_max;
+    if (beta->count()) overrides.fabric_rate = fabric_rate;
+    const model::IncrementalParameters parameters = parameters_at(fitted, initial, overrides);
     model::IncrementalModel incremental(parameters, integration);
     const auto points = model::integrate_path(incremental, initial, path);
     Series series = model::path_series(points);

@@ -7,17 +7,15 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/cli.hpp"
-#include "core/output_plan.hpp"
-#include "core/provenance.hpp"
+#include "app/command_line.hpp"
+#include "app/tool.hpp"
 #include "core/series.hpp"
-#include "core/state_io.hpp"
 #include "probes/probe_table.hpp"
-#include "protocols/command_line.hpp"
 #include "protocols/progress.hpp"
-#include "scene/scene_of_state.hpp"
 
 namespace {
+
+using namespace anisogran;
 
 // CLI11's PositiveNumber names a range up to DBL_MAX; this names what is wrong instead.
 const CLI::Validator kPositiveStrain(
@@ -33,10 +31,56 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// --moduli: the four DEM probes and, unless skipped, the linear response of the reference; the
+// table and the summary lines.
+Series probe_moduli_table(const StrainProbe& probe, const Scene& scene, double amplitude,
+                          bool with_linear_response, const std::string& input,
+                          std::ostringstream& summary) {
+  const auto dem_start = std::chrono::steady_clock::now();
+  const ProbeModuli dem = naming_input(input, [&] { return probe_moduli(probe, amplitude); });
+  summary << "probe: DEM (4 probes, " << seconds_since(dem_start)
+          << " s): B = " << dem.central.bulk_modulus
+          << ", A1 = " << dem.central.first_anisotropy_modulus
+          << ", A2 = " << dem.central.second_anisotropy_modulus
+          << ", Goct = " << dem.central.octahedral_shear_modulus
+          << (dem.contacts_changed() ? " (contacts changed: beyond the elastic limit)" : "");
+  if (!with_linear_response) return moduli_table(probe, dem, nullptr);
+  const auto linear_start = std::chrono::steady_clock::now();
+  const LinearResponse linear = naming_input(
+      input, [&] { return linear_response(probe.reference(), probe.reference_contacts(), scene); });
+  // The readings of the table's (and the DEM line's) moduli: delta sigma_dev projected onto the
+  // shear path (the magnitude reading is in the table's magnitude_ columns).
+  const ElasticModuli& projected = linear.path_projected;
+  summary << "\nprobe: linear response (" << seconds_since(linear_start)
+          << " s): B = " << projected.bulk_modulus
+          << ", A1 = " << projected.first_anisotropy_modulus
+          << ", A2 = " << projected.second_anisotropy_modulus
+          << ", Goct = " << projected.octahedral_shear_modulus;
+  return moduli_table(probe, dem, &linear);
+}
+
+// --mode with --amplitudes and --signs: one probe (or load-unload probe) per amplitude and sign,
+// in the order given; a probe that did not relax is reported on stderr and kept in the table.
+Series probe_response_table(const StrainProbe& probe, ProbeMode mode,
+                            const std::vector<double>& amplitudes,
+                            const std::vector<std::string>& signs, bool load_unload,
+                            SeriesRecorder* path_recorder, const CommonOptions& common) {
+  std::vector<ProbeResult> results;
+  for (double a : amplitudes)
+    for (const std::string& sign : signs) {
+      const double strain = sign == "-" ? -a : a;
+      results.push_back(load_unload ? probe.load_unload(mode, strain, path_recorder)
+                                    : probe.probe(mode, strain, path_recorder));
+      if (results.back().loading.relaxation.stopped_by == RelaxStop::step_limit)
+        info(common, "probe: warning: the probe of " + std::to_string(strain) +
+                         " did not relax: " + describe(results.back().loading.relaxation));
+    }
+  return probe_table(probe, results);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace anisogran;
   CLI::App app{
       "Probe a relaxed packing with small isotropic (3 delta eps_v = a) or deviatoric\n"
       "(delta eps_dev = a, E ~ diag(-1,+1,0)) strains and report the relaxed response,\n"
@@ -100,19 +144,13 @@ int main(int argc, char** argv) {
   });
   return run_tool_main(app, argc, argv, [&] {
     OutputPlan plan;
-    plan.input("--in", common.in).input("--scene", common.scene);
     plan.output("--out", common.out).text_output("--csv", csv_path).output("--series", series_path);
-    plan.check();  // before anything is read, relaxed or probed
-    const PackingState initial = read_state(common.in);
-    const Scene scene = scene_of_state(common.scene, initial, common.in);
-    if (moduli && !skip_linear_response && scene.tangential)  // refused before any probe runs
-      throw Error(common.in + ": probe --moduli: the scene '" + scene.name +
+    const StateInput input = read_state_input(app, argc, argv, common, plan);
+    if (moduli && !skip_linear_response && input.scene.tangential)  // before any probe runs
+      throw Error(common.in + ": probe --moduli: the scene '" + input.scene.name +
                   "' has a tangential law, whose linear response is not computed (no sticking "
                   "tangential stiffness or rotations in it, docs/contact_laws.md); give "
                   "--no-linear-response for the DEM moduli alone");
-    std::vector<std::string> inputs{common.in};
-    if (!common.scene.empty()) inputs.push_back(common.scene);
-    const Provenance provenance = make_provenance("probe", argc, argv, inputs);
     options.relax_method = relax_line.method();
     options.relax_criteria = relax_line.criteria;
     if (*rate_option) options.strain_rate = rate;
@@ -129,56 +167,21 @@ int main(int argc, char** argv) {
     };
 
     // Every run-time failure below names the input.
-    const auto named = [&](const auto& work) { return naming_input(common.in, work); };
-    const StrainProbe probe = named([&] { return StrainProbe(initial, scene, options); });
+    const StrainProbe probe =
+        naming_input(common.in, [&] { return StrainProbe(input.state, input.scene, options); });
     info(common, "probe: reference relaxed: " + describe(probe.reference_relaxation()));
     std::ostringstream summary;
-    Series table;
     SeriesRecorder path = probe_path_recorder();
     SeriesRecorder* path_recorder = series_path.empty() ? nullptr : &path;
-    if (moduli) {
-      const auto dem_start = std::chrono::steady_clock::now();
-      const ProbeModuli dem = named([&] { return probe_moduli(probe, amplitude); });
-      const double dem_seconds = seconds_since(dem_start);
-      summary << "probe: DEM (4 probes, " << dem_seconds << " s): B = " << dem.central.bulk_modulus
-              << ", A1 = " << dem.central.first_anisotropy_modulus
-              << ", A2 = " << dem.central.second_anisotropy_modulus
-              << ", Goct = " << dem.central.octahedral_shear_modulus
-              << (dem.contacts_changed() ? " (contacts changed: beyond the elastic limit)" : "");
-      if (skip_linear_response) {
-        table = moduli_table(probe, dem, nullptr);
-      } else {
-        const auto linear_start = std::chrono::steady_clock::now();
-        const LinearResponse linear = named(
-            [&] { return linear_response(probe.reference(), probe.reference_contacts(), scene); });
-        // The readings of the table's (and the DEM line's) moduli: delta sigma_dev projected
-        // onto the shear path (the magnitude reading is in the table's magnitude_ columns).
-        const ElasticModuli& projected = linear.path_projected;
-        summary << "\nprobe: linear response (" << seconds_since(linear_start)
-                << " s): B = " << projected.bulk_modulus
-                << ", A1 = " << projected.first_anisotropy_modulus
-                << ", A2 = " << projected.second_anisotropy_modulus
-                << ", Goct = " << projected.octahedral_shear_modulus;
-        table = moduli_table(probe, dem, &linear);
-      }
-    } else {
-      const ProbeMode mode = parse_probe_mode(mode_word);
-      std::vector<ProbeResult> results;
-      for (double a : amplitudes)
-        for (const std::string& sign : signs) {
-          const double strain = sign == "-" ? -a : a;
-          results.push_back(load_unload ? probe.load_unload(mode, strain, path_recorder)
-                                        : probe.probe(mode, strain, path_recorder));
-          if (results.back().loading.relaxation.stopped_by == RelaxStop::step_limit)
-            info(common, "probe: warning: the probe of " + std::to_string(strain) +
-                             " did not relax: " + describe(results.back().loading.relaxation));
-        }
-      table = probe_table(probe, results);
-      summary << "probe: " << results.size() << " " << mode_word << " probes";
-    }
-    write_series_hdf5(common.out, table, provenance);
+    const Series table = moduli
+                             ? probe_moduli_table(probe, input.scene, amplitude,
+                                                  !skip_linear_response, common.in, summary)
+                             : probe_response_table(probe, parse_probe_mode(mode_word), amplitudes,
+                                                    signs, load_unload, path_recorder, common);
+    if (!moduli) summary << "probe: " << table.rows() << " " << mode_word << " probes";
+    write_series_hdf5(common.out, table, input.provenance);
     if (!csv_path.empty()) write_series_csv(csv_path, table);
-    if (path_recorder) write_series_hdf5(series_path, path.series(), provenance);
+    if (path_recorder) write_series_hdf5(series_path, path.series(), input.provenance);
     summary << "\nprobe: wrote " << common.out;
     info(common, summary.str());
   });

@@ -4,16 +4,12 @@
 #include <iostream>
 #include <sstream>
 
-#include "core/cli.hpp"
-#include "core/output_plan.hpp"
-#include "core/provenance.hpp"
-#include "core/state_io.hpp"
+#include "app/checkpoint_command_line.hpp"
+#include "app/command_line.hpp"
+#include "app/tool.hpp"
 #include "engine/relax.hpp"
 #include "interchange/state_output.hpp"
-#include "protocols/checkpoint_file.hpp"
-#include "protocols/command_line.hpp"
 #include "protocols/progress.hpp"
-#include "scene/scene_of_state.hpp"
 
 int main(int argc, char** argv) {
   using namespace anisogran;
@@ -36,19 +32,13 @@ int main(int argc, char** argv) {
                "fail (exit 1, no output) when the step limit stops the run");
   return run_tool_main(app, argc, argv, [&] {
     OutputPlan plan;
-    plan.input("--in", common.in).input("--scene", common.scene);
     plan_state_output(plan, "--out", common.out);
     checkpoint_line.plan(plan, common.out);
-    plan.check();  // before anything is read or computed
-    PackingState initial = read_state(common.in);
-    perturbation.apply(initial, common.in);
-    const Scene scene = scene_of_state(common.scene, initial, common.in);
-    std::vector<std::string> inputs{common.in};
-    if (!common.scene.empty()) inputs.push_back(common.scene);
+    const StateInput input = read_state_input(app, argc, argv, common, plan, &perturbation);
     // Every run-time failure of the run (coinciding particles, a blow-up) names the input.
-    Simulation simulation =
-        naming_input(common.in, [&] { return Simulation(initial, scene, simulation_options); });
-    Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
+    Simulation simulation = naming_input(
+        common.in, [&] { return Simulation(input.state, input.scene, simulation_options); });
+    Checkpoints checkpoints = checkpoint_line.start(app, common.out, input.inputs);
     checkpoints.resume_into(simulation);
     // The end is not known in advance: steps, their rate and the kinetic energy, every 30 s in
     // a log (unless --quiet).
@@ -65,7 +55,7 @@ int main(int argc, char** argv) {
     if (result.stopped_by == RelaxStop::step_limit && require_equilibrium)
       throw Error(common.in + ": no equilibrium: " + describe(result));
     PackingState relaxed = simulation.state();
-    relaxed.provenance = make_provenance("relax", argc, argv, inputs);
+    relaxed.provenance = input.provenance;
     relaxed.provenance.run_record = relax_run_record(result);
     write_state_and_sidecar(common.out, relaxed);
     checkpoint_line.finish(common.out, plan);

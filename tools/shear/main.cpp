@@ -4,14 +4,10 @@
 //   shear --in nu0711.h5 --turning-points 0.4,-0.4,0 --out cycle.h5 --series cyclic.h5
 #include <sstream>
 
-#include "core/cli.hpp"
-#include "core/output_plan.hpp"
-#include "core/provenance.hpp"
-#include "core/state_io.hpp"
-#include "protocols/checkpoint_file.hpp"
-#include "protocols/command_line.hpp"
+#include "app/checkpoint_command_line.hpp"
+#include "app/command_line.hpp"
+#include "app/tool.hpp"
 #include "protocols/shear.hpp"
-#include "scene/scene_of_state.hpp"
 
 int main(int argc, char** argv) {
   using namespace anisogran;
@@ -48,30 +44,23 @@ int main(int argc, char** argv) {
     shear.turning_points = turning_points.empty() ? std::vector<double>{to} : turning_points;
     outputs.state = common.out;
     OutputPlan plan;
-    plan.input("--in", common.in).input("--scene", common.scene);
     outputs.plan(plan);
     checkpoint_line.plan(plan, common.out);
-    plan.check();  // before anything is read or computed
+    const StateInput input = read_state_input(app, argc, argv, common, plan, &perturbation);
     for (const auto& [strain, file] : outputs.snapshots()) shear.snapshot_strains.push_back(strain);
     shear.quiet = common.quiet;
-    PackingState initial = read_state(common.in);
-    perturbation.apply(initial, common.in);
-    const Scene scene = scene_of_state(common.scene, initial, common.in);
-    std::vector<std::string> inputs{common.in};
-    if (!common.scene.empty()) inputs.push_back(common.scene);
-    const Provenance provenance = make_provenance("shear", argc, argv, inputs);
-    Checkpoints checkpoints = checkpoint_line.start(app, common.out, inputs);
+    Checkpoints checkpoints = checkpoint_line.start(app, common.out, input.inputs);
     // A command-line problem found with the input (an unreachable --rate) stays exit 2.
     const ShearResult result = naming_input(common.in, [&] {
       return shear_undrained(
-          initial, scene, shear,
+          input.state, input.scene, shear,
           [&](double strain, const PackingState& snapshot) {
-            outputs.write_snapshot(strain, snapshot, provenance);
+            outputs.write_snapshot(strain, snapshot, input.provenance);
             checkpoints.wrote(outputs.snapshots().at(strain));
           },
           &checkpoints);
     });
-    outputs.write(result.state, result.series, provenance);
+    outputs.write(result.state, result.series, input.provenance);
     checkpoint_line.finish(common.out, plan);
     std::ostringstream summary;
     summary << "shear: wrote " << common.out << " (" << result.series.rows() << " series rows)";

@@ -1,4 +1,4 @@
-// Command-line conventions shared by every tool (CLI11):
+// Command-line conventions shared by every tool (CLI11, which only the app layer links):
 //   --in FILE, --out FILE, --scene FILE (tools that simulate), --seed, --threads, --quiet.
 // Exit codes (docs/errors.md): 0 success; 2 anything wrong on the command line, found by CLI11
 // or by the tool before any work (a value out of range, a missing input file, an output that
@@ -14,12 +14,6 @@
 #include "core/types.hpp"
 
 namespace anisogran {
-
-// A command-line error that the tool finds itself: exit code 2, like CLI11's own checks.
-class UsageError : public Error {
- public:
-  using Error::Error;
-};
 
 struct CommonOptions {
   std::string in;
@@ -52,23 +46,6 @@ const CLI::Validator& open_unit_interval();
 // the 64-bit range (also clamped). Applies
 // --threads.
 int run_tool_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
-
-// Runs work() and returns what it returns; a run-time Error it throws is thrown again naming the
-// input file ("in.h5: ..."), so that every run-time failure says which file it came from. A
-// UsageError (a command-line problem found with the input, exit 2) and an Interrupted (exit
-// kInterruptedExitCode) pass as they are.
-template <typename Work>
-auto naming_input(const std::string& input, Work&& work) -> decltype(work()) {
-  try {
-    return work();
-  } catch (const Interrupted&) {
-    throw;
-  } catch (const UsageError&) {
-    throw;
-  } catch (const Error& e) {
-    throw Error(input + ": " + e.what());
-  }
-}
 
 // Message on stderr unless quiet.
 void info(const CommonOptions& options, const std::string& message);

@@ -64,22 +64,4 @@ struct RunOutputs {
              const Provenance& provenance) const;
 };
 
-// The most time steps one compress or shear run may take for its deformation (docs/tools.md,
-// "Rates"): about a day at 1e5 steps per second, far beyond any run of the paper; a rate so small
-// that its path would need more is a mistake, not a run (1e-13 would need ~1e16 steps, and the
-// step count overflowed into a run of no steps).
-inline constexpr double kMaximumPathSteps = 1e10;
-
-// The time steps of a deformation lasting `duration` seconds at time step `time_step`; throws
-// UsageError (exit 2) naming `option` = `value` (e.g. "--rate", 1e-13), what the path reaches
-// (`goal`, e.g. "nu = 0.71") and the count, when that is more than kMaximumPathSteps.
-std::int64_t bounded_path_steps(double duration, double time_step, const std::string& option,
-                                double value, const std::string& goal);
-
-// One line: "equilibrium after 12000 steps (E_kin/E_el = 3e-9, max|f|/<f> = 8e-5)".
-std::string describe(const RelaxResult& result);
-// The same as the output's run record (docs/format.md): relax_steps, relax_equilibrium (1 or 0),
-// relax_kinetic_ratio, relax_force_ratio.
-std::map<std::string, double> relax_run_record(const RelaxResult& result);
-
 }  // namespace anisogran

@@ -1,4 +1,4 @@
-#include "core/cli.hpp"
+#include "app/cli.hpp"
 
 #include <omp.h>
 

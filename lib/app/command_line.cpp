@@ -1,10 +1,10 @@
-#include "protocols/command_line.hpp"
+#include "app/command_line.hpp"
 
 #include <cmath>
 #include <sstream>
 
+#include "app/cli.hpp"
 #include "core/atomic_file.hpp"
-#include "core/cli.hpp"
 #include "core/output_plan.hpp"
 #include "core/state_io.hpp"
 #include "interchange/state_output.hpp"
@@ -136,34 +136,6 @@ void RunOutputs::write(PackingState final_state, const Series& run_series,
   write_state_and_sidecar(state, final_state);
   if (!series.empty()) write_series_hdf5(series, run_series, recorded);
   if (!csv.empty()) write_series_csv(csv, run_series);
-}
-
-std::int64_t bounded_path_steps(double duration, double time_step, const std::string& option,
-                                double value, const std::string& goal) {
-  const double steps = std::ceil(duration / time_step);
-  if (!(steps <= kMaximumPathSteps)) {
-    std::ostringstream message;
-    message << option << " " << exact_number(value) << ": reaching " << goal << " would take "
-            << steps << " time steps of " << time_step << " s, more than the " << kMaximumPathSteps
-            << " a run may take; choose a larger " << option;
-    throw UsageError(message.str());
-  }
-  return static_cast<std::int64_t>(steps);
-}
-
-std::string describe(const RelaxResult& result) {
-  std::ostringstream text;
-  text << (result.stopped_by == RelaxStop::equilibrium ? "equilibrium" : "step limit reached")
-       << " after " << result.steps << " steps (E_kin/E_el = " << result.ratios.kinetic_ratio
-       << ", max|f|/<f> = " << result.ratios.force_ratio << ")";
-  return text.str();
-}
-
-std::map<std::string, double> relax_run_record(const RelaxResult& result) {
-  return {{"relax_steps", static_cast<double>(result.steps)},
-          {"relax_equilibrium", result.stopped_by == RelaxStop::equilibrium ? 1.0 : 0.0},
-          {"relax_kinetic_ratio", result.ratios.kinetic_ratio},
-          {"relax_force_ratio", result.ratios.force_ratio}};
 }
 
 }  // namespace anisogran
