@@ -235,87 +235,99 @@ VectorXd relative_weights(const VectorXd& y, const FitResult& alone) {
   return (1.0 / (mean_square * residual_scale.array().square())).matrix();
 }
 
-CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOptions& options,
-                                     Calibration& calibration) {
-  CompressionData d = read_compression(s, options, calibration);
-  CompressionRelations relations;
-
-  // Eq. (Fveqn) is linear in g3.
+// g3 of Eq. (Fveqn): the paper's in mode paper, given by --g3, fitted otherwise.
+double isotropic_fabric_scale(const std::string& source, const CompressionData& d,
+                              const CalibrationOptions& options, Calibration& calibration) {
   if (options.mode == CalibrationMode::paper) {
-    relations.g3 = paper_value("g3").value;
-    calibration.notes.push_back("g3 = " + format_number(relations.g3) +
+    const double g3 = paper_value("g3").value;
+    calibration.notes.push_back("g3 = " + format_number(g3) +
                                 " the paper's (section 4.3, w = 3), not fitted");
-  } else if (options.g3) {
-    relations.g3 = *options.g3;
-    calibration.notes.push_back("g3 = " + format_number(*options.g3) + " given (--g3), not fitted");
-  } else {
-    const VectorXd x = d.nu.array() * d.coordination.array() * (1.0 - d.rattlers.array());
-    NamedFit fit{"isotropic_fabric_scale",
-                 "Eq. (Fveqn)",
-                 d.description,
-                 fit_proportional(s.source + ": F_v vs nu C* (1 - phi_r)", "g3", x, d.fabric),
-                 {}};
-    relations.g3 = fit.result["g3"];
-    calibration.fits.push_back(fit);
+    return g3;
   }
-  const double g3 = relations.g3;
-  const double beta = options.pressure_exponent;
-  Eigen::Index n = d.nu.size();
+  if (options.g3) {
+    calibration.notes.push_back("g3 = " + format_number(*options.g3) + " given (--g3), not fitted");
+    return *options.g3;
+  }
+  // Eq. (Fveqn) is linear in g3.
+  const VectorXd x = d.nu.array() * d.coordination.array() * (1.0 - d.rattlers.array());
+  NamedFit fit{"isotropic_fabric_scale",
+               "Eq. (Fveqn)",
+               d.description,
+               fit_proportional(source + ": F_v vs nu C* (1 - phi_r)", "g3", x, d.fabric),
+               {}};
+  calibration.fits.push_back(fit);
+  return fit.result["g3"];
+}
 
-  // The three relations share nu_c; each is first fitted alone (P* determines
-  // nu_c, where it vanishes), then all together so that the uncertainty of
-  // nu_c enters the errors of C0, C1, alpha, phi_c, phi_v.
-  const auto pressure_model = [&](double p0, double gamma_p, double nu_c) {
-    VectorXd out(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      out[i] = compression_pressure({p0, gamma_p, nu_c, g3, beta}, d.fabric[i], d.nu[i]);
+// The rows of the compression branch with g3 and beta set: the three relations at those rows,
+// as functions of the parameters each fit varies.
+struct CompressionBranch {
+  CompressionData rows;
+  std::string source;
+  double g3 = 0;
+  double beta = 1;  // CalibrationOptions::pressure_exponent
+
+  // P* of the integral of Eq. (B).
+  VectorXd pressure(double p0, double gamma_p, double nu_c) const {
+    VectorXd out(rows.nu.size());
+    for (Eigen::Index i = 0; i < rows.nu.size(); ++i)
+      out[i] = compression_pressure({p0, gamma_p, nu_c, g3, beta}, rows.fabric[i], rows.nu[i]);
     return out;
-  };
-  const auto coordination_model = [&](double c0, double c1, double alpha, double nu_c) {
+  }
+  VectorXd coordination(double c0, double c1, double alpha, double nu_c) const {
     CompressionRelations c{nu_c, c0, c1, alpha, 0, 0, g3};
-    VectorXd out(n);
-    for (Eigen::Index i = 0; i < n; ++i) out[i] = corrected_coordination_number(c, d.nu[i]);
+    VectorXd out(rows.nu.size());
+    for (Eigen::Index i = 0; i < rows.nu.size(); ++i)
+      out[i] = corrected_coordination_number(c, rows.nu[i]);
     return out;
-  };
-  const auto rattler_model = [&](double phi_c, double phi_v, double nu_c) {
+  }
+  VectorXd rattlers(double phi_c, double phi_v, double nu_c) const {
     CompressionRelations c{nu_c, 0, 0, 0, phi_c, phi_v, g3};
-    VectorXd out(n);
-    for (Eigen::Index i = 0; i < n; ++i) out[i] = rattler_fraction(c, d.nu[i]);
+    VectorXd out(rows.nu.size());
+    for (Eigen::Index i = 0; i < rows.nu.size(); ++i) out[i] = rattler_fraction(c, rows.nu[i]);
     return out;
-  };
+  }
+};
 
-  // P* alone on the rows of d: started from the best nu_c on a grid below the rows (linear in
-  // p0 and p0 gamma_p there).
-  const auto fit_pressure_alone = [&] {
-    const VectorXd pressure_start =
-        best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), [&](double nu_c) {
-          Eigen::MatrixXd design(n, 2);
-          for (Eigen::Index i = 0; i < n; ++i) {
-            const double x = strain_from_jamming(d.nu[i], nu_c);
-            const double scale = d.fabric[i] / (g3 * nu_c);
-            design(i, 0) = scale * strain_power(x, beta);
-            design(i, 1) = -scale * strain_power(x, beta) * x;
-          }
-          const LinearSolution linear = solve_linear(design, d.pressure);
-          const double p0 = linear.coefficients[0];
-          return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
-                           linear.rss};
-        });
-    return fit_nonlinear({s.source + ": P* vs nu on the compression branch",
-                          {"p0", "gamma_p", "nu_c"},
-                          pressure_start,
-                          d.pressure,
-                          {},
-                          [&](const VectorXd& p) { return pressure_model(p[0], p[1], p[2]); }});
-  };
-  FitResult pressure_alone = fit_pressure_alone();
+// P* alone on the branch's rows: started from the best nu_c on a grid below the rows (linear in
+// p0 and p0 gamma_p there).
+FitResult fit_pressure_alone(const CompressionBranch& b) {
+  const CompressionData& d = b.rows;
+  const Eigen::Index n = d.nu.size();
+  const VectorXd pressure_start =
+      best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), [&](double nu_c) {
+        Eigen::MatrixXd design(n, 2);
+        for (Eigen::Index i = 0; i < n; ++i) {
+          const double x = strain_from_jamming(d.nu[i], nu_c);
+          const double scale = d.fabric[i] / (b.g3 * nu_c);
+          design(i, 0) = scale * strain_power(x, b.beta);
+          design(i, 1) = -scale * strain_power(x, b.beta) * x;
+        }
+        const LinearSolution linear = solve_linear(design, d.pressure);
+        const double p0 = linear.coefficients[0];
+        return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
+                         linear.rss};
+      });
+  return fit_nonlinear({b.source + ": P* vs nu on the compression branch",
+                        {"p0", "gamma_p", "nu_c"},
+                        pressure_start,
+                        d.pressure,
+                        {},
+                        [&](const VectorXd& p) { return b.pressure(p[0], p[1], p[2]); }});
+}
+
+// C* and phi_r are defined above jamming only (their laws have (nu/nu_c - 1)^alpha): rows at
+// or below the fitted nu_c, whose small P* > 0 is marginal, leave the branch, with a note.
+// P* alone is fitted again on the rows kept, so that the start and the weights of the joint
+// fit (relative_weights) describe those rows; repeated while its nu_c leaves rows behind.
+// Returns the last fit of P* alone.
+FitResult fit_pressure_above_jamming(CompressionBranch& b, Calibration& calibration) {
+  CompressionData& d = b.rows;
+  FitResult pressure_alone = fit_pressure_alone(b);
   double nu_c = pressure_alone["nu_c"];
-  // C* and phi_r are defined above jamming only (their laws have (nu/nu_c - 1)^alpha): rows at
-  // or below the fitted nu_c, whose small P* > 0 is marginal, leave the joint fit, with a note.
-  // P* alone is fitted again on the rows kept, so that the start and the weights of the joint
-  // fit (relative_weights) describe those rows; repeated while its nu_c leaves rows behind.
   Eigen::Index dropped = 0;
   for (;;) {
+    const Eigen::Index n = d.nu.size();
     std::vector<Eigen::Index> above;
     for (Eigen::Index i = 0; i < n; ++i)
       if (d.nu[i] > nu_c) above.push_back(i);
@@ -323,19 +335,23 @@ CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOp
     dropped += n - static_cast<Eigen::Index>(above.size());
     d = CompressionData{d.nu(above),       d.pressure(above), d.coordination(above),
                         d.rattlers(above), d.fabric(above),   d.description};
-    n = d.nu.size();
-    require_several_volume_fractions(d.nu, s.source + " (compression, above nu_c)");
-    pressure_alone = fit_pressure_alone();
+    require_several_volume_fractions(d.nu, b.source + " (compression, above nu_c)");
+    pressure_alone = fit_pressure_alone(b);
     nu_c = pressure_alone["nu_c"];
   }
   if (dropped > 0)
     calibration.notes.push_back(
-        s.source + ": " + std::to_string(dropped) + " jammed rows at or below the fitted nu_c = " +
+        b.source + ": " + std::to_string(dropped) + " jammed rows at or below the fitted nu_c = " +
         format_number(nu_c) + " left out of the C*, phi_r and joint compression fits");
-  const VectorXd y = d.nu.array() / nu_c - 1.0;
+  return pressure_alone;
+}
 
+// C* alone at the fitted nu_c, y = nu/nu_c - 1: started from the best alpha on a grid (linear in
+// C0 and C1 there).
+FitResult fit_coordination_alone(const CompressionBranch& b, double nu_c, const VectorXd& y) {
+  const CompressionData& d = b.rows;
   const VectorXd coordination_start = best_candidate(log_grid(0.05, 2.0, 40), [&](double alpha) {
-    Eigen::MatrixXd design(n, 2);
+    Eigen::MatrixXd design(d.nu.size(), 2);
     design.col(0).setOnes();
     design.col(1) = y.array().pow(alpha);
     const LinearSolution linear = solve_linear(design, d.coordination);
@@ -343,17 +359,21 @@ CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOp
         VectorXd(Eigen::Vector3d(linear.coefficients[0], linear.coefficients[1], alpha)),
         linear.rss};
   });
-  const FitResult coordination_alone = fit_nonlinear(
-      {s.source + ": C* vs nu",
-       {"C0", "C1", "alpha"},
-       coordination_start,
-       d.coordination,
-       {},
-       [&](const VectorXd& p) { return coordination_model(p[0], p[1], p[2], nu_c); }});
+  return fit_nonlinear({b.source + ": C* vs nu",
+                        {"C0", "C1", "alpha"},
+                        coordination_start,
+                        d.coordination,
+                        {},
+                        [&](const VectorXd& p) { return b.coordination(p[0], p[1], p[2], nu_c); }});
+}
 
+// phi_r alone at the fitted nu_c, y = nu/nu_c - 1.
+FitResult fit_rattlers_alone(const CompressionBranch& b, double nu_c, const VectorXd& y) {
+  const CompressionData& d = b.rows;
   // Start from the straight line ln phi_r = ln phi_c - phi_v y (rows with phi_r > 0).
-  std::vector<bool> positive(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) positive[static_cast<std::size_t>(i)] = d.rattlers[i] > 0;
+  std::vector<bool> positive(static_cast<std::size_t>(d.nu.size()));
+  for (Eigen::Index i = 0; i < d.nu.size(); ++i)
+    positive[static_cast<std::size_t>(i)] = d.rattlers[i] > 0;
   const VectorXd y_positive = rows_where(y, positive);
   Eigen::Vector2d rattler_start(d.rattlers.maxCoeff(), 0.0);
   if (y_positive.size() >= 2) {
@@ -364,49 +384,74 @@ CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOp
         solve_linear(design, VectorXd(rows_where(d.rattlers, positive).array().log()));
     rattler_start = Eigen::Vector2d(std::exp(linear.coefficients[0]), linear.coefficients[1]);
   }
-  const FitResult rattler_alone =
-      fit_nonlinear({s.source + ": phi_r vs nu",
-                     {"phi_c", "phi_v"},
-                     rattler_start,
-                     d.rattlers,
-                     {},
-                     [&](const VectorXd& p) { return rattler_model(p[0], p[1], nu_c); }});
+  return fit_nonlinear({b.source + ": phi_r vs nu",
+                        {"phi_c", "phi_v"},
+                        rattler_start,
+                        d.rattlers,
+                        {},
+                        [&](const VectorXd& p) { return b.rattlers(p[0], p[1], nu_c); }});
+}
 
+// P*, C* and phi_r together, started from their fits alone and weighted by their scatter there.
+NamedFit fit_compression_jointly(const CompressionBranch& b, const FitResult& pressure_alone,
+                                 const FitResult& coordination_alone,
+                                 const FitResult& rattler_alone) {
+  const CompressionData& d = b.rows;
+  const Eigen::Index n = d.nu.size();
   VectorXd stacked(3 * n), weights(3 * n), start(8);
   stacked << d.pressure, d.coordination, d.rattlers;
   weights << relative_weights(d.pressure, pressure_alone),
       relative_weights(d.coordination, coordination_alone),
       relative_weights(d.rattlers, rattler_alone);
   start << pressure_alone.value, coordination_alone.value, rattler_alone.value;
-  NamedFit fit{"compression_branch",
-               "P* = p0 F_v/(g3 nu_c) " +
-                   (beta == 1.0 ? std::string("x") : "x^" + format_number(beta)) +
-                   " (1 - gamma_p x) (integral of Eq. (B)); "
-                   "C* = C0 + C1 (nu/nu_c - 1)^alpha; phi_r = phi_c exp(-phi_v (nu/nu_c - 1))",
-               d.description,
-               fit_nonlinear({s.source + ": P*, C*, phi_r vs nu on the compression branch",
-                              {"p0", "gamma_p", "nu_c", "C0", "C1", "alpha", "phi_c", "phi_v"},
-                              start,
-                              stacked,
-                              weights,
-                              [&](const VectorXd& p) {
-                                VectorXd out(3 * n);
-                                out << pressure_model(p[0], p[1], p[2]),
-                                    coordination_model(p[3], p[4], p[5], p[2]),
-                                    rattler_model(p[6], p[7], p[2]);
-                                return out;
-                              }}),
-               {}};
+  return {"compression_branch",
+          "P* = p0 F_v/(g3 nu_c) " +
+              (b.beta == 1.0 ? std::string("x") : "x^" + format_number(b.beta)) +
+              " (1 - gamma_p x) (integral of Eq. (B)); "
+              "C* = C0 + C1 (nu/nu_c - 1)^alpha; phi_r = phi_c exp(-phi_v (nu/nu_c - 1))",
+          d.description,
+          fit_nonlinear({b.source + ": P*, C*, phi_r vs nu on the compression branch",
+                         {"p0", "gamma_p", "nu_c", "C0", "C1", "alpha", "phi_c", "phi_v"},
+                         start,
+                         stacked,
+                         weights,
+                         [&](const VectorXd& p) {
+                           VectorXd out(3 * n);
+                           out << b.pressure(p[0], p[1], p[2]),
+                               b.coordination(p[3], p[4], p[5], p[2]), b.rattlers(p[6], p[7], p[2]);
+                           return out;
+                         }}),
+          {}};
+}
+
+CompressionRelations fit_compression(const SourcedSeries& s, const CalibrationOptions& options,
+                                     Calibration& calibration) {
+  CompressionData rows = read_compression(s, options, calibration);
+  const double g3 = isotropic_fabric_scale(s.source, rows, options, calibration);
+  CompressionBranch branch{std::move(rows), s.source, g3, options.pressure_exponent};
+  // The three relations share nu_c; each is first fitted alone (P* determines
+  // nu_c, where it vanishes), then all together so that the uncertainty of
+  // nu_c enters the errors of C0, C1, alpha, phi_c, phi_v.
+  const FitResult pressure_alone = fit_pressure_above_jamming(branch, calibration);
+  const double nu_c = pressure_alone["nu_c"];
+  const VectorXd y = branch.rows.nu.array() / nu_c - 1.0;
+  const FitResult coordination_alone = fit_coordination_alone(branch, nu_c, y);
+  const FitResult rattler_alone = fit_rattlers_alone(branch, nu_c, y);
+  const NamedFit fit =
+      fit_compression_jointly(branch, pressure_alone, coordination_alone, rattler_alone);
   const FitResult& r = fit.result;
+  CompressionRelations relations;
   relations.jamming_volume_fraction = r["nu_c"];
   relations.coordination_at_jamming = r["C0"];
   relations.coordination_growth = r["C1"];
   relations.coordination_exponent = r["alpha"];
   relations.rattlers_at_jamming = r["phi_c"];
   relations.rattler_decay = r["phi_v"];
+  relations.g3 = g3;
   calibration.fits.push_back(fit);
   return relations;
 }
+
 struct ModuliData {
   VectorXd strain, nu, fabric, deviatoric_fabric, deviatoric_stress, bulk, first, second, shear;
   // The components along the shear path, dev(Q):H0/|H0| (measures/invariants), of the fabric and
@@ -493,99 +538,98 @@ ModuliData read_moduli(const std::vector<SourcedSeries>& tables) {
           description + " (" + std::to_string(bulk.size()) + " rows)"};
 }
 
-void fit_moduli(const std::vector<SourcedSeries>& tables,
-                const std::optional<CompressionRelations>& compression,
-                const CalibrationOptions& options, Calibration& calibration) {
-  const ModuliData d = read_moduli(tables);
-  const std::string what = "moduli tables (" + d.description + ")";
-  ModelParameters& model = calibration.model;
-  const bool fixed_inputs = options.mode != CalibrationMode::free;
-  // nu_c of Eq. (B): the paper's (footnote 5: "We use a similar nu_c = 0.658 here"), ours (the
-  // compression branch's), or fitted.
-  std::optional<double> bulk_jamming;
-  if (compression && options.mode == CalibrationMode::paper)
-    bulk_jamming = paper_value("nu_c").value;
-  else if (compression && options.mode == CalibrationMode::ours)
-    bulk_jamming = compression->jamming_volume_fraction;
-
-  if (compression) {
-    require_several_volume_fractions(d.nu, what + ", bulk modulus Eq. (B)");
-    // d ln F_v / d(-eps_v) from the compression relations (analytic): the
-    // probed states lie on one nu each, so the data alone give no derivative.
-    VectorXd slope(d.nu.size());
-    for (Eigen::Index i = 0; i < d.nu.size(); ++i) {
-      slope[i] = isotropic_fabric_log_slope(*compression, d.nu[i]);
-      if (!std::isfinite(slope[i]))
-        throw Error(what + ": row " + std::to_string(i) + " at volume fraction " +
-                    format_number(d.nu[i]) + " is not above the compression branch's nu_c = " +
-                    format_number(compression->jamming_volume_fraction) +
-                    ", where Eq. (Fveqn) is defined");
-    }
-    const double g3 = compression->g3, beta = options.pressure_exponent;
-    const auto bulk_model = [&](const VectorXd& p) {
-      const BulkParameters b{p[0], p[1], p[2], g3, beta};
-      VectorXd out(d.nu.size());
-      for (Eigen::Index i = 0; i < d.nu.size(); ++i)
-        out[i] = bulk_modulus(b, d.fabric[i], d.nu[i], slope[i]);
-      return out;
-    };
-    // Linear in p0 and p0 gamma_p once nu_c is set: the start of the fit, from the best nu_c on a
-    // grid below the rows when nu_c is free.
-    const auto linear_start = [&](double nu_c) {
-      Eigen::MatrixXd design(d.nu.size(), 2);
-      for (Eigen::Index i = 0; i < d.nu.size(); ++i) {
-        const double x = strain_from_jamming(d.nu[i], nu_c);
-        const double scale = d.fabric[i] / (g3 * nu_c);
-        const double growth = strain_power(x, beta) / x;  // x^(beta - 1)
-        design(i, 0) = scale * growth * (beta + x * slope[i]);
-        design(i, 1) = -scale * growth * ((beta + 1) * x + x * x * slope[i]);
-      }
-      const LinearSolution linear = solve_linear(design, d.bulk);
-      const double p0 = linear.coefficients[0];
-      return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)),
-                       linear.rss};
-    };
-    if (bulk_jamming && !(d.nu.minCoeff() > *bulk_jamming))
-      throw Error(what +
-                  ": the probed states reach down to nu = " + format_number(d.nu.minCoeff()) +
-                  ", not above nu_c = " + format_number(*bulk_jamming) + " of Eq. (B)");
-    const VectorXd initial =
-        bulk_jamming
-            ? linear_start(*bulk_jamming).first
-            : best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), linear_start);
-    const FitProblem problem{what + ": B vs F_v, nu (Eq. (B))",
-                             {"p0", "gamma_p", "nu_c"},
-                             initial,
-                             d.bulk,
-                             {},
-                             bulk_model};
-    std::string equation = beta == 1.0
-                               ? std::string("Eq. (B)")
-                               : "Eq. (B) for P* ~ x^" + format_number(beta) + " (--scene's law)";
-    if (bulk_jamming)
-      equation += std::string(", nu_c = ") + format_number(*bulk_jamming) +
-                  (options.mode == CalibrationMode::paper ? " (the paper's)"
-                                                          : " (the compression branch's)") +
-                  " and g3 = " + format_number(g3) + " held";
-    NamedFit fit{column::bulk_modulus,
-                 equation,
-                 d.description,
-                 bulk_jamming ? fit_holding(problem, {"nu_c"}) : fit_nonlinear(problem),
-                 {}};
-    model.bulk = BulkParameters{fit.result["p0"], fit.result["gamma_p"],
-                                bulk_jamming ? *bulk_jamming : fit.result["nu_c"], g3, beta};
-    calibration.fits.push_back(fit);
-  } else {
-    calibration.notes.push_back(
-        std::string(column::bulk_modulus.name) +
-        " (Eq. (B)) not fitted: it needs d ln F_v / d(-eps_v) from the compression branch "
-        "(--compression)");
+// d ln F_v / d(-eps_v) at every probed state from the compression relations (analytic): the
+// probed states lie on one nu each, so the data alone give no derivative.
+VectorXd fabric_log_slopes(const ModuliData& d, const std::string& what,
+                           const CompressionRelations& compression) {
+  VectorXd slope(d.nu.size());
+  for (Eigen::Index i = 0; i < d.nu.size(); ++i) {
+    slope[i] = isotropic_fabric_log_slope(compression, d.nu[i]);
+    if (!std::isfinite(slope[i]))
+      throw Error(what + ": row " + std::to_string(i) + " at volume fraction " +
+                  format_number(d.nu[i]) + " is not above the compression branch's nu_c = " +
+                  format_number(compression.jamming_volume_fraction) +
+                  ", where Eq. (Fveqn) is defined");
   }
+  return slope;
+}
 
-  // F_dev and sigma*_dev of Eqs. (A_1), (A_2), (G): in modes paper and ours their components
-  // along the shear path, the reading of the probes' delta sigma*_dev, where the tables hold the
-  // tensors; the magnitude Fsgn sqrt(2 J2) otherwise (and in mode free). At small N the
-  // magnitude carries the preparation's random anisotropy off the path (docs/model.md).
+// Eq. (B) over all probed states; nu_c held at bulk_jamming where given.
+void fit_bulk_modulus(const ModuliData& d, const std::string& what,
+                      const CompressionRelations& compression,
+                      const std::optional<double>& bulk_jamming, const CalibrationOptions& options,
+                      Calibration& calibration) {
+  require_several_volume_fractions(d.nu, what + ", bulk modulus Eq. (B)");
+  const VectorXd slope = fabric_log_slopes(d, what, compression);
+  const double g3 = compression.g3, beta = options.pressure_exponent;
+  const auto bulk_model = [&](const VectorXd& p) {
+    const BulkParameters b{p[0], p[1], p[2], g3, beta};
+    VectorXd out(d.nu.size());
+    for (Eigen::Index i = 0; i < d.nu.size(); ++i)
+      out[i] = bulk_modulus(b, d.fabric[i], d.nu[i], slope[i]);
+    return out;
+  };
+  // Linear in p0 and p0 gamma_p once nu_c is set: the start of the fit, from the best nu_c on a
+  // grid below the rows when nu_c is free.
+  const auto linear_start = [&](double nu_c) {
+    Eigen::MatrixXd design(d.nu.size(), 2);
+    for (Eigen::Index i = 0; i < d.nu.size(); ++i) {
+      const double x = strain_from_jamming(d.nu[i], nu_c);
+      const double scale = d.fabric[i] / (g3 * nu_c);
+      const double growth = strain_power(x, beta) / x;  // x^(beta - 1)
+      design(i, 0) = scale * growth * (beta + x * slope[i]);
+      design(i, 1) = -scale * growth * ((beta + 1) * x + x * x * slope[i]);
+    }
+    const LinearSolution linear = solve_linear(design, d.bulk);
+    const double p0 = linear.coefficients[0];
+    return std::pair{VectorXd(Eigen::Vector3d(p0, linear.coefficients[1] / p0, nu_c)), linear.rss};
+  };
+  if (bulk_jamming && !(d.nu.minCoeff() > *bulk_jamming))
+    throw Error(what + ": the probed states reach down to nu = " + format_number(d.nu.minCoeff()) +
+                ", not above nu_c = " + format_number(*bulk_jamming) + " of Eq. (B)");
+  const VectorXd initial =
+      bulk_jamming
+          ? linear_start(*bulk_jamming).first
+          : best_candidate(linear_grid(0.5, d.nu.minCoeff() * (1 - 1e-6), 200), linear_start);
+  const FitProblem problem{what + ": B vs F_v, nu (Eq. (B))",
+                           {"p0", "gamma_p", "nu_c"},
+                           initial,
+                           d.bulk,
+                           {},
+                           bulk_model};
+  std::string equation = beta == 1.0
+                             ? std::string("Eq. (B)")
+                             : "Eq. (B) for P* ~ x^" + format_number(beta) + " (--scene's law)";
+  if (bulk_jamming)
+    equation += std::string(", nu_c = ") + format_number(*bulk_jamming) +
+                (options.mode == CalibrationMode::paper ? " (the paper's)"
+                                                        : " (the compression branch's)") +
+                " and g3 = " + format_number(g3) + " held";
+  NamedFit fit{column::bulk_modulus,
+               equation,
+               d.description,
+               bulk_jamming ? fit_holding(problem, {"nu_c"}) : fit_nonlinear(problem),
+               {}};
+  calibration.model.bulk =
+      BulkParameters{fit.result["p0"], fit.result["gamma_p"],
+                     bulk_jamming ? *bulk_jamming : fit.result["nu_c"], g3, beta};
+  calibration.fits.push_back(fit);
+}
+
+// F_dev and sigma*_dev of Eqs. (A_1), (A_2), (G) as the fits read them.
+struct DeviatoricReading {
+  bool along_path = false;
+  const VectorXd& fabric;
+  const VectorXd& stress;
+  std::string text;  // " along the path" or empty, for the fits' descriptions
+};
+
+// F_dev and sigma*_dev of Eqs. (A_1), (A_2), (G): in modes paper and ours their components
+// along the shear path, the reading of the probes' delta sigma*_dev, where the tables hold the
+// tensors; the magnitude Fsgn sqrt(2 J2) otherwise (and in mode free). At small N the
+// magnitude carries the preparation's random anisotropy off the path (docs/model.md).
+DeviatoricReading deviatoric_reading(const ModuliData& d, const std::string& what,
+                                     bool fixed_inputs, Calibration& calibration) {
   const bool path = fixed_inputs && d.path_fabric.size() == d.bulk.size();
   if (fixed_inputs && !path)
     calibration.notes.push_back(
@@ -593,15 +637,21 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
         " ..., " + column::stress_xx.name + " ..., " + column::stiffness_scale.name +
         "); a_I, a_II and g_I read the magnitudes F_dev and sigma*_dev instead of the path "
         "components");
-  const VectorXd& fabric_dev = path ? d.path_fabric : d.deviatoric_fabric;
-  const VectorXd& stress_dev = path ? d.path_stress : d.deviatoric_stress;
-  const std::string reading = path ? " along the path" : "";
+  return {path, path ? d.path_fabric : d.deviatoric_fabric,
+          path ? d.path_stress : d.deviatoric_stress, path ? " along the path" : ""};
+}
+
+// a_I of Eq. (A_1) and a_II of Eq. (A_2) with F_dev as `reading` reads it; along the path, the
+// fits with the magnitude beside them, for the table only.
+void fit_anisotropy_moduli(const ModuliData& d, const std::string& what,
+                           const DeviatoricReading& reading, Calibration& calibration) {
   const auto fit_anisotropy = [&](const Column& name, const std::string& coefficient,
                                   const std::string& equation, const VectorXd& modulus,
                                   bool magnitude) {
-    const VectorXd& fabric = magnitude ? d.deviatoric_fabric : fabric_dev;
-    const std::string how = magnitude || !path ? " with F_dev = Fsgn sqrt(2 J2)"
-                                               : " with F_dev along the path, dev(F):H0/|H0|";
+    const VectorXd& fabric = magnitude ? d.deviatoric_fabric : reading.fabric;
+    const std::string how = magnitude || !reading.along_path
+                                ? " with F_dev = Fsgn sqrt(2 J2)"
+                                : " with F_dev along the path, dev(F):H0/|H0|";
     NamedFit fit{std::string(name.name) + (magnitude ? kMagnitudeSuffix : ""),
                  equation + how,
                  d.description,
@@ -612,85 +662,141 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
     calibration.fits.push_back(fit);
     return fit.result[coefficient];
   };
+  ModelParameters& model = calibration.model;
   model.a_I = fit_anisotropy(column::first_anisotropy_modulus, "a_I", "Eq. (A_1)", d.first, false);
   model.a_II =
       fit_anisotropy(column::second_anisotropy_modulus, "a_II", "Eq. (A_2)", d.second, false);
-  if (path) {  // the magnitude reading beside it, for the table only
+  if (reading.along_path) {
     fit_anisotropy(column::first_anisotropy_modulus, "a_I", "Eq. (A_1)", d.first, true);
     fit_anisotropy(column::second_anisotropy_modulus, "a_II", "Eq. (A_2)", d.second, true);
   }
+}
 
-  // The paper fits Eq. (iso_GB) to the near-isotropic states, then g_I of
-  // Eq. (G) with (G/B)_ini fixed (Fig. shear_all c, d). Those two steps start a
-  // joint fit of Eq. (G) over all states: states with eps_dev <= 0.0065 already
-  // carry a small sigma*_dev F_dev, which biases the first step otherwise. In modes paper and
-  // ours F_v^min is the jamming fabric, held: five nearly isotropic states determine the curve
-  // of Eq. (iso_GB), not its three parameters each.
-  // F_v^min: the jamming fabric with the calibration's g3 and nu_c (the paper's in mode paper) and
-  // C0, phi_c of the compression branch.
-  std::optional<double> fabric_min;
+// The parameters of Eqs. (iso_GB) and (G) in the order of ShearModulusParameters; the first
+// three are those of Eq. (iso_GB).
+const std::vector<std::string> kShearModulusNames{"ratio_max", "fabric_min", "fabric_scale", "g_I"};
+const std::vector<std::string> kInitialRatioNames(kShearModulusNames.begin(),
+                                                  kShearModulusNames.begin() + 3);
+
+// G/B of Eq. (G) with (G/B)_ini of Eq. (iso_GB) at every row, for the parameters p (in the order
+// of kShearModulusNames; g_I = 0 when p holds the first three only).
+VectorXd shear_to_bulk_ratios(const VectorXd& p, const VectorXd& fabric,
+                              const VectorXd& stress_fabric) {
+  const ShearModulusParameters g{p[0], p[1], p[2], p.size() > 3 ? p[3] : 0.0};
+  VectorXd out(fabric.size());
+  for (Eigen::Index i = 0; i < fabric.size(); ++i)
+    out[i] = octahedral_shear_modulus(g, 1.0, fabric[i], stress_fabric[i], 1.0);
+  return out;
+}
+
+// F_v^min of Eq. (iso_GB), held in modes paper and ours: the jamming fabric with the
+// calibration's g3 and nu_c (the paper's in mode paper) and C0, phi_c of the compression branch.
+// None where it is fitted.
+std::optional<double> held_fabric_min(const std::optional<CompressionRelations>& compression,
+                                      const std::optional<double>& bulk_jamming, bool fixed_inputs,
+                                      const std::string& what, Calibration& calibration) {
   if (fixed_inputs && compression)
-    fabric_min =
-        jamming_fabric(*compression, bulk_jamming.value_or(compression->jamming_volume_fraction));
-  else if (fixed_inputs)
+    return jamming_fabric(*compression,
+                          bulk_jamming.value_or(compression->jamming_volume_fraction));
+  if (fixed_inputs)
     calibration.notes.push_back(what +
                                 ": F_v^min of Eq. (iso_GB) fitted, not the jamming fabric: that "
                                 "needs the compression branch (--compression)");
-  const VectorXd ratio = d.shear.array() / d.bulk.array();
-  const VectorXd product = stress_dev.array() * fabric_dev.array();
+  return std::nullopt;
+}
+
+// The near-isotropic states that Eq. (iso_GB) is fitted to: |eps_dev| <= initial_strain_limit.
+struct InitialStates {
+  VectorXd fabric, ratio;  // F_v and G/B
+  std::string what;        // names them in errors and fits
+};
+
+InitialStates initial_states(const ModuliData& d, const VectorXd& ratio, const std::string& what,
+                             const std::optional<double>& fabric_min,
+                             const CalibrationOptions& options) {
   std::vector<bool> initial_rows(static_cast<std::size_t>(d.strain.size()));
   for (Eigen::Index i = 0; i < d.strain.size(); ++i)
     initial_rows[static_cast<std::size_t>(i)] =
         std::abs(d.strain[i]) <= options.initial_strain_limit;
-  const VectorXd fabric0 = rows_where(d.fabric, initial_rows);
-  const VectorXd ratio0 = rows_where(ratio, initial_rows);
-  const std::string what0 =
-      what + ", " + std::to_string(fabric0.size()) +
-      " states with |eps_dev| <= " + format_number(options.initial_strain_limit);
-  require_several_volume_fractions(rows_where(d.nu, initial_rows), what0 + ", Eq. (iso_GB)");
-  if (fabric_min && !(fabric0.minCoeff() > *fabric_min))
-    throw Error(what0 + ": F_v reaches down to " + format_number(fabric0.minCoeff()) +
+  InitialStates states{rows_where(d.fabric, initial_rows), rows_where(ratio, initial_rows), {}};
+  states.what = what + ", " + std::to_string(states.fabric.size()) +
+                " states with |eps_dev| <= " + format_number(options.initial_strain_limit);
+  require_several_volume_fractions(rows_where(d.nu, initial_rows), states.what + ", Eq. (iso_GB)");
+  if (fabric_min && !(states.fabric.minCoeff() > *fabric_min))
+    throw Error(states.what + ": F_v reaches down to " + format_number(states.fabric.minCoeff()) +
                 ", not above the jamming fabric F_v^min = " + format_number(*fabric_min));
-  const auto ratio_model = [](const VectorXd& p, const VectorXd& fabric,
-                              const VectorXd& stress_fabric) {
-    const ShearModulusParameters g{p[0], p[1], p[2], p.size() > 3 ? p[3] : 0.0};
-    VectorXd out(fabric.size());
-    for (Eigen::Index i = 0; i < fabric.size(); ++i)
-      out[i] = octahedral_shear_modulus(g, 1.0, fabric[i], stress_fabric[i], 1.0);
-    return out;
-  };
+  return states;
+}
+
+// The start of the Eq. (iso_GB) fit: the best F_v^min (held, or on a grid below the states) and
+// F_v^alpha on a grid, (G/B)_max linear there.
+VectorXd initial_ratio_start(const InitialStates& states, const std::optional<double>& fabric_min) {
   std::vector<std::pair<double, double>> candidates;
   const std::vector<double> lows =
       fabric_min ? std::vector<double>{*fabric_min}
-                 : linear_grid(fabric0.minCoeff() - 5.0, fabric0.minCoeff() - 1e-3, 40);
+                 : linear_grid(states.fabric.minCoeff() - 5.0, states.fabric.minCoeff() - 1e-3, 40);
   for (double low : lows)
     for (double scale : log_grid(0.05, 50.0, 40)) candidates.emplace_back(low, scale);
-  const VectorXd initial = best_candidate(candidates, [&](const std::pair<double, double>& c) {
-    Eigen::MatrixXd design(fabric0.size(), 1);
-    design.col(0) = 1.0 - (-(fabric0.array() - c.first) / c.second).exp();
-    const LinearSolution linear = solve_linear(design, ratio0);
+  return best_candidate(candidates, [&](const std::pair<double, double>& c) {
+    Eigen::MatrixXd design(states.fabric.size(), 1);
+    design.col(0) = 1.0 - (-(states.fabric.array() - c.first) / c.second).exp();
+    const LinearSolution linear = solve_linear(design, states.ratio);
     return std::pair{VectorXd(Eigen::Vector3d(linear.coefficients[0], c.first, c.second)),
                      linear.rss};
   });
-  const VectorXd no_product = VectorXd::Zero(fabric0.size());
+}
+
+// Eq. (G) with (G/B)_ini of Eq. (iso_GB) over all states from `start`, the parameters `held` kept
+// there: the calibration's shear modulus. `problem` names the data in errors.
+void fit_shear_modulus_jointly(const ModuliData& d, const std::string& problem,
+                               const std::string& equation, const VectorXd& start,
+                               const VectorXd& ratio, const VectorXd& product,
+                               const std::set<std::string>& held, Calibration& calibration) {
+  NamedFit fit{
+      column::octahedral_shear_modulus,
+      equation,
+      d.description,
+      fit_holding({problem,
+                   kShearModulusNames,
+                   start,
+                   ratio,
+                   {},
+                   [&](const VectorXd& p) { return shear_to_bulk_ratios(p, d.fabric, product); }},
+                  held),
+      {}};
+  const VectorXd p = full_values(kShearModulusNames, start, fit.result);
+  calibration.model.shear_modulus = ShearModulusParameters{p[0], p[1], p[2], p[3]};
+  calibration.fits.push_back(fit);
+}
+
+// The paper fits Eq. (iso_GB) to the near-isotropic states, then g_I of
+// Eq. (G) with (G/B)_ini fixed (Fig. shear_all c, d). Those two steps start a
+// joint fit of Eq. (G) over all states: states with eps_dev <= 0.0065 already
+// carry a small sigma*_dev F_dev, which biases the first step otherwise. In modes paper and
+// ours F_v^min is the jamming fabric, held: five nearly isotropic states determine the curve
+// of Eq. (iso_GB), not its three parameters each.
+void fit_shear_modulus(const ModuliData& d, const std::string& what,
+                       const DeviatoricReading& reading, const std::optional<double>& fabric_min,
+                       const CalibrationOptions& options, Calibration& calibration) {
+  const VectorXd ratio = d.shear.array() / d.bulk.array();
+  const VectorXd product = reading.stress.array() * reading.fabric.array();
+  const InitialStates states = initial_states(d, ratio, what, fabric_min, options);
+  const VectorXd initial = initial_ratio_start(states, fabric_min);
+  const VectorXd no_product = VectorXd::Zero(states.fabric.size());
   std::set<std::string> held;
   if (fabric_min) held.insert("fabric_min");
   const std::string held_text =
       fabric_min ? "; F_v^min = " + format_number(*fabric_min) + " held (the jamming fabric)" : "";
-  const std::vector<std::string> shear_names{"ratio_max", "fabric_min", "fabric_scale", "g_I"};
-  const auto shear_modulus_of = [&](const FitResult& r, const VectorXd& start) {
-    const VectorXd p = full_values(shear_names, start, r);
-    return ShearModulusParameters{p[0], p[1], p[2], p[3]};
-  };
   FitResult iso;
   try {
-    iso = fit_holding({what0 + ": (G/B)_ini vs F_v (Eq. (iso_GB))",
-                       {"ratio_max", "fabric_min", "fabric_scale"},
-                       initial,
-                       ratio0,
-                       {},
-                       [&](const VectorXd& p) { return ratio_model(p, fabric0, no_product); }},
-                      held);
+    iso = fit_holding(
+        {states.what + ": (G/B)_ini vs F_v (Eq. (iso_GB))",
+         kInitialRatioNames,
+         initial,
+         states.ratio,
+         {},
+         [&](const VectorXd& p) { return shear_to_bulk_ratios(p, states.fabric, no_product); }},
+        held);
   } catch (const Error& degenerate) {
     // Few, scattered initial states (small N) need not show the saturation of Eq. (iso_GB):
     // F_v^min and F_v^alpha are then held at the best values of the grid search and only
@@ -702,44 +808,52 @@ void fit_moduli(const std::vector<SourcedSeries>& tables,
                                 " held at the grid-search values, only (G/B)_max and g_I fitted");
     VectorXd start(4);
     start << initial, 0.0;
-    NamedFit fit{
-        column::octahedral_shear_modulus,
-        "Eq. (G) with (G/B)_ini from Eq. (iso_GB); F_v^min, F_v^alpha held (see notes)",
-        d.description,
-        fit_holding({what + ": G/B vs sigma*_dev F_dev" + reading + ", F_v^min and F_v^alpha held",
-                     shear_names,
-                     start,
-                     ratio,
-                     {},
-                     [&](const VectorXd& p) { return ratio_model(p, d.fabric, product); }},
-                    {"fabric_min", "fabric_scale"}),
-        {}};
-    model.shear_modulus = shear_modulus_of(fit.result, start);
-    calibration.fits.push_back(fit);
+    fit_shear_modulus_jointly(
+        d, what + ": G/B vs sigma*_dev F_dev" + reading.text + ", F_v^min and F_v^alpha held",
+        "Eq. (G) with (G/B)_ini from Eq. (iso_GB); F_v^min, F_v^alpha held (see notes)", start,
+        ratio, product, {"fabric_min", "fabric_scale"}, calibration);
     return;
   }
-  const VectorXd iso_full = full_values({"ratio_max", "fabric_min", "fabric_scale"}, initial, iso);
+  const VectorXd iso_full = full_values(kInitialRatioNames, initial, iso);
   const VectorXd reduction =
-      ratio_model(iso_full, d.fabric, VectorXd::Zero(d.fabric.size())) - ratio;
+      shear_to_bulk_ratios(iso_full, d.fabric, VectorXd::Zero(d.fabric.size())) - ratio;
   const FitResult g_I =
-      fit_proportional(what + ": (G/B)_ini - G/B vs sigma*_dev F_dev" + reading + " (Eq. (G))",
+      fit_proportional(what + ": (G/B)_ini - G/B vs sigma*_dev F_dev" + reading.text + " (Eq. (G))",
                        "g_I", product, reduction);
   VectorXd start(4);
   start << iso_full, g_I.value;
-  NamedFit fit{
-      column::octahedral_shear_modulus,
-      "Eq. (G) with (G/B)_ini from Eq. (iso_GB)" + held_text,
-      d.description,
-      fit_holding({what + ": G/B vs F_v and sigma*_dev F_dev" + reading + " (Eqs. (iso_GB), (G))",
-                   shear_names,
-                   start,
-                   ratio,
-                   {},
-                   [&](const VectorXd& p) { return ratio_model(p, d.fabric, product); }},
-                  held),
-      {}};
-  model.shear_modulus = shear_modulus_of(fit.result, start);
-  calibration.fits.push_back(fit);
+  fit_shear_modulus_jointly(
+      d, what + ": G/B vs F_v and sigma*_dev F_dev" + reading.text + " (Eqs. (iso_GB), (G))",
+      "Eq. (G) with (G/B)_ini from Eq. (iso_GB)" + held_text, start, ratio, product, held,
+      calibration);
+}
+
+void fit_moduli(const std::vector<SourcedSeries>& tables,
+                const std::optional<CompressionRelations>& compression,
+                const CalibrationOptions& options, Calibration& calibration) {
+  const ModuliData d = read_moduli(tables);
+  const std::string what = "moduli tables (" + d.description + ")";
+  const bool fixed_inputs = options.mode != CalibrationMode::free;
+  // nu_c of Eq. (B): the paper's (footnote 5: "We use a similar nu_c = 0.658 here"), ours (the
+  // compression branch's), or fitted.
+  std::optional<double> bulk_jamming;
+  if (compression && options.mode == CalibrationMode::paper)
+    bulk_jamming = paper_value("nu_c").value;
+  else if (compression && options.mode == CalibrationMode::ours)
+    bulk_jamming = compression->jamming_volume_fraction;
+
+  if (compression)
+    fit_bulk_modulus(d, what, *compression, bulk_jamming, options, calibration);
+  else
+    calibration.notes.push_back(
+        std::string(column::bulk_modulus.name) +
+        " (Eq. (B)) not fitted: it needs d ln F_v / d(-eps_v) from the compression branch "
+        "(--compression)");
+  const DeviatoricReading reading = deviatoric_reading(d, what, fixed_inputs, calibration);
+  fit_anisotropy_moduli(d, what, reading, calibration);
+  const std::optional<double> fabric_min =
+      held_fabric_min(compression, bulk_jamming, fixed_inputs, what, calibration);
+  fit_shear_modulus(d, what, reading, fabric_min, options, calibration);
 }
 
 FitResult fit_growth(const VectorXd& strain, const VectorXd& values, const std::string& what,
