@@ -159,24 +159,28 @@ std::string describe(const PathSegment& segment) {
          (segment.strain > 0 ? "+" : "") + format_number(segment.strain);
 }
 
-std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState& initial,
-                                      const std::vector<PathSegment>& path) {
-  const IncrementalParameters& p = model.parameters();
-  const IntegrationOptions& options = model.options();
-  const double lowest_nu = lowest_volume_fraction(p);
-  const std::string domain = "the fitted nu_c = " + format_number(lowest_nu) +
-                             " (compression branch " +
-                             format_number(p.compression.jamming_volume_fraction) + ", Eq. (B) " +
-                             format_number(p.bulk.jamming_volume_fraction) + ")";
-  // Below jamming C* = C0 + C1 (nu/nu_c - 1)^alpha has no real value: no moduli, no model.
-  if (!(initial.volume_fraction > lowest_nu))
-    throw Error("initial state: volume fraction nu = " + format_number(initial.volume_fraction) +
-                ", expected above " + domain +
-                ": the model describes jammed states only (--volume-fraction or --in)");
-  require_valid(initial, "initial state");
+namespace {
 
-  // Every segment's output points are counted before any work, so an absurd amount is refused
-  // at once instead of overflowing the step count.
+// The volume fractions where the model has moduli, above the larger nu_c, as errors name them.
+struct JammedRange {
+  double lowest_volume_fraction = 0;
+  std::string text;  // "the fitted nu_c = ... (compression branch ..., Eq. (B) ...)"
+
+  // Whether the integrated variables y lie inside: nu above the range's bottom and P* > 0.
+  bool holds(const Vector& y) const { return std::exp(y[3]) > lowest_volume_fraction && y[0] > 0; }
+};
+
+JammedRange jammed_range(const IncrementalParameters& p) {
+  const double lowest_nu = lowest_volume_fraction(p);
+  return {lowest_nu, "the fitted nu_c = " + format_number(lowest_nu) + " (compression branch " +
+                         format_number(p.compression.jamming_volume_fraction) + ", Eq. (B) " +
+                         format_number(p.bulk.jamming_volume_fraction) + ")"};
+}
+
+// Every segment's output points are counted before any work, so an absurd amount is refused
+// at once instead of overflowing the step count.
+void require_output_points_within_limit(const std::vector<PathSegment>& path,
+                                        const IntegrationOptions& options) {
   for (std::size_t k = 0; k < path.size(); ++k) {
     const double points = std::ceil(std::abs(path[k].strain) * options.steps_per_unit_strain);
     if (!(points <= options.max_output_points))
@@ -187,11 +191,86 @@ std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState&
                   format_number(options.max_output_points) +
                   " (expected a smaller amount or fewer steps per unit strain)");
   }
+}
 
+// The Heun-Euler estimate of a step's local error: the largest over the variables, relative to
+// the tolerance and to max(|y|, scale); the step is accepted at relative <= 1.
+struct LocalError {
+  double relative = 0;
+  bool finite = true;  // no variable's estimate is NaN or infinite
+};
+
+// Heun's method along a path with the error control of IntegrationOptions::tolerance: the
+// integrated variables, the step that the control tries next, and the count of steps against
+// IntegrationOptions::max_steps.
+class HeunIntegration {
+ public:
+  HeunIntegration(const IncrementalModel& model, JammedRange range, const ModelState& initial)
+      : model_(model), options_(model.options()), range_(std::move(range)), y_(to_vector(initial)) {
+    const ShearEvolution& evolution = model.parameters().evolution;
+    scale_ << std::abs(initial.scaled_pressure),
+        std::abs(initial.scaled_pressure) * evolution.stress_ratio_max,
+        evolution.deviatoric_fabric_max, 1.0, 1.0;
+  }
+
+  ModelState state() const { return to_state(y_); }
+
+  // Each segment's first step is its output step.
+  void start_segment(double output_step) { step_ = output_step; }
+
+  // Advances the state by output_step of the segment's strain magnitude (sign: its direction)
+  // in as many steps as the error control needs; `where` names the position in errors.
+  void advance(const PathSegment& segment, int sign, double output_step, const std::string& where) {
+    double done = 0;
+    while (done < output_step) {
+      if (++heun_steps_ > options_.max_steps)
+        throw Error(where + ": more than " + std::to_string(options_.max_steps) +
+                    " integration steps in all (expected a shorter path, fewer "
+                    "--steps-per-unit-strain or a looser --tolerance)");
+      const double h = std::min(step_, output_step - done);
+      const bool smallest_step = !(h > 1e-12 * output_step);
+      // Heun (explicit trapezoidal rule, order 2); its difference to the
+      // Euler predictor estimates the local error.
+      const Vector k1 = rate(y_, segment, sign);
+      const Vector predictor = y_ + h * k1;
+      // A volumetric leg that would carry the predictor out of the jammed range: the step is
+      // shortened (the rates have no value there); if the state itself is at the edge, the
+      // segment unjams it.
+      if (!range_.holds(predictor)) {
+        if (smallest_step) fail_unjamming(where);
+        step_ = 0.5 * h;
+        continue;
+      }
+      const Vector k2 = rate(predictor, segment, sign);
+      const Vector next = y_ + 0.5 * h * (k1 + k2);
+      const LocalError error = local_error(h, k1, k2);
+      const bool next_outside = !range_.holds(next);
+      if (!next.allFinite() || !error.finite || !(error.relative <= 1.0) || next_outside) {
+        if (next_outside && smallest_step) fail_unjamming(where);
+        if (smallest_step || options_.tolerance == 0)
+          throw Error(where +
+                      ": the step cannot be made small enough for a finite, accurate "
+                      "state (step " +
+                      format_number(h) + ")");
+        step_ = h * (error.finite && std::isfinite(error.relative) && error.relative > 0
+                         ? std::max(0.1, 0.9 / std::sqrt(error.relative))
+                         : 0.1);
+        continue;
+      }
+      y_ = next;
+      done += h;
+      if (options_.tolerance > 0 && h == step_)
+        step_ = h * std::min(2.0, error.relative > 0 ? 0.9 / std::sqrt(error.relative) : 2.0);
+      require_valid(to_state(y_), where);
+    }
+  }
+
+ private:
   // Rates with respect to the magnitude of the strain along a segment.
-  const auto rate = [&](const Vector& y, const PathSegment& segment, int sign) {
+  Vector rate(const Vector& y, const PathSegment& segment, int sign) const {
+    const IncrementalParameters& p = model_.parameters();
     const ModelState s = to_state(y);
-    const Eigen::Matrix2d k = model.tangent_stiffness(s);
+    const Eigen::Matrix2d k = model_.tangent_stiffness(s);
     Vector dy = Vector::Zero();
     if (segment.kind == PathSegment::Kind::deviatoric) {
       dy[0] = k(0, 1) * sign;
@@ -199,7 +278,7 @@ std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState&
       // Eq. (delevolutionprop), fabric row: delta F_dev = beta_F F_dev^max S_F delta eps_dev,
       // S_F signed with the direction (docs/model.md).
       dy[2] = p.evolution.fabric_rate * p.evolution.deviatoric_fabric_max *
-              model.fabric_isotropy(s) * sign;
+              model_.fabric_isotropy(s) * sign;
     } else {
       dy[0] = k(0, 0) * sign;
       dy[1] = k(1, 0) * sign;
@@ -207,95 +286,74 @@ std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState&
       dy[4] = isotropic_fabric_log_slope(p.compression, s.volume_fraction) * sign;  // Eq. (Fveqn)
     }
     return dy;
-  };
+  }
 
-  Vector y = to_vector(initial);
-  Vector scale;
-  scale << std::abs(initial.scaled_pressure),
-      std::abs(initial.scaled_pressure) * p.evolution.stress_ratio_max,
-      p.evolution.deviatoric_fabric_max, 1.0, 1.0;
+  LocalError local_error(double h, const Vector& k1, const Vector& k2) const {
+    LocalError error;
+    if (options_.tolerance > 0)
+      for (int i = 0; i < 5; ++i) {
+        const double e = 0.5 * h * std::abs(k2[i] - k1[i]) /
+                         (options_.tolerance * std::max(std::abs(y_[i]), scale_[i]));
+        error.finite = error.finite && std::isfinite(e);
+        error.relative = std::max(error.relative, e);
+      }
+    return error;
+  }
 
+  [[noreturn]] void fail_unjamming(const std::string& where) const {
+    throw Error(where + ": the state unjams (nu = " + format_number(std::exp(y_[3])) +
+                ", P* = " + format_number(y_[0]) + " reaching " + range_.text +
+                " or P* <= 0); the model describes jammed states only (expected a "
+                "smaller amount)");
+  }
+
+  const IncrementalModel& model_;
+  const IntegrationOptions& options_;
+  JammedRange range_;
+  Vector y_;
+  Vector scale_;  // the typical size of each variable, the error control's floor on |y|
+  double step_ = 0;
+  long heun_steps_ = 0;
+};
+
+}  // namespace
+
+std::vector<PathPoint> integrate_path(IncrementalModel& model, const ModelState& initial,
+                                      const std::vector<PathSegment>& path) {
+  const IncrementalParameters& p = model.parameters();
+  JammedRange range = jammed_range(p);
+  // Below jamming C* = C0 + C1 (nu/nu_c - 1)^alpha has no real value: no moduli, no model.
+  if (!(initial.volume_fraction > range.lowest_volume_fraction))
+    throw Error("initial state: volume fraction nu = " + format_number(initial.volume_fraction) +
+                ", expected above " + range.text +
+                ": the model describes jammed states only (--volume-fraction or --in)");
+  require_valid(initial, "initial state");
+  require_output_points_within_limit(path, model.options());
+
+  HeunIntegration integration(model, std::move(range), initial);
   std::vector<PathPoint> points;
   double deviatoric = 0, volumetric = 0;
   const auto record = [&]() {
-    const ModelState s = to_state(y);
+    const ModelState s = integration.state();
     points.push_back({deviatoric, volumetric, s, moduli_at(p, s)});
   };
   record();
-
-  long heun_steps = 0;
   for (std::size_t k = 0; k < path.size(); ++k) {
     const PathSegment& segment = path[k];
     const std::string name =
         "--path segment " + std::to_string(k + 1) + " '" + describe(segment) + "'";
     const int sign = segment.strain > 0 ? 1 : -1;
-    if (segment.kind == PathSegment::Kind::deviatoric) model.set_direction(to_state(y), sign);
+    if (segment.kind == PathSegment::Kind::deviatoric)
+      model.set_direction(integration.state(), sign);
     const double length = std::abs(segment.strain);
-    const auto steps =
-        std::max(1L, static_cast<long>(std::ceil(length * options.steps_per_unit_strain - 1e-9)));
+    const auto steps = std::max(
+        1L, static_cast<long>(std::ceil(length * model.options().steps_per_unit_strain - 1e-9)));
     const double output_step = length / static_cast<double>(steps);
-    double step = output_step;
+    integration.start_segment(output_step);
     for (long n = 0; n < steps; ++n) {
-      double done = 0;
-      while (done < output_step) {
-        const std::string where = name + " at eps_dev = " + format_number(deviatoric) +
-                                  ", 3 eps_v = " + format_number(volumetric);
-        if (++heun_steps > options.max_steps)
-          throw Error(where + ": more than " + std::to_string(options.max_steps) +
-                      " integration steps in all (expected a shorter path, fewer "
-                      "--steps-per-unit-strain or a looser --tolerance)");
-        const double h = std::min(step, output_step - done);
-        // Heun (explicit trapezoidal rule, order 2); its difference to the
-        // Euler predictor estimates the local error.
-        const Vector k1 = rate(y, segment, sign);
-        const Vector predictor = y + h * k1;
-        // A volumetric leg that would carry the predictor out of the jammed range: the step is
-        // shortened (the rates have no value there); if the state itself is at the edge, the
-        // segment unjams it.
-        const bool outside = !(std::exp(predictor[3]) > lowest_nu) || !(predictor[0] > 0);
-        if (outside && !(h > 1e-12 * output_step))
-          throw Error(where + ": the state unjams (nu = " + format_number(std::exp(y[3])) +
-                      ", P* = " + format_number(y[0]) + " reaching " + domain +
-                      " or P* <= 0); the model describes jammed states only (expected a "
-                      "smaller amount)");
-        if (outside) {
-          step = 0.5 * h;
-          continue;
-        }
-        const Vector k2 = rate(predictor, segment, sign);
-        const Vector next = y + 0.5 * h * (k1 + k2);
-        double error = 0;
-        bool error_finite = true;
-        if (options.tolerance > 0)
-          for (int i = 0; i < 5; ++i) {
-            const double e = 0.5 * h * std::abs(k2[i] - k1[i]) /
-                             (options.tolerance * std::max(std::abs(y[i]), scale[i]));
-            error_finite = error_finite && std::isfinite(e);
-            error = std::max(error, e);
-          }
-        const bool next_outside = !(std::exp(next[3]) > lowest_nu) || !(next[0] > 0);
-        if (!next.allFinite() || !error_finite || !(error <= 1.0) || next_outside) {
-          if (next_outside && !(h > 1e-12 * output_step))
-            throw Error(where + ": the state unjams (nu = " + format_number(std::exp(y[3])) +
-                        ", P* = " + format_number(y[0]) + " reaching " + domain +
-                        " or P* <= 0); the model describes jammed states only (expected a "
-                        "smaller amount)");
-          if (!(h > 1e-12 * output_step) || options.tolerance == 0)
-            throw Error(where +
-                        ": the step cannot be made small enough for a finite, accurate "
-                        "state (step " +
-                        format_number(h) + ")");
-          step = h * (error_finite && std::isfinite(error) && error > 0
-                          ? std::max(0.1, 0.9 / std::sqrt(error))
-                          : 0.1);
-          continue;
-        }
-        y = next;
-        done += h;
-        if (options.tolerance > 0 && h == step)
-          step = h * std::min(2.0, error > 0 ? 0.9 / std::sqrt(error) : 2.0);
-        require_valid(to_state(y), where);
-      }
+      integration.advance(segment, sign, output_step,
+                          name + " at eps_dev = " + format_number(deviatoric) +
+                              ", 3 eps_v = " + format_number(volumetric));
       const double advanced = output_step * sign;
       if (segment.kind == PathSegment::Kind::deviatoric)
         deviatoric += advanced;
