@@ -961,12 +961,10 @@ CurveShape curve_shape(const ShearCurve& c, const VectorXd& values, double plate
   return shape;
 }
 
-void fit_shear(const std::vector<SourcedSeries>& series, const CalibrationOptions& options,
-               Calibration& calibration) {
-  ModelParameters& model = calibration.model;
-  const bool over_the_rise = options.mode != CalibrationMode::free;
-  // Mode free: each series alone. Otherwise the series of one volume fraction (within 5e-4, the
-  // realizations) together.
+// The shear series as the fits take them: in mode free each series alone, otherwise the series
+// of one volume fraction (within 5e-4, the realizations) together.
+std::vector<std::vector<ShearCurve>> shear_groups(const std::vector<SourcedSeries>& series,
+                                                  bool over_the_rise) {
   std::vector<std::vector<ShearCurve>> groups;
   for (const auto& s : series) {
     ShearCurve curve = read_shear(s);
@@ -979,67 +977,110 @@ void fit_shear(const std::vector<SourcedSeries>& series, const CalibrationOption
     else
       same->push_back(std::move(curve));
   }
-  for (const auto& group : groups) {
-    const ShearCurve all = mean_curve(group);
-    std::vector<Eigen::Index> rise, whole;
-    for (Eigen::Index i = 0; i < all.strain.size(); ++i) {
-      whole.push_back(i);
-      if (all.strain[i] <= options.rise_strain_limit) rise.push_back(i);
-    }
-    const std::string source =
-        all.source + (group.size() > 1 ? " (mean of " + std::to_string(group.size()) + " series)"
-                                       : std::string());
-    // Over the rise, then, where the rise does not determine the saturation, over the whole series:
-    // a curve that has not bent within the window (rate x window < 2, less than 86 % of the way
-    // to saturation; at N = 1000 a noisy rise can be nearly straight) or a fit that does not
-    // converge leaves the saturation and the rate unidentified, and extrapolates them anywhere.
-    const auto fit_evolution = [&](const std::string& name, const std::string& quantity,
-                                   const VectorXd& values,
-                                   const std::vector<std::string>& parameters) {
-      const std::string equation = quantity + " = " + quantity + "^max - (" + quantity + "^max - " +
-                                   quantity + "^0) exp(-" + parameters[2] + " eps_dev)";
-      const auto over = [&](const std::vector<Eigen::Index>& rows, const std::string& window) {
-        return NamedFit{
-            name, equation + window,
-            source + ", " + std::to_string(rows.size()) + " of " +
-                std::to_string(all.strain.size()) + " rows" + window,
-            fit_growth(all.strain(rows), values(rows),
-                       all.source + ": " + quantity + " vs eps_dev" + window, parameters),
-            all.volume_fraction};
-      };
-      if (!over_the_rise) return over(whole, "");
-      NamedFit fit =
-          over(rise, " (the rise, eps_dev <= " + format_number(options.rise_strain_limit) + ")");
-      const double bend = fit.result.value[2] * options.rise_strain_limit;
-      if (fit.result.flag == FitFlag::not_converged || !(bend >= 2.0)) {
-        calibration.notes.push_back(
-            source + ": " + quantity + " over the rise eps_dev <= " +
-            format_number(options.rise_strain_limit) + " does not determine its saturation (" +
-            parameters[2] + " x window = " + format_number(bend) + ", flag " +
-            to_string(fit.result.flag) + "); fitted over the whole series instead");
-        fit = over(whole, " (the whole series: the rise did not bend, see notes)");
-      }
-      return fit;
-    };
-    const NamedFit stress = fit_evolution("stress_ratio_evolution", "s_dev", all.ratio,
-                                          {"s_dev_max", "s_dev_initial", "beta_s"});
-    const NamedFit structure = fit_evolution("deviatoric_fabric_evolution", "F_dev", all.fabric,
-                                             {"F_dev_max", "F_dev_initial", "beta_F"});
-    const ShearEvolution evolution{all.volume_fraction, stress.result["s_dev_max"],
-                                   structure.result["F_dev_max"], structure.result["beta_F"]};
-    if (over_the_rise)
-      calibration.curves.push_back(
-          {all.volume_fraction, group.size(),
-           curve_shape(all, all.ratio, options.plateau_strain_from, "s_dev"),
-           curve_shape(all, all.fabric, options.plateau_strain_from, "F_dev")});
-    model.evolution.push_back(evolution);
-    calibration.fits.push_back(stress);
-    calibration.fits.push_back(structure);
+  return groups;
+}
+
+// s_dev^max, F_dev^max and beta_F of one group's mean curve, with its shape beside them in
+// modes paper and ours.
+void fit_shear_group(const std::vector<ShearCurve>& group, const CalibrationOptions& options,
+                     Calibration& calibration) {
+  const bool over_the_rise = options.mode != CalibrationMode::free;
+  const ShearCurve all = mean_curve(group);
+  std::vector<Eigen::Index> rise, whole;
+  for (Eigen::Index i = 0; i < all.strain.size(); ++i) {
+    whole.push_back(i);
+    if (all.strain[i] <= options.rise_strain_limit) rise.push_back(i);
   }
-  if (groups.empty()) return;
-  if (groups.size() < options.min_series_for_volume_fraction_fit) {
+  const std::string source =
+      all.source +
+      (group.size() > 1 ? " (mean of " + std::to_string(group.size()) + " series)" : std::string());
+  // Over the rise, then, where the rise does not determine the saturation, over the whole series:
+  // a curve that has not bent within the window (rate x window < 2, less than 86 % of the way
+  // to saturation; at N = 1000 a noisy rise can be nearly straight) or a fit that does not
+  // converge leaves the saturation and the rate unidentified, and extrapolates them anywhere.
+  const auto fit_evolution = [&](const std::string& name, const std::string& quantity,
+                                 const VectorXd& values,
+                                 const std::vector<std::string>& parameters) {
+    const std::string equation = quantity + " = " + quantity + "^max - (" + quantity + "^max - " +
+                                 quantity + "^0) exp(-" + parameters[2] + " eps_dev)";
+    const auto over = [&](const std::vector<Eigen::Index>& rows, const std::string& window) {
+      return NamedFit{name, equation + window,
+                      source + ", " + std::to_string(rows.size()) + " of " +
+                          std::to_string(all.strain.size()) + " rows" + window,
+                      fit_growth(all.strain(rows), values(rows),
+                                 all.source + ": " + quantity + " vs eps_dev" + window, parameters),
+                      all.volume_fraction};
+    };
+    if (!over_the_rise) return over(whole, "");
+    NamedFit fit =
+        over(rise, " (the rise, eps_dev <= " + format_number(options.rise_strain_limit) + ")");
+    const double bend = fit.result.value[2] * options.rise_strain_limit;
+    if (fit.result.flag == FitFlag::not_converged || !(bend >= 2.0)) {
+      calibration.notes.push_back(
+          source + ": " + quantity + " over the rise eps_dev <= " +
+          format_number(options.rise_strain_limit) + " does not determine its saturation (" +
+          parameters[2] + " x window = " + format_number(bend) + ", flag " +
+          to_string(fit.result.flag) + "); fitted over the whole series instead");
+      fit = over(whole, " (the whole series: the rise did not bend, see notes)");
+    }
+    return fit;
+  };
+  const NamedFit stress = fit_evolution("stress_ratio_evolution", "s_dev", all.ratio,
+                                        {"s_dev_max", "s_dev_initial", "beta_s"});
+  const NamedFit structure = fit_evolution("deviatoric_fabric_evolution", "F_dev", all.fabric,
+                                           {"F_dev_max", "F_dev_initial", "beta_F"});
+  const ShearEvolution evolution{all.volume_fraction, stress.result["s_dev_max"],
+                                 structure.result["F_dev_max"], structure.result["beta_F"]};
+  if (over_the_rise)
+    calibration.curves.push_back(
+        {all.volume_fraction, group.size(),
+         curve_shape(all, all.ratio, options.plateau_strain_from, "s_dev"),
+         curve_shape(all, all.fabric, options.plateau_strain_from, "F_dev")});
+  calibration.model.evolution.push_back(evolution);
+  calibration.fits.push_back(stress);
+  calibration.fits.push_back(structure);
+}
+
+// q = q_c exp(-b (nu/nu_c - 1)) of one member of the per-series values, y = nu/nu_c - 1: started
+// from the straight line ln q = ln q_c - b y where every q > 0.
+VolumeFractionDecay fit_decay(const std::string& name, double ShearEvolution::*member,
+                              const VectorXd& y, double nu_c, Calibration& calibration) {
+  const std::vector<ShearEvolution>& evolution = calibration.model.evolution;
+  VectorXd values(y.size());
+  for (std::size_t i = 0; i < evolution.size(); ++i)
+    values[static_cast<Eigen::Index>(i)] = evolution[i].*member;
+  const auto decay_model = [&](const VectorXd& p) {
+    return VectorXd(p[0] * (-p[1] * y.array()).exp());
+  };
+  Eigen::Vector2d initial(values.mean(), 0.0);
+  if ((values.array() > 0).all()) {
+    Eigen::MatrixXd design(y.size(), 2);
+    design.col(0).setOnes();
+    design.col(1) = -y;
+    const LinearSolution linear = solve_linear(design, VectorXd(values.array().log()));
+    initial = Eigen::Vector2d(std::exp(linear.coefficients[0]), linear.coefficients[1]);
+  }
+  NamedFit fit{name + "_vs_volume_fraction",
+               "q = q_c exp(-b (nu/nu_c - 1))",
+               "per-series fits above, nu_c = " + format_number(nu_c),
+               fit_nonlinear({name + " vs nu",
+                              {name + "_at_jamming", name + "_decay"},
+                              initial,
+                              values,
+                              {},
+                              decay_model}),
+               {}};
+  calibration.fits.push_back(fit);
+  return VolumeFractionDecay{fit.result.value[0], fit.result.value[1], nu_c};
+}
+
+// The nu-dependence of s_dev^max, F_dev^max, beta_F over the per-series values, where there are
+// enough of them and nu_c is known (from Eq. (B), else the compression branch); a note otherwise.
+void fit_evolution_vs_volume_fraction(const CalibrationOptions& options, Calibration& calibration) {
+  ModelParameters& model = calibration.model;
+  if (model.evolution.size() < options.min_series_for_volume_fraction_fit) {
     calibration.notes.push_back(
-        "s_dev^max, F_dev^max, beta_F vs nu not fitted: " + std::to_string(groups.size()) +
+        "s_dev^max, F_dev^max, beta_F vs nu not fitted: " + std::to_string(model.evolution.size()) +
         " shear series, at least " + std::to_string(options.min_series_for_volume_fraction_fit) +
         " needed; predict uses the per-series values");
     return;
@@ -1059,37 +1100,19 @@ void fit_shear(const std::vector<SourcedSeries>& series, const CalibrationOption
     nu[static_cast<Eigen::Index>(i)] = model.evolution[i].volume_fraction;
   require_several_volume_fractions(nu, "shear series, s_dev^max, F_dev^max, beta_F vs nu");
   const VectorXd y = nu.array() / *nu_c - 1.0;
-  const auto fit_decay = [&](const std::string& name, double ShearEvolution::*member) {
-    VectorXd values(nu.size());
-    for (std::size_t i = 0; i < model.evolution.size(); ++i)
-      values[static_cast<Eigen::Index>(i)] = model.evolution[i].*member;
-    const auto decay_model = [&](const VectorXd& p) {
-      return VectorXd(p[0] * (-p[1] * y.array()).exp());
-    };
-    Eigen::Vector2d initial(values.mean(), 0.0);
-    if ((values.array() > 0).all()) {
-      Eigen::MatrixXd design(y.size(), 2);
-      design.col(0).setOnes();
-      design.col(1) = -y;
-      const LinearSolution linear = solve_linear(design, VectorXd(values.array().log()));
-      initial = Eigen::Vector2d(std::exp(linear.coefficients[0]), linear.coefficients[1]);
-    }
-    NamedFit fit{name + "_vs_volume_fraction",
-                 "q = q_c exp(-b (nu/nu_c - 1))",
-                 "per-series fits above, nu_c = " + format_number(*nu_c),
-                 fit_nonlinear({name + " vs nu",
-                                {name + "_at_jamming", name + "_decay"},
-                                initial,
-                                values,
-                                {},
-                                decay_model}),
-                 {}};
-    calibration.fits.push_back(fit);
-    return VolumeFractionDecay{fit.result.value[0], fit.result.value[1], *nu_c};
-  };
-  model.stress_ratio_max_vs_nu = fit_decay("s_dev_max", &ShearEvolution::stress_ratio_max);
-  model.fabric_max_vs_nu = fit_decay("F_dev_max", &ShearEvolution::deviatoric_fabric_max);
-  model.fabric_rate_vs_nu = fit_decay("beta_F", &ShearEvolution::fabric_rate);
+  model.stress_ratio_max_vs_nu =
+      fit_decay("s_dev_max", &ShearEvolution::stress_ratio_max, y, *nu_c, calibration);
+  model.fabric_max_vs_nu =
+      fit_decay("F_dev_max", &ShearEvolution::deviatoric_fabric_max, y, *nu_c, calibration);
+  model.fabric_rate_vs_nu =
+      fit_decay("beta_F", &ShearEvolution::fabric_rate, y, *nu_c, calibration);
+}
+
+void fit_shear(const std::vector<SourcedSeries>& series, const CalibrationOptions& options,
+               Calibration& calibration) {
+  const auto groups = shear_groups(series, options.mode != CalibrationMode::free);
+  for (const auto& group : groups) fit_shear_group(group, options, calibration);
+  if (!groups.empty()) fit_evolution_vs_volume_fraction(options, calibration);
 }
 
 }  // namespace
