@@ -20,7 +20,8 @@ on two threads one at a time (their wall time adds up); single-thread jobs run t
     /usr/bin/python3 bench/paper_estimate.py results/reference/paper_table1 \
         --configfile config/paper.yaml --assume probe_load_unload=140
 
-Prints one markdown table: rule, jobs, seconds each, hours in all.
+Prints one markdown table: rule, jobs, wall seconds each (half the CPU seconds of a
+single-thread job), hours in all; and the rules it had no measurement for.
 """
 import argparse
 import collections
@@ -122,24 +123,24 @@ def main():
             each = wall[rule] * ratio
         elif rule in cpu:
             each = cpu[rule] / 2  # two side by side
-        elif rule in assumed:
-            each, _ = assumed[rule] / 2, unmeasured.add(rule)
         else:
-            each, _ = 0.0, unmeasured.add(rule)
+            unmeasured.add(rule)
+            each = assumed.get(rule, 0.0) / 2
         seconds[rule] += each
 
-    print(f"| rule | jobs | each [s] | total [h] |\n|---|---|---|---|")
-    for rule in sorted(seconds, key=lambda r: -seconds[r]):
-        if seconds[rule] < 1 and rule not in unmeasured:
-            continue
-        note = " (not measured: assumed)" if rule in unmeasured and rule in assumed else (
-            " (not measured)" if rule in unmeasured else "")
+    print("| rule | jobs | each, wall [s] | total [h] |\n|---|---|---|---|")
+    shown = [r for r in seconds if seconds[r] >= 1 or r in assumed]
+    for rule in sorted(shown, key=lambda r: -seconds[r]):
+        note = " (not measured: assumed)" if rule in unmeasured else ""
         print(f"| {rule}{note} | {counts[rule]} | {seconds[rule] / counts[rule]:.1f} | "
               f"{seconds[rule] / 3600:.2f} |")
-    rest = sum(s for r, s in seconds.items() if s < 1 and r not in unmeasured)
-    print(f"| the other {sum(1 for r, s in seconds.items() if s < 1 and r not in unmeasured)} "
-          f"rules | | | {rest / 3600:.2f} |")
+    rest = [r for r in seconds if r not in shown]
+    print(f"| {len(rest)} other rules ({sum(counts[r] for r in rest)} jobs) | | | "
+          f"{sum(seconds[r] for r in rest) / 3600:.2f} |")
     print(f"| **all** | {sum(counts.values())} | | **{sum(seconds.values()) / 3600:.2f}** |")
+    missing = sorted(unmeasured - set(assumed))
+    if missing:
+        print(f"\nnot measured, counted as 0 s: {', '.join(missing)}")
     print(f"\nmeasured: {args.reference} (commit {provenance['commit'][:7]}, "
           f"{provenance['finished']}); simulations' wall time added, single-thread jobs' CPU "
           f"time halved")
