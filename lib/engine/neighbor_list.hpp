@@ -20,6 +20,7 @@
 
 #include "core/types.hpp"
 #include "engine/particle_arrays.hpp"
+#include "engine/saved_fields.hpp"
 
 namespace anisogran {
 
@@ -68,6 +69,20 @@ class NeighborList {
     std::vector<double> reference_position;
     std::vector<std::int32_t> first, partner, partner_first, partner_pairs;
     std::vector<std::uint8_t> image;
+
+    // Every member, once (engine/saved_fields.hpp).
+    template <class Self, class Visit>
+    static void visit_fields(Self& self, Visit&& visit) {
+      visit("range", self.range);
+      visit("builds", self.builds);
+      visit("reference_lengths", self.reference_lengths);
+      visit("reference_position", self.reference_position, {.three_per_particle = true});
+      visit("first", self.first);
+      visit("partner", self.partner);
+      visit("partner_first", self.partner_first);
+      visit("partner_pairs", self.partner_pairs);
+      visit("image", self.image);
+    }
   };
   Saved saved() const;
   // Throws Error if the arrays do not fit `particle_count` particles.

@@ -53,6 +53,17 @@ void kick_rotations(ParticleArrays& particles, double half_dt, bool predict) {
   });
 }
 
+// The run of a new Simulation: at the state's step and time, the box held (no path yet) from
+// there; the time step is chosen afterwards.
+RunState run_at(const PackingState& state) {
+  RunState run;
+  run.path_start_lengths = state.box.lengths;
+  run.path_start_strain = state.box.strain;
+  run.time = run.time_base = state.time;
+  run.step = run.step_base = run.path_start_step = state.step;
+  return run;
+}
+
 }  // namespace
 
 Simulation::Simulation(const PackingState& state, const Scene& scene,
@@ -63,13 +74,7 @@ Simulation::Simulation(const PackingState& state, const Scene& scene,
       particles_(ParticleArrays::from(state.particles)),
       list_(options.skin_in_mean_radii * mean_radius_of(state.particles.radius)),
       box_(state.box),
-      step_(state.step),
-      time_(state.time),
-      step_base_(state.step),
-      time_base_(state.time),
-      path_start_step_(state.step),
-      path_start_lengths_(state.box.lengths),
-      path_start_strain_(state.box.strain),
+      run_(run_at(state)),
       scene_yaml_(state.scene_yaml.empty() ? scene.yaml : state.scene_yaml),
       provenance_(state.provenance) {
   if (!box_.lengths.allFinite() || !(box_.lengths.minCoeff() > 0))
@@ -79,11 +84,11 @@ Simulation::Simulation(const PackingState& state, const Scene& scene,
                 "; expected >= 1");
   if (options.reorder_interval < 0) throw Error("simulation: reorder_interval must be >= 0");
   const std::size_t lightest = lightest_particle(particles_.mass);
-  dt_ = options.time_step
-            ? *options.time_step
-            : anisogran::time_step(scene, particles_.radius[lightest], particles_.mass[lightest]);
-  if (!(dt_ > 0) || !std::isfinite(dt_))
-    throw Error("simulation: time step " + std::to_string(dt_) + " s; expected > 0");
+  run_.time_step = options.time_step ? *options.time_step
+                                     : anisogran::time_step(scene, particles_.radius[lightest],
+                                                            particles_.mass[lightest]);
+  if (!(run_.time_step > 0) || !std::isfinite(run_.time_step))
+    throw Error("simulation: time step " + std::to_string(run_.time_step) + " s; expected > 0");
   if (force_loop_->frictional()) {
     // A state without angular velocities (a version-1 file, a new gas) starts at rest.
     particles_.enable_rotation(flat_vectors(state.particles.angular_velocity));
@@ -107,18 +112,18 @@ double Simulation::smallest_contact_duration() const {
 }
 
 void Simulation::set_strain_path(const StrainPath& path) {
-  path_ = path;
-  path_start_step_ = step_;
-  path_start_lengths_ = box_.lengths;
-  path_start_strain_ = box_.strain;
-  path_steps_ = path.empty() ? 0 : steps_for(path.duration(), dt_);
-  rate_ = path_.rate(0.0);
-  lowest_undriven_energy_.reset();
+  run_.path = path;
+  run_.path_start_step = run_.step;
+  run_.path_start_lengths = box_.lengths;
+  run_.path_start_strain = box_.strain;
+  run_.path_steps = path.empty() ? 0 : steps_for(path.duration(), run_.time_step);
+  run_.rate = run_.path.rate(0.0);
+  run_.lowest_undriven_energy.reset();
   compute_forces();  // the dashpot sees the new streaming velocity from the first kick
 }
 
 std::int64_t Simulation::path_steps_left() const {
-  return std::max<std::int64_t>(0, path_steps_ - (step_ - path_start_step_));
+  return std::max<std::int64_t>(0, run_.path_steps - (run_.step - run_.path_start_step));
 }
 
 void Simulation::set_time_step(double dt) {
@@ -126,10 +131,10 @@ void Simulation::set_time_step(double dt) {
     throw Error("simulation: the time step cannot change while a strain path is followed");
   if (!(dt > 0) || !std::isfinite(dt))
     throw Error("simulation: time step " + std::to_string(dt) + " s; expected > 0");
-  time_base_ = time_;
-  step_base_ = step_;
-  dt_ = dt;
-  lowest_undriven_energy_.reset();
+  run_.time_base = run_.time;
+  run_.step_base = run_.step;
+  run_.time_step = dt;
+  run_.lowest_undriven_energy.reset();
 }
 
 void Simulation::set_observer(std::int64_t every, std::function<void(const Simulation&)> observer) {
@@ -157,28 +162,28 @@ std::int64_t Simulation::advance_until(const std::function<bool(const Simulation
 Vec3 Simulation::lengths_at(std::int64_t step, Vec3& strain, Vec3& rate) const {
   // Closed form from the path start: L = L_start exp(-eps(t)) with eps evaluated afresh, so the
   // volume of an isochoric path is exact to round-off after any number of steps.
-  const std::int64_t into_path = step - path_start_step_;
-  if (path_.empty() || into_path >= path_steps_) {
-    const Vec3 eps = path_.strain(path_.duration());
-    strain = path_start_strain_ + eps;
+  const std::int64_t into_path = step - run_.path_start_step;
+  if (run_.path.empty() || into_path >= run_.path_steps) {
+    const Vec3 eps = run_.path.strain(run_.path.duration());
+    strain = run_.path_start_strain + eps;
     rate = Vec3::Zero();
-    return path_start_lengths_.array() * (-eps.array()).exp();
+    return run_.path_start_lengths.array() * (-eps.array()).exp();
   }
-  const double t = static_cast<double>(into_path) * dt_;
-  const Vec3 eps = path_.strain(t);
-  strain = path_start_strain_ + eps;
-  rate = path_.rate(t);
-  return path_start_lengths_.array() * (-eps.array()).exp();
+  const double t = static_cast<double>(into_path) * run_.time_step;
+  const Vec3 eps = run_.path.strain(t);
+  strain = run_.path_start_strain + eps;
+  rate = run_.path.rate(t);
+  return run_.path_start_lengths.array() * (-eps.array()).exp();
 }
 
 void Simulation::step_once() {
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
   Vec3 strain, rate;
-  const Vec3 lengths = lengths_at(step_ + 1, strain, rate);
+  const Vec3 lengths = lengths_at(run_.step + 1, strain, rate);
   const double scale[3] = {lengths[0] / box_.lengths[0], lengths[1] / box_.lengths[1],
                            lengths[2] / box_.lengths[2]};
   const Vec3 stretch = lengths.array() / list_.reference_lengths().array();
-  const double half_dt = 0.5 * dt_, dt = dt_;
+  const double half_dt = 0.5 * run_.time_step, dt = run_.time_step;
   double* __restrict x = particles_.position.data();
   double* __restrict v = particles_.velocity.data();
   double* __restrict v_predicted = particles_.predicted_velocity.data();
@@ -201,9 +206,9 @@ void Simulation::step_once() {
   });
   box_.lengths = lengths;
   box_.strain = strain;
-  rate_ = rate;
-  ++step_;
-  time_ = time_base_ + static_cast<double>(step_ - step_base_) * dt_;
+  run_.rate = rate;
+  ++run_.step;
+  run_.time = run_.time_base + static_cast<double>(run_.step - run_.step_base) * run_.time_step;
   if (particles_.rotates()) kick_rotations(particles_, half_dt, /*predict=*/true);
   if (!list_.valid(max_displacement2, box_.lengths)) rebuild();
   ForceInput input = force_input();
@@ -220,8 +225,8 @@ void Simulation::step_once() {
     }
   });
   if (particles_.rotates()) kick_rotations(particles_, half_dt, /*predict=*/false);
-  if (step_ % options_.check_interval == 0) check_blow_up();
-  if (observer_every_ > 0 && observer_ && step_ % observer_every_ == 0) observer_(*this);
+  if (run_.step % options_.check_interval == 0) check_blow_up();
+  if (observer_every_ > 0 && observer_ && run_.step % observer_every_ == 0) observer_(*this);
 }
 
 void Simulation::rebuild(const ContactHistory* initial) {
@@ -239,7 +244,7 @@ void Simulation::rebuild(const ContactHistory* initial) {
 }
 
 ForceInput Simulation::force_input() const {
-  ForceInput input{list_, NeighborList::image_shifts(box_.lengths), rate_};
+  ForceInput input{list_, NeighborList::image_shifts(box_.lengths), run_.rate};
   if (force_loop_->frictional()) input.tangential_displacement = &pairs_.tangential_displacement;
   return input;
 }
@@ -257,7 +262,7 @@ std::string Simulation::describe(std::size_t i) const {
 void Simulation::check_blow_up() {
   const std::size_t n = particles_.size();
   std::ostringstream advice;
-  advice << " at step " << step_ << " (time step " << dt_
+  advice << " at step " << run_.step << " (time step " << run_.time_step
          << " s); the run is unstable: reduce the time step (scene "
             "time_step.fraction_of_contact_duration) or the driving rate";
   for (std::size_t i = 0; i < n; ++i)
@@ -273,7 +278,7 @@ void Simulation::check_blow_up() {
   // An undriven run needs the contact list for its energy, and takes the largest overlap from
   // it; a driven one takes the largest overlap in one parallel pass (no allocation, no serial
   // pass over the pairs) and builds the list only to name a pair over the limit.
-  const bool driven = rate_ != Vec3::Zero() || scene_.driven_by_effects();
+  const bool driven = run_.rate != Vec3::Zero() || scene_.driven_by_effects();
   const bool list_needed =
       !driven || force_loop_->largest_relative_overlap(force_input(), particles_) >
                      options_.relative_overlap_limit;
@@ -293,22 +298,27 @@ void Simulation::check_blow_up() {
     }
   }
   if (driven) {
-    lowest_undriven_energy_.reset();
+    run_.lowest_undriven_energy.reset();
     return;
   }
   const double energy =
       kinetic_energy() + anisogran::elastic_energy(touching, particles_.radius, *scene_.normal);
-  if (lowest_undriven_energy_ &&
-      energy > (1.0 + options_.max_energy_growth) * *lowest_undriven_energy_) {
+  if (run_.lowest_undriven_energy &&
+      energy > (1.0 + options_.max_energy_growth) * *run_.lowest_undriven_energy) {
     std::ostringstream out;
-    out << "simulation: total energy grew from " << *lowest_undriven_energy_ << " J to " << energy
-        << " J without driving (limit " << 1.0 + options_.max_energy_growth << " times)"
+    out << "simulation: total energy grew from " << *run_.lowest_undriven_energy << " J to "
+        << energy << " J without driving (limit " << 1.0 + options_.max_energy_growth << " times)"
         << advice.str();
     throw Error(out.str());
   }
-  lowest_undriven_energy_ = std::min(energy, lowest_undriven_energy_.value_or(energy));
+  run_.lowest_undriven_energy = std::min(energy, run_.lowest_undriven_energy.value_or(energy));
 }
 
+// Member by member only where the Simulation keeps a member otherwise than it is saved: the
+// particles' arrays live in ParticleArrays and PairArrays beside arrays that are not saved (radii,
+// masses, predicted velocities), the tangential ones only with a tangential law, and the list
+// keeps its own (NeighborList::saved()). The box and the run (RunState) are kept as they are
+// saved and copied whole.
 EngineState Simulation::engine_state() const {
   EngineState out;
   out.input_index = particles_.input_index;
@@ -320,23 +330,14 @@ EngineState Simulation::engine_state() const {
     out.torque = particles_.torque;
     out.tangential_displacement = pairs_.tangential_displacement;
   }
-  out.list = list_.saved();
   out.box = box_;
-  out.rate = rate_;
-  out.time_step = dt_;
-  out.time = time_;
-  out.time_base = time_base_;
-  out.step = step_;
-  out.step_base = step_base_;
-  out.path = path_.segments();
-  out.path_start_step = path_start_step_;
-  out.path_steps = path_steps_;
-  out.path_start_lengths = path_start_lengths_;
-  out.path_start_strain = path_start_strain_;
-  out.lowest_undriven_energy = lowest_undriven_energy_;
+  out.run = run_;
+  out.list = list_.saved();
   return out;
 }
 
+// The mirror of engine_state(), after checking that the saved run fits this one; the particles'
+// members that are not saved (radii, masses, ids) are first permuted into the saved order.
 void Simulation::restore(const EngineState& saved) {
   const std::size_t n = particles_.size();
   if (saved.input_index.size() != n || saved.position.size() != 3 * n ||
@@ -356,7 +357,7 @@ void Simulation::restore(const EngineState& saved) {
     order[k] = now_at[static_cast<std::size_t>(input)];
   }
   if (!saved.box.lengths.allFinite() || !(saved.box.lengths.minCoeff() > 0) ||
-      !(saved.time_step > 0))
+      !(saved.run.time_step > 0))
     throw Error("simulation: the saved run has no valid box or time step");
   if (particles_.rotates() &&
       (saved.angular_velocity.size() != 3 * n || saved.torque.size() != 3 * n ||
@@ -375,19 +376,7 @@ void Simulation::restore(const EngineState& saved) {
     pairs_.tangential_displacement = saved.tangential_displacement;
   }
   box_ = saved.box;
-  rate_ = saved.rate;
-  dt_ = saved.time_step;
-  time_ = saved.time;
-  time_base_ = saved.time_base;
-  step_ = saved.step;
-  step_base_ = saved.step_base;
-  path_ = StrainPath();
-  for (const StrainSegment& segment : saved.path) path_.then(segment.rate, segment.duration);
-  path_start_step_ = saved.path_start_step;
-  path_steps_ = saved.path_steps;
-  path_start_lengths_ = saved.path_start_lengths;
-  path_start_strain_ = saved.path_start_strain;
-  lowest_undriven_energy_ = saved.lowest_undriven_energy;
+  run_ = saved.run;
 }
 
 PackingState Simulation::state() const {
@@ -396,8 +385,8 @@ PackingState Simulation::state() const {
   particles_.to(out.particles);
   for (Vec3& position : out.particles.position) position = box_.wrap(position);
   out.scene_yaml = scene_yaml_;
-  out.step = step_;
-  out.time = time_;
+  out.step = run_.step;
+  out.time = run_.time;
   out.provenance = provenance_;
   if (particles_.rotates())
     out.contact_history = keyed_history(list_, particles_, pairs_.tangential_displacement);

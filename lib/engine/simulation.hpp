@@ -42,6 +42,7 @@
 #include "engine/force_loop.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/particle_arrays.hpp"
+#include "engine/saved_fields.hpp"
 #include "engine/strain_path.hpp"
 #include "measures/contact.hpp"
 #include "scene/scene.hpp"
@@ -71,6 +72,40 @@ struct SimulationOptions {
   double max_energy_growth = 0.1;
 };
 
+// The run's clock, its strain rate, the strain path with where it started, and the blow-up
+// check's reference: the part of EngineState that the Simulation keeps as it is saved (its
+// run_), so that engine_state() and restore() copy it whole.
+struct RunState {
+  Vec3 rate = Vec3::Zero();  // 1/s, the rate in effect now
+  // The box at the step the path started from.
+  Vec3 path_start_lengths = Vec3::Ones(), path_start_strain = Vec3::Zero();
+  StrainPath path;
+  double time_step = 0, time = 0;  // s
+  // Time is time_base + (step - step_base) time_step, never summed step by step.
+  double time_base = 0;
+  std::int64_t step = 0, step_base = 0;
+  std::int64_t path_start_step = 0, path_steps = 0;  // path_steps: the path's length in steps
+  // The lowest total energy since the driving stopped (absent while driven).
+  std::optional<double> lowest_undriven_energy;
+
+  // Every member, once (engine/saved_fields.hpp).
+  template <class Self, class Visit>
+  static void visit_fields(Self& self, Visit&& visit) {
+    visit("rate", self.rate);
+    visit("path_start_lengths", self.path_start_lengths);
+    visit("path_start_strain", self.path_start_strain);
+    visit("path", self.path);
+    visit("time_step", self.time_step);
+    visit("time", self.time);
+    visit("time_base", self.time_base);
+    visit("step", self.step);
+    visit("step_base", self.step_base);
+    visit("path_start_step", self.path_start_step);
+    visit("path_steps", self.path_steps);
+    visit("lowest_undriven_energy", self.lowest_undriven_energy);
+  }
+};
+
 // Everything that evolves during a run, exactly: a checkpoint (protocols/checkpoint_file.hpp)
 // holds it, and a Simulation made from the same input, scene and options and given it by
 // restore() continues bit for bit as the saved one would have. What comes from the input, the
@@ -82,15 +117,30 @@ struct EngineState {
   // With a tangential law only: 3N, internal order; and the history, 3 per list pair.
   std::vector<double> angular_velocity, torque;
   std::vector<double> tangential_displacement;
-  NeighborList::Saved list;
   PeriodicBox box;
-  Vec3 rate = Vec3::Zero();
-  double time_step = 0, time = 0, time_base = 0;
-  std::int64_t step = 0, step_base = 0;
-  std::vector<StrainSegment> path;
-  std::int64_t path_start_step = 0, path_steps = 0;
-  Vec3 path_start_lengths = Vec3::Ones(), path_start_strain = Vec3::Zero();
-  std::optional<double> lowest_undriven_energy;
+  RunState run;
+  NeighborList::Saved list;
+
+  // Whether the run has a tangential law (and so the members only such a run has).
+  bool has_tangential_law() const { return !angular_velocity.empty(); }
+
+  // Every member, once (engine/saved_fields.hpp), in the order of the checkpoint file: the box's
+  // and the run's members beside the others, the neighbour list's in a group of its own.
+  template <class Self, class Visit>
+  static void visit_fields(Self& self, Visit&& visit) {
+    visit("input_index", self.input_index);
+    visit("position", self.position, {.three_per_particle = true});
+    visit("velocity", self.velocity, {.three_per_particle = true});
+    visit("force", self.force, {.three_per_particle = true});
+    visit("angular_velocity", self.angular_velocity,
+          {.three_per_particle = true, .tangential_only = true});
+    visit("torque", self.torque, {.three_per_particle = true, .tangential_only = true});
+    visit("tangential_displacement", self.tangential_displacement, {.tangential_only = true});
+    visit("box_lengths", self.box.lengths);
+    visit("box_strain", self.box.strain);
+    RunState::visit_fields(self.run, visit);
+    visit("neighbor_list", self.list);
+  }
 };
 
 class Simulation {
@@ -108,7 +158,7 @@ class Simulation {
   // met exactly.
   void set_strain_path(const StrainPath& path);
   std::int64_t path_steps_left() const;
-  Vec3 strain_rate() const { return rate_; }  // 1/s, the rate in effect now
+  Vec3 strain_rate() const { return run_.rate; }  // 1/s, the rate in effect now
 
   // --- Time stepping ---------------------------------------------------------------------
   void advance(std::int64_t steps);
@@ -120,13 +170,13 @@ class Simulation {
   // observer(*this) after every step whose number is a multiple of `every` (0: none).
   void set_observer(std::int64_t every, std::function<void(const Simulation&)> observer);
 
-  double time_step() const { return dt_; }  // s
+  double time_step() const { return run_.time_step; }  // s
   // t_c of the smallest pair (the scene's law), s: the time scale the step must resolve.
   double smallest_contact_duration() const;
   // Changes the step (FIRE does); not while a strain path is being followed.
   void set_time_step(double dt);
-  std::int64_t step() const { return step_; }
-  double time() const { return time_; }  // s
+  std::int64_t step() const { return run_.step; }
+  double time() const { return run_.time; }  // s
   const PeriodicBox& box() const { return box_; }
   std::size_t size() const { return particles_.size(); }
   const Scene& scene() const { return scene_; }
@@ -175,19 +225,7 @@ class Simulation {
   NeighborList list_;
   PairArrays pairs_;
   PeriodicBox box_;
-  Vec3 rate_ = Vec3::Zero();
-  double dt_ = 0;
-  std::int64_t step_ = 0;
-  double time_ = 0;
-  // Time is time_base_ + (step_ - step_base_) dt_, never summed step by step.
-  std::int64_t step_base_ = 0;
-  double time_base_ = 0;
-  StrainPath path_;
-  std::int64_t path_start_step_ = 0;
-  std::int64_t path_steps_ = 0;
-  Vec3 path_start_lengths_ = Vec3::Ones();
-  Vec3 path_start_strain_ = Vec3::Zero();
-  std::optional<double> lowest_undriven_energy_;
+  RunState run_;
   std::int64_t observer_every_ = 0;
   std::function<void(const Simulation&)> observer_;
   std::string scene_yaml_;

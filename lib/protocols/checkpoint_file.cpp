@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
+#include <type_traits>
 
 #include "core/atomic_file.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/provenance.hpp"
+#include "engine/saved_fields.hpp"
 
 namespace anisogran {
 
@@ -15,30 +18,111 @@ constexpr const char* kFormat = "checkpoint";
 constexpr const char* kEngine = "/engine";
 constexpr const char* kCursor = "/cursor";
 constexpr const char* kSeries = "/series";
-constexpr const char* kList = "/engine/neighbor_list";
 
-std::vector<double> flat(const Vec3& v) { return {v[0], v[1], v[2]}; }
-std::vector<std::int64_t> widened(const std::vector<std::int32_t>& v) {
-  return {v.begin(), v.end()};
-}
+template <class T>
+constexpr bool kUnknownMember = false;
 
-class EngineReader {
+// Writes the members of a saved struct (engine/saved_fields.hpp) into the group `group`, each by
+// its type: numbers and counters as attributes of the group (an unset optional not at all),
+// vectors and arrays as float64 or int64 datasets in it (indices widened), the strain path as 4
+// values per segment (rate x, y, z, duration), the neighbour list as a group of its own. The
+// members only a tangential law has are left out of a frictionless run's file.
+class FieldWriter {
  public:
-  EngineReader(const hdf5::FileReader& reader) : reader_(reader) {}
-  std::vector<double> doubles(const std::string& name, std::size_t expected_size = 0) const {
-    const std::string dataset = std::string(kEngine) + "/" + name;
+  FieldWriter(hdf5::FileWriter& writer, std::string group, bool tangential)
+      : writer_(writer), group_(std::move(group)), tangential_(tangential) {}
+
+  template <class T>
+  void operator()(const char* name, const T& member, FieldTraits traits = {}) const {
+    if (traits.tangential_only && !tangential_) return;
+    const std::string dataset = group_ + "/" + name;
+    if constexpr (std::is_same_v<T, double>) {
+      writer_.float_attribute(group_, name, member);
+    } else if constexpr (std::is_same_v<T, std::int64_t>) {
+      writer_.integer_attribute(group_, name, member);
+    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+      if (member) writer_.float_attribute(group_, name, *member);
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      writer_.float64_dataset(dataset, member, {member.size()});
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+      writer_.float64_dataset(dataset, {member[0], member[1], member[2]}, {3});
+    } else if constexpr (std::is_same_v<T, std::vector<std::int32_t>> ||
+                         std::is_same_v<T, std::vector<std::uint8_t>>) {
+      writer_.int64_dataset(dataset, {member.begin(), member.end()});
+    } else if constexpr (std::is_same_v<T, StrainPath>) {
+      std::vector<double> segments;
+      for (const StrainSegment& segment : member.segments())
+        segments.insert(segments.end(),
+                        {segment.rate[0], segment.rate[1], segment.rate[2], segment.duration});
+      writer_.float64_dataset(dataset, segments, {segments.size()});
+    } else if constexpr (std::is_same_v<T, NeighborList::Saved>) {
+      writer_.group(dataset);
+      NeighborList::Saved::visit_fields(member, FieldWriter(writer_, dataset, tangential_));
+    } else {
+      static_assert(kUnknownMember<T>, "a member type the checkpoint file does not know");
+    }
+  }
+
+ private:
+  hdf5::FileWriter& writer_;
+  std::string group_;
+  bool tangential_;
+};
+
+// Reads what FieldWriter wrote, checking the lengths: three values per particle where the traits
+// say so (the particle count is that of input_index, the first member read), 3 for a vector, 4
+// per segment for the strain path, and indices within int32. A member only a tangential law has
+// is read when the file has it (restore() checks that the scene and the saved run agree).
+class FieldReader {
+ public:
+  FieldReader(const hdf5::FileReader& reader, std::string group,
+              const std::vector<std::int32_t>& input_index)
+      : reader_(reader), group_(std::move(group)), input_index_(input_index) {}
+
+  template <class T>
+  void operator()(const char* name, T& member, FieldTraits traits = {}) const {
+    const std::string dataset = group_ + "/" + name;
+    if (traits.tangential_only && !reader_.exists(dataset)) return;
+    if constexpr (std::is_same_v<T, double>) {
+      member = reader_.float_attribute(group_, name);
+    } else if constexpr (std::is_same_v<T, std::int64_t>) {
+      member = reader_.integer_attribute(group_, name);
+    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+      const std::vector<std::string> names = reader_.attribute_names(group_);
+      if (std::find(names.begin(), names.end(), name) != names.end())
+        member = reader_.float_attribute(group_, name);
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      member = doubles(dataset, traits.three_per_particle ? 3 * input_index_.size() : 0);
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+      const std::vector<double> v = doubles(dataset, 3);
+      member = {v[0], v[1], v[2]};
+    } else if constexpr (std::is_same_v<T, std::vector<std::int32_t>>) {
+      member = indices(dataset);
+    } else if constexpr (std::is_same_v<T, std::vector<std::uint8_t>>) {
+      // Codes above 255 become 255, which the list refuses like any code out of range.
+      for (const std::int32_t code : indices(dataset))
+        member.push_back(static_cast<std::uint8_t>(std::min(code, 255)));
+    } else if constexpr (std::is_same_v<T, StrainPath>) {
+      const std::vector<double> segments = doubles(dataset);
+      if (segments.size() % 4 != 0) reader_.fail(dataset, "expected 4 values per segment");
+      for (std::size_t s = 0; s < segments.size(); s += 4)
+        member.then(Vec3(segments[s], segments[s + 1], segments[s + 2]), segments[s + 3]);
+    } else if constexpr (std::is_same_v<T, NeighborList::Saved>) {
+      NeighborList::Saved::visit_fields(member, FieldReader(reader_, dataset, input_index_));
+    } else {
+      static_assert(kUnknownMember<T>, "a member type the checkpoint file does not know");
+    }
+  }
+
+ private:
+  std::vector<double> doubles(const std::string& dataset, std::size_t expected_size = 0) const {
     auto array = reader_.float64_dataset(dataset);
     if (expected_size && array.values.size() != expected_size)
       reader_.fail(dataset, "has " + std::to_string(array.values.size()) + " values, expected " +
                                 std::to_string(expected_size));
     return std::move(array.values);
   }
-  Vec3 vec3(const std::string& name) const {
-    const std::vector<double> v = doubles(name, 3);
-    return {v[0], v[1], v[2]};
-  }
-  std::vector<std::int32_t> indices(const std::string& name) const {
-    const std::string dataset = std::string(kEngine) + "/" + name;
+  std::vector<std::int32_t> indices(const std::string& dataset) const {
     std::vector<std::int32_t> out;
     for (const std::int64_t k : reader_.int64_dataset(dataset).values) {
       if (k < 0 || k > std::numeric_limits<std::int32_t>::max())
@@ -47,13 +131,10 @@ class EngineReader {
     }
     return out;
   }
-  std::int64_t integer(const std::string& name) const {
-    return reader_.integer_attribute(kEngine, name);
-  }
-  double number(const std::string& name) const { return reader_.float_attribute(kEngine, name); }
 
- private:
   const hdf5::FileReader& reader_;
+  std::string group_;
+  const std::vector<std::int32_t>& input_index_;
 };
 
 }  // namespace
@@ -67,56 +148,12 @@ void write_checkpoint(const std::string& path, const std::string& identity, cons
   provenance.tool = "checkpoint";
   provenance.tool_version = kVersion;
   provenance.created = utc_now_iso8601();
-  const EngineState& engine = saved.engine;
   hdf5::write_file(path, kFormat, kCheckpointFormatVersion, provenance, [&](hdf5::FileWriter& w) {
     w.string_attribute("/", "identity", identity);
     w.string_array_attribute("/", "written", saved.written);
     w.group(kEngine);
-    const auto doubles = [&](const std::string& name, const std::vector<double>& values) {
-      w.float64_dataset(std::string(kEngine) + "/" + name, values, {values.size()});
-    };
-    const auto integers = [&](const std::string& name, const std::vector<std::int64_t>& values) {
-      w.int64_dataset(std::string(kEngine) + "/" + name, values);
-    };
-    integers("input_index", widened(engine.input_index));
-    doubles("position", engine.position);
-    doubles("velocity", engine.velocity);
-    doubles("force", engine.force);
-    if (!engine.angular_velocity.empty()) {  // a scene with a tangential law
-      doubles("angular_velocity", engine.angular_velocity);
-      doubles("torque", engine.torque);
-      doubles("tangential_displacement", engine.tangential_displacement);
-    }
-    doubles("box_lengths", flat(engine.box.lengths));
-    doubles("box_strain", flat(engine.box.strain));
-    doubles("rate", flat(engine.rate));
-    doubles("path_start_lengths", flat(engine.path_start_lengths));
-    doubles("path_start_strain", flat(engine.path_start_strain));
-    std::vector<double> segments;  // per segment: rate x, y, z, duration
-    for (const StrainSegment& segment : engine.path)
-      segments.insert(segments.end(),
-                      {segment.rate[0], segment.rate[1], segment.rate[2], segment.duration});
-    doubles("path", segments);
-    w.float_attribute(kEngine, "time_step", engine.time_step);
-    w.float_attribute(kEngine, "time", engine.time);
-    w.float_attribute(kEngine, "time_base", engine.time_base);
-    w.integer_attribute(kEngine, "step", engine.step);
-    w.integer_attribute(kEngine, "step_base", engine.step_base);
-    w.integer_attribute(kEngine, "path_start_step", engine.path_start_step);
-    w.integer_attribute(kEngine, "path_steps", engine.path_steps);
-    if (engine.lowest_undriven_energy)
-      w.float_attribute(kEngine, "lowest_undriven_energy", *engine.lowest_undriven_energy);
-    const NeighborList::Saved& list = engine.list;
-    w.group(kList);
-    w.float_attribute(kList, "range", list.range);
-    w.integer_attribute(kList, "builds", list.builds);
-    doubles("neighbor_list/reference_lengths", flat(list.reference_lengths));
-    doubles("neighbor_list/reference_position", list.reference_position);
-    integers("neighbor_list/first", widened(list.first));
-    integers("neighbor_list/partner", widened(list.partner));
-    integers("neighbor_list/partner_first", widened(list.partner_first));
-    integers("neighbor_list/partner_pairs", widened(list.partner_pairs));
-    integers("neighbor_list/image", {list.image.begin(), list.image.end()});
+    EngineState::visit_fields(saved.engine,
+                              FieldWriter(w, kEngine, saved.engine.has_tangential_law()));
     w.group(kCursor);
     for (const auto& [name, value] : saved.cursor) w.float_attribute(kCursor, name, value);
     if (saved.series) write_series_group(w, kSeries, *saved.series);
@@ -129,51 +166,9 @@ SavedRun read_checkpoint(const std::string& path, const std::string& identity) {
     throw UsageError(path +
                      ": the checkpoint belongs to another run (other inputs or options); "
                      "remove it or run without --resume");
-  const EngineReader read(reader);
   SavedRun saved;
   saved.written = reader.string_array_attribute("/", "written");
-  EngineState& engine = saved.engine;
-  engine.input_index = read.indices("input_index");
-  const std::size_t n = engine.input_index.size();
-  engine.position = read.doubles("position", 3 * n);
-  engine.velocity = read.doubles("velocity", 3 * n);
-  engine.force = read.doubles("force", 3 * n);
-  if (reader.exists(std::string(kEngine) + "/angular_velocity")) {
-    engine.angular_velocity = read.doubles("angular_velocity", 3 * n);
-    engine.torque = read.doubles("torque", 3 * n);
-    engine.tangential_displacement = read.doubles("tangential_displacement");
-  }
-  engine.box.lengths = read.vec3("box_lengths");
-  engine.box.strain = read.vec3("box_strain");
-  engine.rate = read.vec3("rate");
-  engine.path_start_lengths = read.vec3("path_start_lengths");
-  engine.path_start_strain = read.vec3("path_start_strain");
-  const std::vector<double> segments = read.doubles("path");
-  if (segments.size() % 4 != 0) reader.fail("/engine/path", "expected 4 values per segment");
-  for (std::size_t s = 0; s < segments.size(); s += 4)
-    engine.path.push_back({Vec3(segments[s], segments[s + 1], segments[s + 2]), segments[s + 3]});
-  engine.time_step = read.number("time_step");
-  engine.time = read.number("time");
-  engine.time_base = read.number("time_base");
-  engine.step = read.integer("step");
-  engine.step_base = read.integer("step_base");
-  engine.path_start_step = read.integer("path_start_step");
-  engine.path_steps = read.integer("path_steps");
-  const auto engine_attributes = reader.attribute_names(kEngine);
-  if (std::find(engine_attributes.begin(), engine_attributes.end(), "lowest_undriven_energy") !=
-      engine_attributes.end())
-    engine.lowest_undriven_energy = read.number("lowest_undriven_energy");
-  NeighborList::Saved& list = engine.list;
-  list.range = reader.float_attribute(kList, "range");
-  list.builds = reader.integer_attribute(kList, "builds");
-  list.reference_lengths = read.vec3("neighbor_list/reference_lengths");
-  list.reference_position = read.doubles("neighbor_list/reference_position", 3 * n);
-  list.first = read.indices("neighbor_list/first");
-  list.partner = read.indices("neighbor_list/partner");
-  list.partner_first = read.indices("neighbor_list/partner_first");
-  list.partner_pairs = read.indices("neighbor_list/partner_pairs");
-  for (const std::int32_t code : read.indices("neighbor_list/image"))
-    list.image.push_back(static_cast<std::uint8_t>(std::min(code, 255)));
+  EngineState::visit_fields(saved.engine, FieldReader(reader, kEngine, saved.engine.input_index));
   for (const std::string& name : reader.attribute_names(kCursor))
     saved.cursor[name] = reader.float_attribute(kCursor, name);
   if (reader.exists(kSeries)) saved.series = read_series_group(reader, kSeries);

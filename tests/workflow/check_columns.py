@@ -30,7 +30,8 @@ _PARAMETERS = "keys of the parameters file (anisogran-model-parameters), not col
 _CONFIG = "keys of the workflow's configuration or of its rules' file lists, not columns"
 ALLOWED = {
     "lib/core/state_io.cpp": ({"step", "time"}, _STATE),
-    "lib/protocols/checkpoint_file.cpp": ({"step", "time"}, "the checkpoint's engine attributes"),
+    "lib/engine/simulation.hpp": ({"step", "time"}, "the checkpoint's engine attributes (the "
+                                                    "engine state's list of members)"),
     "lib/interchange/lammps.cpp": ({"step", "time"}, _STATE),
     "lib/interchange/xdmf.cpp": ({"contacts"}, "the per-particle dataset /particles/contacts"),
     "lib/engine/relax.cpp": ({"relax_steps"}, "the /run attribute relax_steps"),
@@ -47,6 +48,8 @@ ALLOWED = {
     "bench/bench_moduli.cpp": ({"particles", "contacts", "contacts_changed"}, "benchmark counters"),
     "tests/lib/core/test_state_io.cpp": ({"step", "time", "relax_steps", "half"},
                                          _STATE + "; the /run attribute relax_steps; file text"),
+    "tests/lib/protocols/test_checkpoint_file.cpp": ({"step", "time"},
+                                                     "the checkpoint's engine attributes"),
     "tests/lib/core/test_columns.cpp": ({"delta_"}, "checks the family rule itself"),
     "tests/lib/model/test_least_squares.cpp": ({"amplitude"}, "a fitted parameter's name"),
     "tests/lib/model/test_calibration.cpp": ({"g3"}, "the fitted parameter g3"),
