@@ -23,6 +23,43 @@ std::vector<int> axis_offsets(int n) {
   return {0};
 }
 
+// Cells per axis, at least `range` wide; capped near 2N cells so a dilute gas in a large box
+// does not allocate a huge, empty grid.
+std::array<int, 3> cells_per_axis(const Vec3& lengths, double range, std::size_t n) {
+  std::array<int, 3> cells;
+  for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(lengths[a] / range));
+  const double cap = std::max(27.0, 2.0 * static_cast<double>(n));
+  const double total = static_cast<double>(cells[0]) * cells[1] * cells[2];
+  if (total > cap) {
+    const double shrink = std::cbrt(cap / total);
+    for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(cells[a] * shrink));
+  }
+  return cells;
+}
+
+// Cells to visit from a particle's cell. With at least three cells per axis (`half`), a half
+// stencil: the 13 "forward" neighbours in full, the own cell only for partners of higher index,
+// so each pair is met once. With fewer cells a neighbour can be forward and backward at once, so
+// the whole (deduplicated) stencil is visited, keeping partners of higher index.
+struct StencilCell {
+  int offset[3];
+  bool own;  // the particle's own cell
+};
+
+std::vector<StencilCell> stencil_of(std::array<int, 3> cells, bool half) {
+  std::vector<StencilCell> stencil;
+  const std::vector<int> offsets[3] = {axis_offsets(cells[0]), axis_offsets(cells[1]),
+                                       axis_offsets(cells[2])};
+  for (int ox : offsets[0])
+    for (int oy : offsets[1])
+      for (int oz : offsets[2]) {
+        const bool own = ox == 0 && oy == 0 && oz == 0;
+        const bool forward = ox > 0 || (ox == 0 && (oy > 0 || (oy == 0 && oz > 0)));
+        if (!half || own || forward) stencil.push_back({{ox, oy, oz}, own || !half});
+      }
+  return stencil;
+}
+
 }  // namespace
 
 NeighborList::NeighborList(double skin) : skin_(skin) {
@@ -97,19 +134,19 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
                   std::to_string(lengths[a]) +
                   " m is not larger than twice the interaction range " + std::to_string(range_) +
                   " m (2 r_max + skin); the periodic images would interact");
+  const std::array<int, 3> cells = cells_per_axis(lengths, range_, n);
+  sort_into_cells(particles, lengths, cells, reorder);
+  reference_position_ = particles.position;
+  reference_lengths_ = lengths;
+  find_pairs(particles, lengths, cells, max_radius);
+  transpose(n);
+  ++builds_;
+}
 
-  // Cells per axis, at least `range` wide; capped near 2N cells so a dilute gas in a large box
-  // does not allocate a huge, empty grid.
-  int cells[3];
-  for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(lengths[a] / range_));
-  const double cap = std::max(27.0, 2.0 * static_cast<double>(n));
-  const double total = static_cast<double>(cells[0]) * cells[1] * cells[2];
-  if (total > cap) {
-    const double shrink = std::cbrt(cap / total);
-    for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(cells[a] * shrink));
-  }
+void NeighborList::sort_into_cells(ParticleArrays& particles, const Vec3& lengths,
+                                   std::array<int, 3> cells, bool reorder) {
+  const std::size_t n = particles.size();
   const std::size_t cell_count = static_cast<std::size_t>(cells[0]) * cells[1] * cells[2];
-
   // Wrap and bin (counting sort by cell index, x slowest). The scratch arrays are members, so
   // that a build allocates nothing once the sizes have settled.
   cell_of_.resize(n);
@@ -143,30 +180,13 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
     cell_of_.swap(fill_);
     for (std::size_t k = 0; k < n; ++k) cell_members_[k] = static_cast<std::int32_t>(k);
   }
-  reference_position_ = particles.position;
-  reference_lengths_ = lengths;
+}
 
-  // Cells to visit from a particle's cell. With at least three cells per axis, a half stencil:
-  // the 13 "forward" neighbours in full, the own cell only for partners of higher index, so
-  // each pair is met once. With fewer cells a neighbour can be forward and backward at once,
-  // so the whole (deduplicated) stencil is visited, keeping partners of higher index.
-  struct StencilCell {
-    int offset[3];
-    bool own;  // the particle's own cell
-  };
-  std::vector<StencilCell> stencil;
+void NeighborList::find_pairs(const ParticleArrays& particles, const Vec3& lengths,
+                              std::array<int, 3> cells, double max_radius) {
+  const std::size_t n = particles.size();
   const bool half = cells[0] >= 3 && cells[1] >= 3 && cells[2] >= 3;
-  {
-    const std::vector<int> offsets[3] = {axis_offsets(cells[0]), axis_offsets(cells[1]),
-                                         axis_offsets(cells[2])};
-    for (int ox : offsets[0])
-      for (int oy : offsets[1])
-        for (int oz : offsets[2]) {
-          const bool own = ox == 0 && oy == 0 && oz == 0;
-          const bool forward = ox > 0 || (ox == 0 && (oy > 0 || (oy == 0 && oz > 0)));
-          if (!half || own || forward) stencil.push_back({{ox, oy, oz}, own || !half});
-        }
-  }
+  const std::vector<StencilCell> stencil = stencil_of(cells, half);
   const double* x = particles.position.data();
   const double* r = particles.radius.data();
   const double half_length[3] = {0.5 * lengths[0], 0.5 * lengths[1], 0.5 * lengths[2]};
@@ -283,8 +303,9 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
       at += lp.size();
     }
   }
+}
 
-  // Transposed list: for each j the pairs naming it as partner, in increasing pair order.
+void NeighborList::transpose(std::size_t n) {
   partner_first_.assign(n + 1, 0);
   for (std::int32_t j : partner_) ++partner_first_[static_cast<std::size_t>(j) + 1];
   for (std::size_t j = 0; j < n; ++j) partner_first_[j + 1] += partner_first_[j];
@@ -292,7 +313,6 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
   fill_.assign(partner_first_.begin(), partner_first_.end() - 1);
   for (std::size_t k = 0; k < partner_.size(); ++k)
     partner_pairs_[static_cast<std::size_t>(fill_[partner_[k]]++)] = static_cast<std::int32_t>(k);
-  ++builds_;
 }
 
 }  // namespace anisogran

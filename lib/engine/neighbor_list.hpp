@@ -89,6 +89,17 @@ class NeighborList {
   void restore(const Saved& saved, std::size_t particle_count);
 
  private:
+  // The phases of build(): the particles wrapped and sorted into the cells (counting sort by
+  // cell index, x slowest; permuted into cell order when `reorder`), ...
+  void sort_into_cells(ParticleArrays& particles, const Vec3& lengths, std::array<int, 3> cells,
+                       bool reorder);
+  // ... the half list of the sorted particles, in parallel (first, partner, image), ...
+  void find_pairs(const ParticleArrays& particles, const Vec3& lengths, std::array<int, 3> cells,
+                  double max_radius);
+  // ... and the transposed list of its n particles: for each j the pairs naming it as partner, in
+  // increasing pair order (partner_first, partner_pairs).
+  void transpose(std::size_t n);
+
   double skin_;
   double range_ = 0;
   std::int64_t builds_ = 0;

@@ -12,11 +12,11 @@
 
 namespace anisogran {
 
-CompressionResult compress_isotropically(const PackingState& initial, const Scene& scene,
-                                         const CompressionOptions& options,
-                                         const SnapshotCallback& on_snapshot,
-                                         Checkpoints* checkpoints) {
-  const double start = volume_fraction(initial.particles, initial.box);
+namespace {
+
+// The volume fractions to stop at, in travel order, the target last. Throws Error for a target
+// outside (0, 1), a non-positive rate or a snapshot outside the travelled range.
+std::vector<double> ordered_stops(double start, const CompressionOptions& options) {
   const double target = options.target_volume_fraction;
   if (!(target > 0 && target < 1)) {
     std::ostringstream message;
@@ -42,10 +42,79 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
   std::sort(stops.begin(), stops.end());
   if (!loading) std::reverse(stops.begin(), stops.end());
   stops.push_back(target);
+  return stops;
+}
+
+// Where the loop over the stops is, as the cursor (engine/checkpoint.hpp) keeps it: the stop, in
+// its deformation (phase 0) or its relaxation (phase 1), with the relaxations done so far.
+struct LoopPosition {
+  std::size_t stop = 0;
+  int phase = 0;
+};
+
+std::string relaxation_key(std::size_t r) {
+  return "compress.relaxation_" + std::to_string(r) + ".";
+}
+
+void write_cursor(Cursor& cursor, LoopPosition at, const std::vector<RelaxResult>& relaxations) {
+  cursor["compress.stop"] = static_cast<double>(at.stop);
+  cursor["compress.phase"] = at.phase;
+  cursor["compress.relaxations"] = static_cast<double>(relaxations.size());
+  for (std::size_t r = 0; r < relaxations.size(); ++r) {
+    const std::string key = relaxation_key(r);
+    const RelaxResult& relaxed = relaxations[r];
+    cursor[key + "equilibrium"] = relaxed.stopped_by == RelaxStop::equilibrium ? 1.0 : 0.0;
+    cursor[key + "steps"] = static_cast<double>(relaxed.steps);
+    cursor[key + "kinetic_ratio"] = relaxed.ratios.kinetic_ratio;
+    cursor[key + "force_ratio"] = relaxed.ratios.force_ratio;
+  }
+}
+
+// The mirror of write_cursor(): the position, and the relaxations appended to `relaxations`.
+// Throws Error for a position past the path's `stop_count` stops.
+LoopPosition read_cursor(const Cursor& cursor, std::size_t stop_count,
+                         std::vector<RelaxResult>& relaxations) {
+  const LoopPosition at{static_cast<std::size_t>(cursor.at("compress.stop")),
+                        static_cast<int>(cursor.at("compress.phase"))};
+  const auto done = static_cast<std::size_t>(cursor.at("compress.relaxations"));
+  for (std::size_t r = 0; r < done; ++r) {
+    const std::string key = relaxation_key(r);
+    RelaxResult relaxed;
+    relaxed.stopped_by =
+        cursor.at(key + "equilibrium") != 0 ? RelaxStop::equilibrium : RelaxStop::step_limit;
+    relaxed.steps = static_cast<std::int64_t>(cursor.at(key + "steps"));
+    relaxed.ratios = {cursor.at(key + "kinetic_ratio"), cursor.at(key + "force_ratio")};
+    relaxations.push_back(relaxed);
+  }
+  if (at.stop >= stop_count || at.phase < 0 || at.phase > 1)
+    throw Error("compress: the checkpoint's stop is past the path");
+  return at;
+}
+
+// The box's path from the current volume fraction to `stop`, each axis at `axis_rate`: nu V =
+// solid volume is fixed, so each axis changes by (1/3) ln(nu_stop / nu_now) (compression
+// positive). A run already at the stop (to round-off) needs no deformation, only the relaxation.
+void set_path_to(Simulation& simulation, double stop, double axis_rate) {
+  const double now = volume_fraction(simulation.state().particles, simulation.box());
+  const double axis_strain = std::log(stop / now) / 3.0;
+  if (std::abs(axis_strain) > 1e-14)
+    simulation.set_strain_path(StrainPath().then_until(Vec3::Constant(axis_rate), 0, axis_strain));
+}
+
+}  // namespace
+
+CompressionResult compress_isotropically(const PackingState& initial, const Scene& scene,
+                                         const CompressionOptions& options,
+                                         const SnapshotCallback& on_snapshot,
+                                         Checkpoints* checkpoints) {
+  const double start = volume_fraction(initial.particles, initial.box);
+  const double target = options.target_volume_fraction;
+  const std::vector<double> stops = ordered_stops(start, options);
+  const bool loading = target > start;
 
   Simulation simulation(initial, scene, options.simulation);
-  // nu V = solid volume is fixed, so each axis must change by (1/3) ln(nu_end / nu_now)
-  // (compression positive); the engine meets that strain exactly at the end of the segment.
+  // Each axis changes by (1/3) ln(nu_end / nu_now) (set_path_to); the engine meets that strain
+  // exactly at the end of the segment.
   const double axis_rate = (loading ? 1.0 : -1.0) * options.volumetric_strain_rate / 3.0;
   const double total_axis_strain = std::log(target / start) / 3.0;
   std::ostringstream goal;
@@ -62,31 +131,13 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
   recorder.series().attributes["branch"] = loading ? "loading" : "unloading";
   recorder.series().attributes["volumetric_strain_rate"] =
       std::to_string(options.volumetric_strain_rate);
-  // A resumed run continues at stop `first_stop`, in its deformation (phase 0) or its
-  // relaxation (phase 1), with the relaxations done so far.
-  std::size_t first_stop = 0;
-  int phase = 0;
+  // A resumed run continues where its cursor says, with the relaxations done so far.
+  LoopPosition resumed_at;
   bool resumed = false;
   if (checkpoints) {
     checkpoints->series = &recorder.series();
     resumed = checkpoints->resume_into(simulation, &recorder.series());
-    if (resumed) {
-      const Cursor& cursor = checkpoints->cursor;
-      first_stop = static_cast<std::size_t>(cursor.at("compress.stop"));
-      phase = static_cast<int>(cursor.at("compress.phase"));
-      const auto done = static_cast<std::size_t>(cursor.at("compress.relaxations"));
-      for (std::size_t r = 0; r < done; ++r) {
-        const std::string key = "compress.relaxation_" + std::to_string(r) + ".";
-        RelaxResult relaxed;
-        relaxed.stopped_by =
-            cursor.at(key + "equilibrium") != 0 ? RelaxStop::equilibrium : RelaxStop::step_limit;
-        relaxed.steps = static_cast<std::int64_t>(cursor.at(key + "steps"));
-        relaxed.ratios = {cursor.at(key + "kinetic_ratio"), cursor.at(key + "force_ratio")};
-        result.relaxations.push_back(relaxed);
-      }
-      if (first_stop >= stops.size() || phase < 0 || phase > 1)
-        throw Error("compress: the checkpoint's stop is past the path");
-    }
+    if (resumed) resumed_at = read_cursor(checkpoints->cursor, stops.size(), result.relaxations);
   }
   if (!resumed) recorder.record(simulation, {0.0});
   Progress progress(loading ? "compress" : "decompress", total_steps, options.quiet);
@@ -104,31 +155,12 @@ CompressionResult compress_isotropically(const PackingState& initial, const Scen
     progress.update(running.step() - first_step - relaxation_steps, detail.str());
   });
   const auto set_cursor = [&](std::size_t k, int now_phase) {
-    if (!checkpoints) return;
-    Cursor& cursor = checkpoints->cursor;
-    cursor["compress.stop"] = static_cast<double>(k);
-    cursor["compress.phase"] = now_phase;
-    cursor["compress.relaxations"] = static_cast<double>(result.relaxations.size());
-    for (std::size_t r = 0; r < result.relaxations.size(); ++r) {
-      const std::string key = "compress.relaxation_" + std::to_string(r) + ".";
-      const RelaxResult& relaxed = result.relaxations[r];
-      cursor[key + "equilibrium"] = relaxed.stopped_by == RelaxStop::equilibrium ? 1.0 : 0.0;
-      cursor[key + "steps"] = static_cast<double>(relaxed.steps);
-      cursor[key + "kinetic_ratio"] = relaxed.ratios.kinetic_ratio;
-      cursor[key + "force_ratio"] = relaxed.ratios.force_ratio;
-    }
+    if (checkpoints) write_cursor(checkpoints->cursor, {k, now_phase}, result.relaxations);
   };
 
-  for (std::size_t k = first_stop; k < stops.size(); ++k) {
-    if (!resumed) {
-      const double now = volume_fraction(simulation.state().particles, simulation.box());
-      const double axis_strain = std::log(stops[k] / now) / 3.0;
-      // A start already at the target (to round-off) needs no deformation, only the relaxation.
-      if (std::abs(axis_strain) > 1e-14)
-        simulation.set_strain_path(
-            StrainPath().then_until(Vec3::Constant(axis_rate), 0, axis_strain));
-    }
-    const bool relaxation_pending = resumed && phase == 1;
+  for (std::size_t k = resumed_at.stop; k < stops.size(); ++k) {
+    if (!resumed) set_path_to(simulation, stops[k], axis_rate);
+    const bool relaxation_pending = resumed && resumed_at.phase == 1;
     resumed = false;
     if (!relaxation_pending) {
       set_cursor(k, 0);
