@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "app/cli.hpp"
+#include "app/output_plan.hpp"
 #include "core/atomic_file.hpp"
-#include "core/output_plan.hpp"
 #include "core/provenance.hpp"
 
 namespace anisogran {

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "app/cli.hpp"
+#include "app/output_plan.hpp"
 #include "core/atomic_file.hpp"
-#include "core/output_plan.hpp"
 #include "core/state_io.hpp"
 #include "interchange/state_output.hpp"
 #include "packing/perturbation.hpp"

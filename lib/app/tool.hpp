@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "core/output_plan.hpp"
+#include "app/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state.hpp"
 #include "scene/scene.hpp"

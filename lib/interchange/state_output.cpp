@@ -19,11 +19,6 @@ ParticleFields particle_fields(const PackingState& state) {
   return fields;
 }
 
-void plan_state_output(OutputPlan& plan, const std::string& option, const std::string& path) {
-  plan.output(option, path);
-  if (!path.empty()) plan.output(option + " (its sidecar)", sidecar_path(path));
-}
-
 void write_state_and_sidecar(const std::string& path, const PackingState& state) {
   PackingState wrapped = state;  // as write_state stores it, checked before contacts are sought
   for (Vec3& position : wrapped.particles.position) position = wrapped.box.wrap(position);

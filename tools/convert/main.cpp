@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "app/cli.hpp"
-#include "core/output_plan.hpp"
+#include "app/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "interchange/lammps.hpp"

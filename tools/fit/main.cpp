@@ -6,7 +6,7 @@
 #include "app/cli.hpp"
 #include "core/atomic_file.hpp"
 #include "core/atomic_text.hpp"
-#include "core/output_plan.hpp"
+#include "app/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
 #include "model/calibration.hpp"

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "app/cli.hpp"
-#include "core/output_plan.hpp"
+#include "app/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/state_io.hpp"
 #include "interchange/state_output.hpp"

@@ -8,7 +8,7 @@
 
 #include "app/cli.hpp"
 #include "core/atomic_file.hpp"
-#include "core/output_plan.hpp"
+#include "app/output_plan.hpp"
 #include "core/provenance.hpp"
 #include "core/series.hpp"
 #include "model/incremental.hpp"

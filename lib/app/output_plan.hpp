@@ -43,4 +43,8 @@ class OutputPlan {
   std::vector<Entry> outputs_;
 };
 
+// A packing state written as every tool writes it (interchange/state_output.hpp): the state
+// under `option` and its XDMF sidecar beside it (interchange/xdmf.hpp), "<option> (its sidecar)".
+void plan_state_output(OutputPlan& plan, const std::string& option, const std::string& path);
+
 }  // namespace anisogran

@@ -1,4 +1,4 @@
-#include "core/output_plan.hpp"
+#include "app/output_plan.hpp"
 
 #include <unistd.h>
 
@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/types.hpp"
+#include "interchange/xdmf.hpp"
 
 namespace anisogran {
 
@@ -155,6 +156,11 @@ bool OutputPlan::is_input(const std::string& path) const {
   for (const auto& input : inputs_)
     if (same_file(path, input.path)) return true;
   return false;
+}
+
+void plan_state_output(OutputPlan& plan, const std::string& option, const std::string& path) {
+  plan.output(option, path);
+  if (!path.empty()) plan.output(option + " (its sidecar)", sidecar_path(path));
 }
 
 }  // namespace anisogran
