@@ -4,7 +4,9 @@ trend verdict (agrees at the paper's size, converges towards the paper, converge
 determined), a quantity Table 1 does not count kept and marked, the counts and the cost per N it
 writes, the expected scatter of one-realization runs scaled from the N = 1000 run's four
 realizations (which turns a "not determined" by the fit's own small errors into "converges
-elsewhere"), and its errors for two runs at one N and a malformed argument.
+elsewhere"), two one-realization runs at one N pooled (mean, standard error, verdict, cost), and
+its errors for one run given twice, a run of several realizations pooled, and a malformed
+argument.
 tests/workflow/check_n_series.py; exit 0 pass, 1 fail."""
 
 import csv
@@ -95,7 +97,38 @@ def main():
                 path = os.path.join(out, f"n_series_{group}.{ext}")
                 if not os.path.isfile(path) or not os.path.getsize(path):
                     failures.append(f"{path} missing or empty")
-        for bad, message in (([arguments[0], arguments[0]], "two runs at the same N"),
+        # Two one-realization runs at one N pooled: p0 0.0426 and 0.0446 -> mean 0.0436, standard
+        # error |a - b| / 2 = 0.001; against the paper's 0.0425 within 2 x 0.001: "yes" although
+        # the second run alone says "no"; g_I 120 and 126 -> 123 +- 3. A quantity only one run has
+        # (nu_c) is left out. The cost adds up, the count is 2.
+        second = os.path.join(work, "n9261_seed2")
+        write_run(second, [row("p0 (Eq. (B))", "0.0446", "0.0005", "0.0425", verdict="no (+4.9 %)"),
+                           row("g_I (Eq. (G))", "126", "2", "130", "3", verdict="yes")], [50])
+        with open(os.path.join(second, "provenance.yaml"), "w") as f:
+            f.write("config_overrides: [seed=2]\n")
+        with open(os.path.join(work, "n9261", "provenance.yaml"), "w") as f:
+            f.write("config_overrides: []\n")
+        pooled_out = os.path.join(work, "pooled")
+        pooled = subprocess.run([sys.executable, SCRIPT, arguments[0], arguments[2],
+                                 f"9261={second}", "--out", pooled_out],
+                                capture_output=True, text=True)
+        if pooled.returncode != 0:
+            failures.append(f"pooling: exit {pooled.returncode}, {pooled.stderr!r}")
+        else:
+            with open(os.path.join(pooled_out, "n_series.csv"), newline="") as f:
+                pooled_table = {(r["quantity"], r["particles"]): r for r in csv.DictReader(f)}
+            p0 = pooled_table.get(("p0 (Eq. (B))", "9261"), {})
+            expected = {"value": "%.6g" % 0.0436, "standard_error": "%.3g" % 0.001,
+                        "realizations": "2", "verdict": "yes", "cpu_time_s": "976"}
+            if any(p0.get(k) != v for k, v in expected.items()):
+                failures.append(f"pooled p0 at 9261: {p0}, expected {expected}")
+            g = pooled_table.get(("g_I (Eq. (G))", "9261"), {})
+            if g.get("value") != "123" or g.get("standard_error") != "3":
+                failures.append(f"pooled g_I at 9261: {g}")
+            if ("nu_c (Eq. (B))", "9261") in pooled_table:
+                failures.append("a quantity only one of the pooled runs has was kept")
+        for bad, message in (([arguments[0], arguments[0]], "the same run twice"),
+                             ([arguments[0], f"1000={second}"], "pooled only if each is one"),
                              ([f"many={work}/n1000"], "expected N=DIRECTORY")):
             broken = subprocess.run([sys.executable, SCRIPT, *bad, "--out", out],
                                     capture_output=True, text=True)

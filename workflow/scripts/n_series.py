@@ -6,6 +6,10 @@ their kept reference folders) of the same preset at several N.
         1000=results/reference/n_series/n1000 9261=results/reference/paper_table1 \
         --out results/reference/n_series
 
+Several runs at one N (each one realization, e.g. 9261=results/reference/paper_table1
+9261=results/reference/paper_table1_seed2) are pooled into one of that many realizations: each
+quantity's mean over them with its standard error, fit's verdict taken again with it.
+
 Each run's fit/table.csv (pooled over its realizations, with the realizations' standard error
 where it has several) and benchmarks.csv (its jobs' CPU seconds) are read as presets.py reads
 them; the a_I and a_II against the magnitude F_dev (not counted in Table 1) are kept. Writes to
@@ -129,6 +133,45 @@ def realizations_of(directory):
     return 1
 
 
+def pool_runs(n, runs):
+    """Several runs at one N (independent realizations run apart, e.g. with --config seed=2) as
+    one run of that many realizations: each quantity's mean over the runs, with the standard
+    error of that mean (standard deviation, ddof = 1, over sqrt(runs)) as its error and fit's
+    verdict taken again with it (common.paper_verdict, the rule of fit's Table 1). A run's own
+    ensemble takes the pooled fit's value instead; the runs' inputs are not kept in their
+    reference folders, so their mean stands for it. Only quantities that every run has are kept;
+    only runs of one realization each are pooled (a run of several is already a mean)."""
+    if len(runs) == 1:
+        return runs[0]
+    directories = [r["directory"] for r in runs]
+    if len(set(map(os.path.realpath, directories))) != len(directories):
+        raise common.WorkflowDataError(f"N = {n}: the same run twice: {', '.join(directories)}")
+    several = [r["directory"] for r in runs if (r["realizations"] or 0) != 1]
+    if several:
+        raise common.WorkflowDataError(
+            f"N = {n}: {len(runs)} runs at the same N are pooled only if each is one realization; "
+            f"{', '.join(several)} is not (or has no provenance.yaml)")
+    quantities = {}
+    for key in runs[0]["quantities"]:
+        records = [r["quantities"].get(key) for r in runs]
+        if any(q is None for q in records):
+            continue
+        values = [q["value"] for q in records]
+        mean = sum(values) / len(values)
+        error = math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1)
+                          / len(values))
+        pooled = dict(records[0], value=mean, error=error)
+        pooled["verdict"] = common.paper_verdict(mean, error, {
+            "paper_value": repr(pooled["paper"]),
+            "paper_high": "" if pooled["paper_high"] is None else repr(pooled["paper_high"]),
+            "paper_error": "" if pooled["paper_error"] is None else repr(pooled["paper_error"]),
+            "paper_approximate": "1" if pooled["approximate"] else "0"})
+        quantities[key] = pooled
+    return {"name": "+".join(r["name"] for r in runs), "quantities": quantities,
+            "cpu_s": sum(r["cpu_s"] for r in runs), "jobs": sum(r["jobs"] for r in runs),
+            "particles": n, "realizations": len(runs), "directory": ", ".join(directories)}
+
+
 def parse_run(text):
     n, separator, directory = text.partition("=")
     if not separator or not n.isdigit() or int(n) <= 0:
@@ -142,16 +185,14 @@ def main():
     parser.add_argument("runs", nargs="+", metavar="N=DIR", help="a finished run at N particles")
     parser.add_argument("--out", required=True, help="output directory")
     args = parser.parse_args()
-    runs = []
+    by_size = {}
     for text in args.runs:
         n, directory = parse_run(text)
         run = presets.read_run(directory, counted_only=False)
-        run.update(particles=n, realizations=realizations_of(directory))
-        runs.append(run)
-    runs.sort(key=lambda r: r["particles"])
+        run.update(particles=n, realizations=realizations_of(directory), directory=directory)
+        by_size.setdefault(n, []).append(run)
+    runs = [pool_runs(n, same) for n, same in sorted(by_size.items())]
     sizes = [r["particles"] for r in runs]
-    if len(set(sizes)) != len(sizes):
-        raise common.WorkflowDataError(f"two runs at the same N: {sizes}")
     keys = list(dict.fromkeys(k for r in reversed(runs) for k in r["quantities"]))
     if not keys:
         raise common.WorkflowDataError("no Table-1 quantity in any run: " + ", ".join(args.runs))
