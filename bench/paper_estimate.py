@@ -8,7 +8,11 @@ ran some of the target preset's rules at the same size; this scales each job of 
   shear            seconds per unit of eps_dev of the measured shears (same w, rate and N),
                    times the job's eps_dev (shear.to), times the time-step ratio of its w
   shear_cyclic     seconds per unit of path length (the turning points' sum of |legs|)
-  compress_*       the measured job of its rule at w = 3, times the time-step ratio of its w
+  compress_*       the measured job of its rule at w = 3, times the ratio of the rates (the
+                   gas's, compression.gas_rate, for compress_initial; compression.rate for the
+                   loading and unloading: a slower rate takes proportionally more steps), times
+                   the time-step ratio of its w; compress_unload also adds, for every relaxed
+                   state it writes beyond the measured job's, --assume unloading_stop=SECONDS
   other rules      the measured mean CPU seconds of the rule (single-thread jobs); a rule the
                    run did not have is listed as unmeasured, with --assume seconds if given
 
@@ -36,7 +40,6 @@ import yaml
 TOP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 # Steps of a w = 3 packing over a w packing's, at the same mean radius: (r_min ratio)^1.5.
 STEP_RATIO = {1: 2.83, 2: 1.54, 3: 1.0}
-SIMULATIONS = {"shear", "shear_cyclic", "compress_initial", "compress_load", "compress_unload"}
 
 
 def merged_config(files, overrides=()):
@@ -50,21 +53,37 @@ def merged_config(files, overrides=()):
     return config
 
 
-def planned_jobs(configfile):
-    """(rule, wildcards dict) of every job `snakemake -n` plans for the preset."""
-    out = subprocess.run(["snakemake", "-n", "--configfile", configfile], cwd=TOP, check=True,
-                         capture_output=True, text=True).stdout
-    jobs, rule = [], None
+def planned_jobs(configfiles, overrides=()):
+    """(rule, wildcards dict, shell command) of every job `snakemake -n` plans for a preset from
+    scratch (--forceall: also where its results exist)."""
+    command = ["snakemake", "-n", "-p", "--forceall", "--configfile", *configfiles]
+    if overrides:
+        command += ["--config", *overrides]
+    out = subprocess.run(command, cwd=TOP, check=True, capture_output=True, text=True).stdout
+    jobs, rule, in_shell = [], None, False
     for line in out.splitlines():
         start = re.match(r"^(?:local)?rule (\w+):", line)
         if start:
-            rule = start.group(1)
-            jobs.append((rule, {}))
+            rule, in_shell = start.group(1), False
+            jobs.append([rule, {}, ""])
         elif rule and line.strip().startswith("wildcards:"):
             for pair in line.split(":", 1)[1].split(","):
                 key, _, value = pair.strip().partition("=")
                 jobs[-1][1][key] = value
+        elif rule and not line.strip():
+            in_shell = bool(jobs[-1][2]) and in_shell
+        elif rule and (in_shell or line.startswith("mkdir ") or "build/bin/" in line):
+            jobs[-1][2] += line
+            in_shell = True
     return jobs
+
+
+def unloading_stops(jobs, w="3"):
+    """The relaxed states the unloading of polydispersity w writes (its --snapshot options)."""
+    for rule, wildcards, shell in jobs:
+        if rule == "compress_unload" and wildcards.get("w") == w:
+            return shell.count("--snapshot ")
+    return 0
 
 
 def path_length(turning_points):
@@ -85,8 +104,9 @@ def main():
 
     with open(os.path.join(args.reference, "provenance.yaml")) as f:
         provenance = yaml.safe_load(f)
-    measured_config = merged_config([c["file"] for c in provenance["configs"]],
-                                    provenance.get("config_overrides") or [])
+    measured_files = [c["file"] for c in provenance["configs"]]
+    measured_overrides = provenance.get("config_overrides") or []
+    measured_config = merged_config(measured_files, measured_overrides)
     target = merged_config(["config/config.yaml", args.configfile])
     for key in ("particles", "polydispersity"):
         if measured_config.get(key) != target.get(key):
@@ -107,10 +127,21 @@ def main():
     cyclic_per_length = wall["shear_cyclic"] / path_length(
         measured_config["cyclic"]["turning_points"])
 
+    compression, measured_compression = target["compression"], measured_config["compression"]
+    rate_ratio = {"compress_initial": measured_compression["gas_rate"] / compression["gas_rate"],
+                  "compress_load": measured_compression["rate"] / compression["rate"],
+                  "compress_unload": measured_compression["rate"] / compression["rate"]}
+    jobs = planned_jobs(["config/config.yaml", args.configfile])
+    extra_stops = unloading_stops(jobs) - unloading_stops(
+        planned_jobs(measured_files, measured_overrides))
+    if extra_stops > 0 and "unloading_stop" not in assumed:
+        sys.exit(f"paper_estimate: the unloading writes {extra_stops} more relaxed states than "
+                 "the measured one; give --assume unloading_stop=SECONDS (one relaxation)")
+
     seconds = collections.defaultdict(float)
     counts = collections.Counter()
     unmeasured = set()
-    for rule, wildcards in planned_jobs(args.configfile):
+    for rule, wildcards, _ in jobs:
         if rule == "all":  # the target rule: no work
             continue
         counts[rule] += 1
@@ -120,7 +151,9 @@ def main():
         elif rule == "shear_cyclic":
             each = cyclic_per_length * path_length(target["cyclic"]["turning_points"]) * ratio
         elif rule.startswith("compress_"):
-            each = wall[rule] * ratio
+            each = wall[rule] * rate_ratio[rule] * ratio
+            if rule == "compress_unload" and wildcards.get("w") == "3":
+                each += max(extra_stops, 0) * assumed.get("unloading_stop", 0.0)
         elif rule in cpu:
             each = cpu[rule] / 2  # two side by side
         else:

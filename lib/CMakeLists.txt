@@ -1,7 +1,7 @@
-# The library every tool links (target `anisogran`), built from one static
-# library per folder so that each part of the paper can be built and tested
-# on its own. Folders map to the paper:
-#   core/      state, HDF5 format, provenance, output planning       (infrastructure)
+# The library (target `anisogran`) and the tools' layer above it (`anisogran_app`, which every
+# tool links), built from one static library per folder so that each part of the paper can be
+# built and tested on its own. Folders map to the paper:
+#   core/      state, HDF5 format, provenance                         (infrastructure)
 #   scene/     contact laws and effects a scene lists                (section 2, Eq. contactmodel)
 #   measures/  coordination, stress, fabric, invariants              (sections 2.1-2.3)
 #   engine/    neighbour search, force loop, integrator, deforming box, relaxation (sections 2-3)
@@ -10,8 +10,8 @@
 #              with series recording and progress reports
 #   probes/    strain probes and linear-response moduli              (section 4)
 #   model/     moduli relations, incremental model, fitting          (sections 4.3 and 5)
-#   app/       what the tools share: the command line (CLI11, linked here only), the start of a
-#              run on a packing state, run outputs and checkpoint options
+#   app/       what the tools share: the command line (CLI11, linked here only), output planning,
+#              the start of a run on a packing state, run outputs and checkpoint options
 function(anisogran_module name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(sources)

@@ -97,6 +97,10 @@ set_tests_properties(xdmf_paraview PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LA
 add_test(NAME setup_packages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_packages.py
                                      ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(setup_packages PROPERTIES TIMEOUT 60 LABELS setup)
+# The library's layers (lib/CMakeLists.txt) held by every #include in lib/: no module includes
+# one it does not link, and only the app layer includes CLI11.
+add_test(NAME library_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup/check_layers.py)
+set_tests_properties(library_layers PROPERTIES TIMEOUT 60 LABELS setup)
 # A configure with the opt-in parts asked for succeeds on any machine and names what it left out
 # (a half-installed MPI, as Debian's lammps leaves it, never fails the configure step).
 add_test(NAME configure_optional

@@ -112,6 +112,7 @@ std::map<double, std::string> RunOutputs::snapshots() const {
 }
 
 void RunOutputs::plan(OutputPlan& plan) const {
+  snapshots();  // a malformed word or two snapshots at one value: refused before any reading
   plan_state_output(plan, "--out", state);
   plan.output("--series", series).text_output("--csv", csv);
   for (const auto& word : snapshot_words)

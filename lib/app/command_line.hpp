@@ -57,7 +57,8 @@ struct RunOutputs {
   void add_options(CLI::App& app, const std::string& snapshot_help);
   // The snapshot values and files; throws Error on a malformed word.
   std::map<double, std::string> snapshots() const;
-  // Registers --out, --series, --csv and every --snapshot file (UsageError on a malformed word).
+  // Registers --out, --series, --csv and every --snapshot file (UsageError on a malformed word
+  // or on two snapshots at the same value).
   void plan(OutputPlan& plan) const;
   void write_snapshot(double value, PackingState snapshot, const Provenance& provenance) const;
   void write(PackingState final_state, const Series& run_series,

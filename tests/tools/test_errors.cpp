@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "core/series.hpp"
@@ -545,6 +546,18 @@ TEST_F(Errors, C14_CommandLineValuesTheToolChecksAreUsageErrors) {
                  {"--turning-points", "turning point 2", "repeats"});
   expect_refused("generate", {"--n", "50", "--out", file(std::string(5000, 'a') + ".h5")}, 2,
                  {"--out", "5003 characters", "choose a shorter name"});
+  // Two snapshots at one value: refused before --in is read (a broken input would otherwise
+  // make it a run-time error, exit 1), by compress and shear alike.
+  const std::string broken = file("broken.h5");
+  std::ofstream(broken) << "not HDF5";
+  expect_refused("shear",
+                 {"--in", broken, "--to", "0.1", "--snapshot", "0.01=" + file("a.h5"), "--snapshot",
+                  "0.010=" + file("b.h5"), "--out", file("o.h5")},
+                 2, {"--snapshot", "a second snapshot at the same value"});
+  expect_refused("compress",
+                 {"--in", broken, "--nu", "0.5", "--snapshot", "0.4=" + file("a.h5"), "--snapshot",
+                  "0.40=" + file("b.h5"), "--out", file("o.h5")},
+                 2, {"--snapshot", "a second snapshot at the same value"});
 }
 
 TEST_F(Errors, C7_QuietMeansQuiet) {

@@ -16,7 +16,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_presets import TOP, row, write_run  # noqa: E402
+from check_presets import COL, TOP, row, write_run  # noqa: E402
 
 SCRIPT = os.path.join(TOP, "workflow", "scripts", "n_series.py")
 # quantity -> paper (value, error), then (value, error, fit's verdict) at N = 1000, 2000, 9261
@@ -118,12 +118,12 @@ def main():
             with open(os.path.join(pooled_out, "n_series.csv"), newline="") as f:
                 pooled_table = {(r["quantity"], r["particles"]): r for r in csv.DictReader(f)}
             p0 = pooled_table.get(("p0 (Eq. (B))", "9261"), {})
-            expected = {"value": "%.6g" % 0.0436, "standard_error": "%.3g" % 0.001,
+            expected = {"value": "%.6g" % 0.0436, COL.standard_error: "%.3g" % 0.001,
                         "realizations": "2", "verdict": "yes", "cpu_time_s": "976"}
             if any(p0.get(k) != v for k, v in expected.items()):
                 failures.append(f"pooled p0 at 9261: {p0}, expected {expected}")
             g = pooled_table.get(("g_I (Eq. (G))", "9261"), {})
-            if g.get("value") != "123" or g.get("standard_error") != "3":
+            if g.get("value") != "123" or g.get(COL.standard_error) != "3":
                 failures.append(f"pooled g_I at 9261: {g}")
             if ("nu_c (Eq. (B))", "9261") in pooled_table:
                 failures.append("a quantity only one of the pooled runs has was kept")
