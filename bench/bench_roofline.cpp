@@ -20,43 +20,16 @@
 #include <cmath>
 #include <vector>
 
-#include "dense_packing.hpp"
 #include "engine/force_passes.hpp"
-#include "engine/neighbor_list.hpp"
-#include "engine/particle_arrays.hpp"
-#include "measures/packing.hpp"
+#include "listed_packing.hpp"
 #include "scene/laws/linear_spring_dashpot.hpp"
 
 namespace anisogran {
 namespace {
 
-// The dense packing in cell order with its list at the default skin, as at a step of a run.
-struct ListedPacking {
-  ParticleArrays particles;
-  NeighborList list;
-  ForceInput input;
-
-  explicit ListedPacking(const PackingState& state)
-      : particles(ParticleArrays::from(state.particles)),
-        list(SimulationOptions{}.skin_in_mean_radii * mean_radius(state.particles)),
-        input{list, NeighborList::image_shifts(state.box.lengths), Vec3(-14.195, 14.195, 0.0)} {
-    list.build(particles, state.box.lengths, /*reorder=*/true);
-  }
-};
-
-// One per process; the pair pass writes its forces, which nothing else reads.
-ListedPacking& packing() {
-  static const PackingState state = paper_bench::dense_packing(21);
-  static ListedPacking listed(state);
-  return listed;
-}
-
-void per_pair_counters(benchmark::State& bench, const NeighborList& list) {
-  // Inverted rate of giga-pairs: seconds per 1e9 pairs, i.e. ns per pair.
-  bench.counters["ns_per_listed_pair"] = benchmark::Counter(
-      1e-9 * static_cast<double>(list.pair_count()) * static_cast<double>(bench.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-}
+using paper_bench::ListedPacking;
+using paper_bench::per_pair_counters;
+ListedPacking& packing() { return paper_bench::listed_packing(); }
 
 void BM_PairPass(benchmark::State& bench) {
   omp_set_num_threads(1);
