@@ -46,7 +46,11 @@ endif()
 # contracts by default in C++ wherever the target has FMA); and no errno from the math
 # functions, which nothing reads and whose check keeps sqrt out of vectorised loops.
 add_compile_options(-ffp-contract=off -fno-math-errno)
-set(ANISOGRAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-psabi: the cluster kernel (lib/engine/cluster_kernel.hpp) passes AVX registers to inline
+# functions compiled for AVX-512 by attribute; GCC's note that such a call would change the ABI
+# of a call from code without AVX concerns calls that never happen.
+set(ANISOGRAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                       -Wno-psabi)
 if(ANISOGRAN_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -67,6 +67,12 @@ void shear(benchmark::State& bench, const Scene& scene, const SimulationOptions&
 }
 
 void BM_PaperShear(benchmark::State& bench) { shear(bench, paper_scene(true, false)); }
+// The same on the cluster layout (--pair-layout cluster; docs/engine.md "Cluster pairs").
+void BM_PaperShearCluster(benchmark::State& bench) {
+  SimulationOptions options;
+  options.pair_layout = PairLayout::cluster;
+  shear(bench, paper_scene(true, false), options);
+}
 void BM_NormalForceOnly(benchmark::State& bench) { shear(bench, paper_scene(false, false)); }
 void BM_PaperShearWithGravity(benchmark::State& bench) { shear(bench, paper_scene(true, true)); }
 void BM_FrictionalShear(benchmark::State& bench) { shear(bench, frictional_scene()); }
@@ -92,6 +98,12 @@ void BM_NeighborListBuild(benchmark::State& bench) {
 
 BENCHMARK(BM_NeighborListBuild)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperShear)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK(BM_PaperShearCluster)
     ->Arg(1)
     ->Arg(2)
     ->UseRealTime()

@@ -74,6 +74,16 @@ void add_simulation_options(CLI::App& app, SimulationOptions& simulation) {
                  "Verlet skin of the neighbour list in mean radii <r> (speed only)")
       ->check(positive_number())
       ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--pair-layout",
+         [&simulation](const std::string& layout) {
+           simulation.pair_layout = layout == "cluster" ? PairLayout::cluster : PairLayout::list;
+         },
+         "where the normal forces are summed: list, or cluster (SIMD registers, for a "
+         "frictionless scene of a law with a lane form on a processor with AVX-512; else "
+         "list); speed only, another summation order")
+      ->check(CLI::IsMember({"list", "cluster"}))
+      ->default_str("list");
 }
 
 std::pair<double, std::string> parse_value_equals_file(const std::string& word,

@@ -38,7 +38,8 @@ struct PerturbationCommandLine {
   void apply(PackingState& state, const std::string& file) const;
 };
 
-// --skin: the neighbour list's Verlet skin (engine/simulation.hpp), a speed knob.
+// --skin: the neighbour list's Verlet skin, and --pair-layout: where pass 1 runs
+// (engine/simulation.hpp), speed knobs.
 void add_simulation_options(CLI::App& app, SimulationOptions& simulation);
 
 // "0.70=state.h5" -> (0.70, "state.h5"); throws UsageError naming the option and the word.

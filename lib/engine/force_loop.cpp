@@ -4,8 +4,8 @@
 
 namespace anisogran {
 
-std::unique_ptr<ForceLoop> make_force_loop(const Scene& scene) {
-  return force_passes::make_force_loop_of<NormalLaws, TangentialLaws>(scene);
+std::unique_ptr<ForceLoop> make_force_loop(const Scene& scene, PairLayout layout) {
+  return force_passes::make_force_loop_of<NormalLaws, TangentialLaws>(scene, layout);
 }
 
 }  // namespace anisogran

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/cluster_pairs.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/particle_arrays.hpp"
 #include "measures/contact.hpp"
@@ -53,7 +54,14 @@ struct PairArrays {
   // scratch n x f_t, from which the torques on both particles follow.
   std::vector<double> tangential_displacement;
   std::vector<double> torque_arm;
+  // Frictionless scenes on the cluster layout only (engine/cluster_pairs.hpp): its scratch.
+  ClusterScratch cluster;
 };
+
+// Where pass 1 runs: PairLayout::list on the list; PairLayout::cluster on the cluster layout
+// where it applies (a frictionless scene, a law with a lane form, a processor with AVX-512:
+// docs/engine.md "Cluster pairs"), on the list otherwise.
+enum class PairLayout { list, cluster };
 
 class ForceLoop {
  public:
@@ -76,11 +84,14 @@ class ForceLoop {
   // Whether the scene has a tangential law: the engine then integrates angular velocities and
   // keeps PairArrays' history.
   virtual bool frictional() const = 0;
+  // Whether pass 1 runs on the cluster layout (PairLayout; docs/engine.md "Cluster pairs").
+  virtual bool clustered() const = 0;
   // "linear_spring_dashpot + linear_spring_dashpot_coulomb + background_damping", for logs.
   virtual const std::string& description() const = 0;
 };
 
 // The instantiation for exactly the scene's effects.
-std::unique_ptr<ForceLoop> make_force_loop(const Scene& scene);
+std::unique_ptr<ForceLoop> make_force_loop(const Scene& scene,
+                                           PairLayout layout = PairLayout::list);
 
 }  // namespace anisogran

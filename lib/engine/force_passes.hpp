@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include "engine/cluster_kernel.hpp"
 #include "engine/force_loop.hpp"
 #include "engine/parallel.hpp"
 #include "measures/packing.hpp"
@@ -373,6 +374,10 @@ class BodyPass {
   virtual ~BodyPass() = default;
   virtual void compute(const ForceInput& input, const std::vector<double>& velocity,
                        ParticleArrays& particles, const std::vector<double>& pair_force) const = 0;
+  // The same after the cluster kernel (engine/cluster_kernel.hpp): each particle's reactions
+  // already summed, reaction[4 j .. 4 j + 2].
+  virtual void apply(const std::vector<double>& velocity, ParticleArrays& particles,
+                     const std::vector<double>& reaction) const = 0;
   virtual std::string names() const = 0;  // " + background_damping + gravity"
 };
 
@@ -394,10 +399,19 @@ class BodyPassOf final : public BodyPass {
     for_each_particle(n, [=, this](std::size_t j) {
       double reaction[3];
       sum_over_partner_pairs(partner_first, partner_pairs, j, fp, reaction);
-      double* fj = f + 3 * j;
-      for (int a = 0; a < 3; ++a) fj[a] -= reaction[a];
-      std::apply([&](const Body&... effect) { (effect.add_force(mass[j], v + 3 * j, fj), ...); },
-                 body_);
+      add_reaction_and_effects(reaction, mass[j], v + 3 * j, f + 3 * j);
+    });
+  }
+
+  void apply(const std::vector<double>& velocity, ParticleArrays& particles,
+             const std::vector<double>& reaction) const override {
+    const std::int64_t n = static_cast<std::int64_t>(particles.size());
+    const double* __restrict v = velocity.data();
+    const double* __restrict mass = particles.mass.data();
+    double* __restrict f = particles.force.data();
+    const double* __restrict sums = reaction.data();
+    for_each_particle(n, [=, this](std::size_t j) {
+      add_reaction_and_effects(sums + 4 * j, mass[j], v + 3 * j, f + 3 * j);
     });
   }
 
@@ -408,20 +422,62 @@ class BodyPassOf final : public BodyPass {
   }
 
  private:
+  // f_j -= its reactions, then the listed effects' forces.
+  void add_reaction_and_effects(const double* reaction, double mass, const double* v,
+                                double* fj) const {
+    for (int a = 0; a < 3; ++a) fj[a] -= reaction[a];
+    std::apply([&](const Body&... effect) { (effect.add_force(mass, v, fj), ...); }, body_);
+  }
+
   std::tuple<Body...> body_;  // only the listed effects hold data
+};
+
+// Pass 1 on the cluster-pair layout instead (engine/cluster_kernel.hpp): each particle's own
+// normal forces and its partners' reaction sums, for BodyPass::apply.
+class ClusterPass {
+ public:
+  virtual ~ClusterPass() = default;
+  virtual void compute(const ForceInput& input, const std::vector<double>& velocity,
+                       ParticleArrays& particles, ClusterScratch& scratch) const = 0;
+};
+
+template <class Law>
+class ClusterPassOf final : public ClusterPass {
+ public:
+  explicit ClusterPassOf(const Law& law) : law_(law) {}
+  void compute(const ForceInput& input, const std::vector<double>& velocity,
+               ParticleArrays& particles, ClusterScratch& scratch) const override {
+    cluster_kernel::normal_forces(law_, input, velocity, particles, scratch);
+  }
+
+ private:
+  Law law_;
 };
 
 class ComposedForceLoop final : public ForceLoop {
  public:
+  // With `cluster`, pass 1 runs on the cluster layout (a frictionless scene only: the
+  // tangential pass reads the per-pair forces, which the cluster pass does not store); contacts()
+  // and largest_relative_overlap() stay on the list pass.
   ComposedForceLoop(std::unique_ptr<PairPass> pair, std::unique_ptr<TangentialPass> tangential,
-                    std::unique_ptr<BodyPass> body)
-      : pair_(std::move(pair)), tangential_(std::move(tangential)), body_(std::move(body)) {
+                    std::unique_ptr<BodyPass> body, std::unique_ptr<ClusterPass> cluster = nullptr)
+      : pair_(std::move(pair)),
+        tangential_(std::move(tangential)),
+        body_(std::move(body)),
+        cluster_(std::move(cluster)) {
+    if (cluster_ && tangential_)
+      throw Error("force loop: the cluster pass is for frictionless scenes only");
     description_ = pair_->name() + (tangential_ ? std::string(" + ") + tangential_->name() : "") +
                    body_->names();
   }
 
   void compute(const ForceInput& input, const std::vector<double>& velocity,
                ParticleArrays& particles, PairArrays& pairs) const override {
+    if (cluster_) {
+      cluster_->compute(input, velocity, particles, pairs.cluster);
+      body_->apply(velocity, particles, pairs.cluster.reaction);
+      return;
+    }
     pair_->compute(input, velocity, particles, pairs.force);
     if (tangential_) tangential_->compute(input, velocity, particles, pairs);
     body_->compute(input, velocity, particles, pairs.force);
@@ -454,12 +510,14 @@ class ComposedForceLoop final : public ForceLoop {
     });
   }
   bool frictional() const override { return tangential_ != nullptr; }
+  bool clustered() const override { return cluster_ != nullptr; }
   const std::string& description() const override { return description_; }
 
  private:
   std::unique_ptr<PairPass> pair_;
   std::unique_ptr<TangentialPass> tangential_;  // none for a frictionless scene
   std::unique_ptr<BodyPass> body_;
+  std::unique_ptr<ClusterPass> cluster_;  // none: pass 1 on the list
   std::string description_;
 };
 
@@ -497,17 +555,40 @@ std::unique_ptr<BodyPass> select_body(const Scene& scene, EffectList<Next, Rest.
   return select_body<Chosen...>(scene, EffectList<Rest...>{});
 }
 
+// The cluster pass of the scene's normal law, if the law has a lane form (Law::kClusterKernel);
+// none otherwise.
+template <class Interface>
+std::unique_ptr<ClusterPass> select_cluster_pass(const Interface&, LawList<>) {
+  return nullptr;
+}
+template <class Interface, class Next, class... Rest>
+std::unique_ptr<ClusterPass> select_cluster_pass(const Interface& law, LawList<Next, Rest...>) {
+  if (const auto* concrete = dynamic_cast<const Next*>(&law)) {
+    if constexpr (requires { Next::kClusterKernel; })
+      return std::make_unique<ClusterPassOf<Next>>(*concrete);
+    else
+      return nullptr;
+  }
+  return select_cluster_pass(law, LawList<Rest...>{});
+}
+
 // The force loop of `scene` from the given lists of laws and effects: make_force_loop's are the
 // registered ones (scene/laws/registry.hpp, scene/effects/registry.hpp); a test may add one.
+// PairLayout::cluster takes the cluster pass where it applies (a frictionless scene, a law with
+// a lane form, a processor with AVX-512), PairLayout::list never.
 template <class Normal, class Tangential, class Effects = BodyEffects>
-std::unique_ptr<ForceLoop> make_force_loop_of(const Scene& scene) {
+std::unique_ptr<ForceLoop> make_force_loop_of(const Scene& scene,
+                                              PairLayout layout = PairLayout::list) {
   if (!scene.normal) throw Error("force loop: the scene '" + scene.name + "' has no normal law");
+  const bool clustered =
+      layout == PairLayout::cluster && !scene.tangential && cluster_kernel_supported();
   return std::make_unique<ComposedForceLoop>(
       select_law<PairPassOf, PairPass>(*scene.normal, Normal{}),
       scene.tangential ? select_law<TangentialPassOf, TangentialPass>(
                              *scene.tangential, Tangential{}, scene.spin_drag())
                        : nullptr,
-      select_body<>(scene, Effects{}));
+      select_body<>(scene, Effects{}),
+      clustered ? select_cluster_pass(*scene.normal, Normal{}) : nullptr);
 }
 
 }  // namespace anisogran::force_passes

@@ -70,7 +70,7 @@ Simulation::Simulation(const PackingState& state, const Scene& scene,
                        const SimulationOptions& options)
     : scene_(scene),
       options_(options),
-      force_loop_(make_force_loop(scene)),
+      force_loop_(make_force_loop(scene, options.pair_layout)),
       particles_(ParticleArrays::from(state.particles)),
       list_(options.skin_in_mean_radii * mean_radius_of(state.particles.radius)),
       box_(state.box),

@@ -70,6 +70,10 @@ struct SimulationOptions {
   std::int64_t check_interval = 200;
   double relative_overlap_limit = 1.0;
   double max_energy_growth = 0.1;
+  // Where the normal-force pass runs (engine/force_loop.hpp): the list, or the cluster layout
+  // where it applies (speed only: the layouts differ in the order of the sums and in the
+  // round-off of the overlaps; docs/engine.md "Cluster pairs").
+  PairLayout pair_layout = PairLayout::list;
 };
 
 // The run's clock, its strain rate, the strain path with where it started, and the blow-up

@@ -380,6 +380,9 @@ TEST_F(Errors, C2_ValuesTheToolChecksAreUsageErrors) {
       {"--in", gas, "--nu", "0.5", "--snapshot", "x=" + file("s.h5"), "--out", file("o.h5")}, 2,
       {"--snapshot", "'x' is not a finite number"});
   expect_refused("shear", {"--in", gas, "--out", file("o.h5")}, 2, {"--to", "--turning-points"});
+  expect_refused("shear",
+                 {"--in", gas, "--to", "0.1", "--pair-layout", "grid", "--out", file("o.h5")}, 2,
+                 {"--pair-layout", "grid", "list", "cluster"});
   expect_refused("fit", {"--out", file("p.yaml")}, 2, {"nothing to fit"});
   std::vector<std::string> bad_path = predict_args(scene, {"--out", file("p.h5")});
   *std::find(bad_path.begin(), bad_path.end(), "dev:+0.01") = "shear:1";

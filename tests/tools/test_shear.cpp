@@ -164,22 +164,28 @@ TEST(ShearTool, CyclicPathClosesAndNumbersItsLegs) {
 
 // The Verlet skin is a speed knob: the rebuild criterion keeps every contact, so any skin gives
 // the same path up to the round-off of a different summation order.
-TEST(ShearTool, SkinChangesTheSpeedNotTheResult) {
+// --skin and --pair-layout (engine/simulation.hpp) are speed knobs: they change the order of the
+// sums, so the result only at round-off over this short run.
+TEST(ShearTool, SkinAndPairLayoutChangeTheSpeedNotTheResult) {
   ScratchDir dir;
   const std::string jammed = dir.file("nu070.h5");
   ASSERT_NO_FATAL_FAILURE(make_compressed(dir.file("c"), jammed, 300, 0.70, true, 2));
   std::vector<PackingState> finals;
   std::vector<std::map<std::string, double>> measured;
-  for (const std::string skin : {"0.05", "0.3", "1.5"}) {
-    const std::string out = dir.file("sheared_" + skin + ".h5");
-    run_ok("shear", {"--in", jammed, "--rate", "1000", "--to", "0.01", "--skin", skin, "--out", out,
-                     "--quiet"});
+  const std::vector<std::vector<std::string>> knobs{
+      {"--skin", "0.05"}, {"--skin", "0.3"}, {"--skin", "1.5"}, {"--pair-layout", "cluster"}};
+  for (std::size_t k = 0; k < knobs.size(); ++k) {
+    const std::string out = dir.file("sheared_" + std::to_string(k) + ".h5");
+    std::vector<std::string> arguments{"--in", jammed,  "--rate", "1000",   "--to",
+                                       "0.01", "--out", out,      "--quiet"};
+    arguments.insert(arguments.end(), knobs[k].begin(), knobs[k].end());
+    run_ok("shear", arguments);
     finals.push_back(read_state(out));
     measured.push_back(measure_file(out));
   }
   const PackingState& reference = finals[1];                       // the default skin
   const double mean_radius = measured[1].at(column::mean_radius);  // <r>, m
-  for (std::size_t k : {0u, 2u}) {
+  for (std::size_t k : {0u, 2u, 3u}) {
     const PackingState& other = finals[k];
     ASSERT_EQ(other.particles.size(), reference.particles.size());
     double max_shift = 0;

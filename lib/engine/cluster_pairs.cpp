@@ -1,0 +1,113 @@
+#include "engine/cluster_pairs.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <string>
+
+#include "core/types.hpp"
+#include "engine/parallel.hpp"
+
+namespace anisogran {
+
+void ClusterPairs::build(const NeighborList& list, std::size_t particle_count) {
+  if (list.first().size() != particle_count + 1)
+    throw Error("cluster pairs: the list is of " + std::to_string(list.first().size() - 1) +
+                " particles, not " + std::to_string(particle_count));
+  const std::size_t clusters = (particle_count + kWidth - 1) / kWidth;
+  // Each thread makes the entries of a contiguous range of clusters, concatenated in cluster
+  // order afterwards: the layout does not depend on the partition.
+  const int threads =
+      static_cast<std::int64_t>(particle_count) > kParallelMinimum ? omp_get_max_threads() : 1;
+  parts_.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t count = static_cast<std::size_t>(omp_get_num_threads());
+    Part& part = parts_[t];
+    part.partner.clear();
+    part.image.clear();
+    part.lanes.clear();
+    part.entries.clear();
+    for (std::size_t c = clusters * t / count; c < clusters * (t + 1) / count; ++c)
+      add_entries(list, particle_count, c, part);
+  }
+  first_.assign(1, 0);
+  partner_.clear();
+  image_.clear();
+  lanes_.clear();
+  for (const Part& part : parts_) {
+    for (const std::int32_t entries : part.entries) first_.push_back(first_.back() + entries);
+    partner_.insert(partner_.end(), part.partner.begin(), part.partner.end());
+    image_.insert(image_.end(), part.image.begin(), part.image.end());
+    lanes_.insert(lanes_.end(), part.lanes.begin(), part.lanes.end());
+  }
+  assign_colours((clusters + kBlockClusters - 1) / kBlockClusters, particle_count);
+  list_builds_ = list.builds();
+  pair_count_ = list.pair_count();
+  particle_count_ = particle_count;
+}
+
+void ClusterPairs::add_entries(const NeighborList& list, std::size_t particle_count, std::size_t c,
+                               Part& part) {
+  std::vector<Listed>& listed = part.listed;
+  listed.clear();
+  for (std::size_t lane = 0; lane < kWidth && kWidth * c + lane < particle_count; ++lane) {
+    const std::size_t i = kWidth * c + lane;
+    for (std::int32_t k = list.first()[i]; k < list.first()[i + 1]; ++k) {
+      const std::size_t p = static_cast<std::size_t>(k);
+      listed.push_back({list.partner()[p], list.image()[p], static_cast<std::uint8_t>(lane)});
+    }
+  }
+  std::sort(listed.begin(), listed.end(), [](const Listed& a, const Listed& b) {
+    return a.partner != b.partner ? a.partner < b.partner : a.image < b.image;
+  });
+  const std::size_t before = part.partner.size();
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    if (k == 0 || listed[k].partner != listed[k - 1].partner ||
+        listed[k].image != listed[k - 1].image) {
+      part.partner.push_back(listed[k].partner);
+      part.image.push_back(listed[k].image);
+      part.lanes.push_back(0);
+    }
+    part.lanes.back() = static_cast<std::uint8_t>(part.lanes.back() | (1u << listed[k].lane));
+  }
+  part.entries.push_back(static_cast<std::int32_t>(part.partner.size() - before));
+}
+
+void ClusterPairs::assign_colours(std::size_t block_count, std::size_t particle_count) {
+  // used[j]: bit k set once a block of colour k names partner j. A block takes the lowest
+  // colour that no earlier block naming one of its partners has.
+  std::vector<std::uint64_t> used(particle_count, 0);
+  std::vector<int> colour(block_count);
+  int colours = 0;
+  for (std::size_t b = 0; b < block_count; ++b) {
+    const std::size_t begin = first_[kBlockClusters * b];
+    const std::size_t end = first_[std::min(kBlockClusters * (b + 1), first_.size() - 1)];
+    std::uint64_t taken = 0;
+    for (std::size_t e = begin; e < end; ++e) taken |= used[static_cast<std::size_t>(partner_[e])];
+    if (~taken == 0)
+      throw Error("cluster pairs: more than 64 colours of blocks (a partner named from every one)");
+    const int k = __builtin_ctzll(~taken);
+    colour[b] = k;
+    colours = std::max(colours, k + 1);
+    for (std::size_t e = begin; e < end; ++e)
+      used[static_cast<std::size_t>(partner_[e])] |= std::uint64_t{1} << k;
+  }
+  colour_first_.assign(static_cast<std::size_t>(colours) + 1, 0);
+  for (const int k : colour) ++colour_first_[static_cast<std::size_t>(k) + 1];
+  for (int k = 0; k < colours; ++k)
+    colour_first_[static_cast<std::size_t>(k) + 1] += colour_first_[static_cast<std::size_t>(k)];
+  colour_blocks_.resize(block_count);
+  std::vector<std::int32_t> fill(colour_first_.begin(), colour_first_.end() - 1);
+  for (std::size_t b = 0; b < block_count; ++b)
+    colour_blocks_[static_cast<std::size_t>(fill[static_cast<std::size_t>(colour[b])]++)] =
+        static_cast<std::int32_t>(b);
+}
+
+bool cluster_kernel_supported() {
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+         __builtin_cpu_supports("avx512vl");
+}
+
+}  // namespace anisogran

@@ -1,0 +1,87 @@
+// The cluster-pair layout of the normal-force pass (docs/engine.md, "Cluster pairs"): the
+// listed pairs regrouped so that a SIMD register holds one pair per lane
+// (engine/cluster_kernel.hpp). Made from the neighbour list at every build, so it changes
+// nothing the list decides: the same pairs, the same images.
+//
+// A cluster is kWidth consecutive particles (a compact group after a reordering build, the
+// particles being in cell order). An entry of a cluster is one (partner j, image) of its
+// particles' listed pairs, with the lanes (bit l: particle kWidth c + l) that list it, in
+// increasing partner order; each listed pair is in exactly one entry, at one lane.
+//
+// The partners' reactions are summed into per-particle slots, and two clusters may name one
+// partner. So the clusters are cut into blocks of kBlockClusters consecutive ones, and the
+// blocks are coloured (greedily, in order) so that no two blocks of one colour name a common
+// partner: the blocks of a colour may run at once, the colours run one after another, and every
+// slot is summed in one order (colour, then entry) on any number of threads.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/neighbor_list.hpp"
+
+namespace anisogran {
+
+class ClusterPairs {
+ public:
+  static constexpr std::size_t kWidth = 4;          // particles per cluster, lanes per register
+  static constexpr std::size_t kBlockClusters = 8;  // fixed: the order may not follow threads
+
+  // The layout of `list` over its `particle_count` particles.
+  void build(const NeighborList& list, std::size_t particle_count);
+  // Whether build() was last called for this build of `list`.
+  bool made_for(const NeighborList& list) const {
+    return list_builds_ == list.builds() && pair_count_ == list.pair_count() &&
+           particle_count_ + 1 == list.first().size();
+  }
+
+  std::size_t particle_count() const { return particle_count_; }
+  std::size_t cluster_count() const { return first_.empty() ? 0 : first_.size() - 1; }
+  // Entries of cluster c: [first[c], first[c + 1]).
+  const std::vector<std::int32_t>& first() const { return first_; }
+  const std::vector<std::int32_t>& partner() const { return partner_; }
+  const std::vector<std::uint8_t>& image() const { return image_; }
+  const std::vector<std::uint8_t>& lanes() const { return lanes_; }
+  // Blocks of colour k: colour_blocks[colour_first[k] .. colour_first[k + 1]), in increasing
+  // order; block b holds clusters [kBlockClusters b, min(kBlockClusters (b + 1), clusters)).
+  const std::vector<std::int32_t>& colour_first() const { return colour_first_; }
+  const std::vector<std::int32_t>& colour_blocks() const { return colour_blocks_; }
+  std::size_t colour_count() const { return colour_first_.empty() ? 0 : colour_first_.size() - 1; }
+
+ private:
+  // One thread's share of a build (kept, so that a build reuses its memory).
+  struct Listed {
+    std::int32_t partner;
+    std::uint8_t image, lane;
+  };
+  struct Part {
+    std::vector<Listed> listed;                  // scratch: one cluster's listed pairs
+    std::vector<std::int32_t> partner, entries;  // entries: per cluster of the share
+    std::vector<std::uint8_t> image, lanes;
+  };
+  // The entries of cluster c appended to part.
+  static void add_entries(const NeighborList& list, std::size_t particle_count, std::size_t c,
+                          Part& part);
+  void assign_colours(std::size_t block_count, std::size_t particle_count);
+
+  std::int64_t list_builds_ = -1;
+  std::size_t pair_count_ = 0, particle_count_ = 0;
+  std::vector<std::int32_t> first_, partner_;
+  std::vector<std::uint8_t> image_, lanes_;
+  std::vector<std::int32_t> colour_first_, colour_blocks_;
+  std::vector<Part> parts_;
+};
+
+// What the cluster kernel keeps between steps (PairArrays::cluster): the layout of the current
+// list, the clusters' operands (7 quantities x kWidth lanes per cluster: x, y, z, v_x, v_y, v_z,
+// r; zeros past N) and the partners' reaction sums (4 doubles per particle, the last 0).
+struct ClusterScratch {
+  ClusterPairs layout;
+  std::vector<double> operands;
+  std::vector<double> reaction;
+};
+
+// Whether this processor runs engine/cluster_kernel.hpp's registers (AVX-512 F, DQ and VL).
+bool cluster_kernel_supported();
+
+}  // namespace anisogran

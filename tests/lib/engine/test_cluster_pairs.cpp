@@ -1,0 +1,201 @@
+// The cluster-pair layout (engine/cluster_pairs.hpp) holds exactly the list's pairs and colours
+// its blocks without a shared partner; the cluster pass (engine/cluster_kernel.hpp) gives the
+// list pass's forces to the round-off of the overlaps, conserves momentum, and sums identically
+// on 1 and 2 threads; it is chosen only where it applies.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "engine/cluster_pairs.hpp"
+#include "engine/force_loop.hpp"
+#include "engine/simulation.hpp"
+#include "engine_fixtures.hpp"
+#include "measures/packing.hpp"
+#include "scene/laws/linear_spring_dashpot_coulomb.hpp"
+#include "support/shared_state.hpp"
+
+namespace anisogran::testing {
+namespace {
+
+// A state's particles in cell order with their list, as at a step of a run.
+struct Listed {
+  ParticleArrays particles;
+  NeighborList list;
+  Vec3 lengths;
+
+  explicit Listed(const PackingState& state)
+      : particles(ParticleArrays::from(state.particles)),
+        list(SimulationOptions{}.skin_in_mean_radii * mean_radius(state.particles)),
+        lengths(state.box.lengths) {
+    list.build(particles, lengths, /*reorder=*/true);
+  }
+
+  // particles.force of the scene's force loop on `layout`, under a shear strain rate.
+  std::vector<double> forces(const Scene& scene, PairLayout layout) {
+    const ForceInput input{list, NeighborList::image_shifts(lengths), Vec3(-30.0, 30.0, 0.0)};
+    PairArrays pairs;
+    make_force_loop(scene, layout)->compute(input, particles.velocity, particles, pairs);
+    return particles.force;
+  }
+};
+
+// 800 particles (above the size where the loops go parallel), dense, moving.
+const PackingState& dense(double w) {
+  const std::string name = "cluster_dense_w" + std::to_string(static_cast<int>(w));
+  static std::map<double, PackingState> states;
+  if (!states.count(w)) {
+    PackingState state = *shared_state(name, [w] { return dense_packing(800, w, 0.68, 31, 6000); });
+    randomise_velocities(state, 0.05, 32);
+    states[w] = state;
+  }
+  return states[w];
+}
+
+TEST(ClusterPairs, HoldEveryListedPairOnceAndColourBlocksApart) {
+  Listed listed(dense(3.0));
+  ClusterPairs layout;
+  layout.build(listed.list, listed.particles.size());
+  ASSERT_TRUE(layout.made_for(listed.list));
+  // The list's pairs as (i, j, image), and the layout's, one per set lane.
+  std::multiset<std::tuple<std::int32_t, std::int32_t, int>> from_list, from_layout;
+  for (std::size_t i = 0; i < listed.particles.size(); ++i)
+    for (std::int32_t k = listed.list.first()[i]; k < listed.list.first()[i + 1]; ++k)
+      from_list.insert(
+          {static_cast<std::int32_t>(i), listed.list.partner()[k], listed.list.image()[k]});
+  for (std::size_t c = 0; c < layout.cluster_count(); ++c)
+    for (std::int32_t e = layout.first()[c]; e < layout.first()[c + 1]; ++e)
+      for (std::size_t lane = 0; lane < ClusterPairs::kWidth; ++lane)
+        if (layout.lanes()[e] >> lane & 1u)
+          from_layout.insert({static_cast<std::int32_t>(ClusterPairs::kWidth * c + lane),
+                              layout.partner()[e], layout.image()[e]});
+  EXPECT_EQ(from_layout, from_list);
+  EXPECT_GT(from_list.size(), 2000u);
+  // Within a colour, no partner is named from two blocks; and every block has one colour.
+  ASSERT_GE(layout.colour_count(), 2u);
+  std::set<std::int32_t> blocks;
+  for (std::size_t k = 0; k < layout.colour_count(); ++k) {
+    std::map<std::int32_t, std::int32_t> block_of_partner;
+    for (std::int32_t m = layout.colour_first()[k]; m < layout.colour_first()[k + 1]; ++m) {
+      const std::int32_t b = layout.colour_blocks()[m];
+      EXPECT_TRUE(blocks.insert(b).second);
+      const std::size_t begin = ClusterPairs::kBlockClusters * static_cast<std::size_t>(b);
+      const std::size_t end =
+          std::min(layout.cluster_count(), begin + ClusterPairs::kBlockClusters);
+      for (std::int32_t e = layout.first()[begin]; e < layout.first()[end]; ++e) {
+        const auto [at, fresh] = block_of_partner.insert({layout.partner()[e], b});
+        EXPECT_TRUE(fresh || at->second == b) << "partner " << layout.partner()[e];
+      }
+    }
+  }
+  EXPECT_EQ(blocks.size(), (layout.cluster_count() + ClusterPairs::kBlockClusters - 1) /
+                               ClusterPairs::kBlockClusters);
+}
+
+TEST(ClusterPass, ChosenOnlyWhereItApplies) {
+  const bool supported = cluster_kernel_supported();
+  EXPECT_EQ(make_force_loop(paper_scene(), PairLayout::cluster)->clustered(), supported);
+  EXPECT_FALSE(make_force_loop(paper_scene())->clustered());  // the default: the list
+  EXPECT_FALSE(make_force_loop(paper_scene(), PairLayout::list)->clustered());
+  // No lane form of its law:
+  EXPECT_FALSE(make_force_loop(hertz_scene(0.8), PairLayout::cluster)->clustered());
+  Scene frictional = paper_scene();
+  frictional.tangential = std::make_shared<LinearSpringDashpotCoulomb>(2e7, 0.0, 0.5);
+  // The tangential pass needs the per-pair forces:
+  EXPECT_FALSE(make_force_loop(frictional, PairLayout::cluster)->clustered());
+}
+
+// The largest difference of two force arrays over the largest force.
+double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double largest = 0.0, difference = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    largest = std::max(largest, std::abs(b[k]));
+    difference = std::max(difference, std::abs(a[k] - b[k]));
+  }
+  return difference / largest;
+}
+
+class ClusterPassOn : public ::testing::TestWithParam<double> {
+ protected:
+  void SetUp() override {
+    if (!cluster_kernel_supported())
+      GTEST_SKIP() << "skipped: this processor lacks AVX-512 (F, DQ, VL), so the engine runs "
+                      "pass 1 on the list here and the cluster kernel cannot run";
+  }
+};
+
+// Polydispersity w = 1 (monodisperse), 3 (the paper's), 10 (extreme: partners per particle vary
+// most).
+TEST_P(ClusterPassOn, GivesTheListPassForcesToTheOverlapsRoundOff) {
+  Listed listed(dense(GetParam()));
+  const Scene scene = paper_scene();
+  const std::vector<double> on_list = listed.forces(scene, PairLayout::list);
+  const std::vector<double> clustered = listed.forces(scene, PairLayout::cluster);
+  // The overlap delta = R - |l| of ~1e-3 of R loses ~1e-13 of R to the cancellation: ~1e-10
+  // of the force, and a sum of forces never more than that of its largest.
+  EXPECT_LT(relative_difference(clustered, on_list), 1e-9);
+  EXPECT_NE(clustered, on_list);  // another summation order: not the same bits
+}
+
+TEST_P(ClusterPassOn, ConservesMomentum) {
+  Listed listed(dense(GetParam()));
+  const std::vector<double> f =
+      listed.forces(paper_scene(true, /*background=*/false), PairLayout::cluster);
+  double sum[3] = {0, 0, 0}, magnitude = 0;
+  for (std::size_t i = 0; i < f.size() / 3; ++i)
+    for (int a = 0; a < 3; ++a) {
+      sum[a] += f[3 * i + a];
+      magnitude += std::abs(f[3 * i + a]);
+    }
+  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(sum[a]), 1e-13 * magnitude) << "axis " << a;
+}
+
+TEST_P(ClusterPassOn, SumsIdenticallyOnOneAndTwoThreads) {
+  Listed listed(dense(GetParam()));
+  omp_set_num_threads(1);
+  const std::vector<double> one = listed.forces(paper_scene(), PairLayout::cluster);
+  omp_set_num_threads(2);
+  const std::vector<double> two = listed.forces(paper_scene(), PairLayout::cluster);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(one, two);
+}
+
+INSTANTIATE_TEST_SUITE_P(Polydispersity, ClusterPassOn, ::testing::Values(1.0, 3.0, 10.0));
+
+// A box of fewer than three cells per axis (the list's full stencil): the same forces.
+TEST(ClusterPass, SmallBoxGivesTheListPassForces) {
+  if (!cluster_kernel_supported()) GTEST_SKIP() << "skipped: no AVX-512 here";
+  PackingState state = random_packing(40, 3.0, 0.55, 41, /*separated=*/false);
+  randomise_velocities(state, 0.05, 42);
+  Listed listed(state);
+  const std::vector<double> on_list = listed.forces(paper_scene(), PairLayout::list);
+  EXPECT_LT(relative_difference(listed.forces(paper_scene(), PairLayout::cluster), on_list), 1e-9);
+}
+
+// Through a run: the layout follows the list's rebuilds and reorders (a shear that rebuilds
+// many times), and the state stays that of the list pass within the chaos of a short run.
+TEST(ClusterPass, FollowsTheListThroughARun) {
+  if (!cluster_kernel_supported()) GTEST_SKIP() << "skipped: no AVX-512 here";
+  const auto sheared = [](PairLayout layout) {
+    SimulationOptions options;
+    options.pair_layout = layout;
+    Simulation simulation(dense(3.0), paper_scene(), options);
+    simulation.set_strain_path(StrainPath::undrained_shear(100.0, 2000 * simulation.time_step()));
+    simulation.advance_path();
+    EXPECT_GT(simulation.neighbor_list_builds(), 5);
+    return simulation.state();
+  };
+  const PackingState clustered = sheared(PairLayout::cluster), on_list = sheared(PairLayout::list);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < clustered.particles.size(); ++i)
+    largest =
+        std::max(largest, (clustered.particles.position[i] - on_list.particles.position[i]).norm());
+  EXPECT_LT(largest, 1e-9);  // m: round-off grown over 2000 steps, far below a radius (1e-3)
+}
+
+}  // namespace
+}  // namespace anisogran::testing
