@@ -62,16 +62,19 @@ constexpr std::size_t kWidth = ClusterPairs::kWidth;
 static_assert(kWidth == 4, "Lanes holds four doubles");
 constexpr std::size_t kQuantities = 7;  // x, y, z, v_x, v_y, v_z, r per lane
 
-// The clusters' operands from the particles (ClusterScratch::operands).
-inline void pack_operands(const ParticleArrays& particles, const std::vector<double>& velocity,
-                          std::size_t cluster_count, std::vector<double>& operands) {
+// The clusters' operands from the particles (ClusterScratch::operands), and the reaction slots
+// zeroed (ClusterScratch::reaction), in one parallel pass.
+inline void prepare(const ParticleArrays& particles, const std::vector<double>& velocity,
+                    std::size_t cluster_count, ClusterScratch& scratch) {
   const std::size_t n = particles.size();
-  if (operands.size() != kQuantities * kWidth * cluster_count)
-    operands.assign(kQuantities * kWidth * cluster_count, 0.0);  // padding lanes stay zero
+  if (scratch.operands.size() != kQuantities * kWidth * cluster_count)
+    scratch.operands.assign(kQuantities * kWidth * cluster_count, 0.0);  // padding lanes: zero
+  scratch.reaction.resize(4 * n);
   const double* __restrict x = particles.position.data();
   const double* __restrict v = velocity.data();
   const double* __restrict r = particles.radius.data();
-  double* __restrict out = operands.data();
+  double* __restrict out = scratch.operands.data();
+  double* __restrict reaction = scratch.reaction.data();
   for_each_particle(static_cast<std::int64_t>(n), [=](std::size_t i) {
     double* lane = out + kQuantities * kWidth * (i / kWidth) + i % kWidth;
     for (std::size_t a = 0; a < 3; ++a) {
@@ -79,6 +82,7 @@ inline void pack_operands(const ParticleArrays& particles, const std::vector<dou
       lane[(3 + a) * kWidth] = v[3 * i + a];
     }
     lane[6 * kWidth] = r[i];
+    for (std::size_t a = 0; a < 4; ++a) reaction[4 * i + a] = 0.0;
   });
 }
 
@@ -155,8 +159,7 @@ void normal_forces(const Law& law, const ForceInput& input, const std::vector<do
   const std::size_t n = particles.size();
   ClusterPairs& layout = scratch.layout;
   if (!layout.made_for(input.list)) layout.build(input.list, n);
-  pack_operands(particles, velocity, layout.cluster_count(), scratch.operands);
-  scratch.reaction.assign(4 * n, 0.0);
+  prepare(particles, velocity, layout.cluster_count(), scratch);
   const double* x = particles.position.data();
   const double* v = velocity.data();
   const double* r = particles.radius.data();
@@ -166,14 +169,16 @@ void normal_forces(const Law& law, const ForceInput& input, const std::vector<do
   const std::int32_t* colour_first = layout.colour_first().data();
   const std::int32_t* colour_blocks = layout.colour_blocks().data();
   const std::size_t colours = layout.colour_count();
-  const std::size_t clusters = layout.cluster_count();
+  const std::int32_t* block_first = layout.block_first().data();
   const auto run_block = [&](std::int32_t b) {
-    const std::size_t begin = ClusterPairs::kBlockClusters * static_cast<std::size_t>(b);
-    const std::size_t end = std::min(clusters, begin + ClusterPairs::kBlockClusters);
-    run_clusters(law, layout, input, x, v, r, operands, begin, end, force, reaction);
+    run_clusters(law, layout, input, x, v, r, operands, static_cast<std::size_t>(block_first[b]),
+                 static_cast<std::size_t>(block_first[b + 1]), force, reaction);
   };
 #pragma omp parallel if (static_cast <std::int64_t>(n) > kParallelMinimum)
   for (std::size_t k = 0; k < colours; ++k) {
+    // The blocks of a colour share no slot: any thread may take any of them, the sums are the
+    // same. Static: a thread keeps the same part of the packing from colour to colour (a
+    // dynamic schedule measured slower, docs/performance.md).
 #pragma omp for schedule(static)
     for (std::int32_t m = colour_first[k]; m < colour_first[k + 1]; ++m)
       run_block(colour_blocks[m]);

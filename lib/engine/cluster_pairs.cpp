@@ -42,7 +42,7 @@ void ClusterPairs::build(const NeighborList& list, std::size_t particle_count) {
     image_.insert(image_.end(), part.image.begin(), part.image.end());
     lanes_.insert(lanes_.end(), part.lanes.begin(), part.lanes.end());
   }
-  assign_colours((clusters + kBlockClusters - 1) / kBlockClusters, particle_count);
+  assign_colours(particle_count);
   list_builds_ = list.builds();
   pair_count_ = list.pair_count();
   particle_count_ = particle_count;
@@ -75,32 +75,42 @@ void ClusterPairs::add_entries(const NeighborList& list, std::size_t particle_co
   part.entries.push_back(static_cast<std::int32_t>(part.partner.size() - before));
 }
 
-void ClusterPairs::assign_colours(std::size_t block_count, std::size_t particle_count) {
-  // used[j]: bit k set once a block of colour k names partner j. A block takes the lowest
-  // colour that no earlier block naming one of its partners has.
-  std::vector<std::uint64_t> used(particle_count, 0);
-  std::vector<int> colour(block_count);
-  int colours = 0;
-  for (std::size_t b = 0; b < block_count; ++b) {
-    const std::size_t begin = first_[kBlockClusters * b];
-    const std::size_t end = first_[std::min(kBlockClusters * (b + 1), first_.size() - 1)];
-    std::uint64_t taken = 0;
-    for (std::size_t e = begin; e < end; ++e) taken |= used[static_cast<std::size_t>(partner_[e])];
-    if (~taken == 0)
-      throw Error("cluster pairs: more than 64 colours of blocks (a partner named from every one)");
-    const int k = __builtin_ctzll(~taken);
-    colour[b] = k;
-    colours = std::max(colours, k + 1);
+bool ClusterPairs::separates(std::size_t period, std::vector<std::uint64_t>& used) const {
+  // used[j]: bit k set once a block of colour k has named partner j. A block's own entries are
+  // checked before they are marked, so a block naming a partner twice (two images, two of its
+  // clusters) is no conflict.
+  std::fill(used.begin(), used.end(), 0);
+  for (std::size_t b = 0; b + 1 < block_first_.size(); ++b) {
+    const std::uint64_t bit = std::uint64_t{1} << (b % period);
+    const std::size_t begin = static_cast<std::size_t>(first_[block_first_[b]]);
+    const std::size_t end = static_cast<std::size_t>(first_[block_first_[b + 1]]);
     for (std::size_t e = begin; e < end; ++e)
-      used[static_cast<std::size_t>(partner_[e])] |= std::uint64_t{1} << k;
+      if (used[static_cast<std::size_t>(partner_[e])] & bit) return false;
+    for (std::size_t e = begin; e < end; ++e) used[static_cast<std::size_t>(partner_[e])] |= bit;
   }
+  return true;
+}
+
+void ClusterPairs::assign_colours(std::size_t particle_count) {
+  const std::size_t clusters = first_.size() - 1;
+  const std::size_t blocks = std::min(kBlocks, clusters);
+  block_first_.resize(blocks + 1);
+  for (std::size_t b = 0; b <= blocks; ++b)
+    block_first_[b] = static_cast<std::int32_t>(blocks == 0 ? 0 : clusters * b / blocks);
+  // The smallest period that separates the blocks; period = blocks (one colour each) always does.
+  std::vector<std::uint64_t> used(particle_count, 0);
+  std::size_t period = 1;
+  while (period < blocks && !separates(period, used)) ++period;
+  std::vector<int> colour(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) colour[b] = static_cast<int>(b % period);
+  const int colours = blocks == 0 ? 0 : *std::max_element(colour.begin(), colour.end()) + 1;
   colour_first_.assign(static_cast<std::size_t>(colours) + 1, 0);
   for (const int k : colour) ++colour_first_[static_cast<std::size_t>(k) + 1];
   for (int k = 0; k < colours; ++k)
     colour_first_[static_cast<std::size_t>(k) + 1] += colour_first_[static_cast<std::size_t>(k)];
-  colour_blocks_.resize(block_count);
+  colour_blocks_.resize(blocks);
   std::vector<std::int32_t> fill(colour_first_.begin(), colour_first_.end() - 1);
-  for (std::size_t b = 0; b < block_count; ++b)
+  for (std::size_t b = 0; b < blocks; ++b)
     colour_blocks_[static_cast<std::size_t>(fill[static_cast<std::size_t>(colour[b])]++)] =
         static_cast<std::int32_t>(b);
 }

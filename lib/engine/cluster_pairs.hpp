@@ -9,10 +9,14 @@
 // increasing partner order; each listed pair is in exactly one entry, at one lane.
 //
 // The partners' reactions are summed into per-particle slots, and two clusters may name one
-// partner. So the clusters are cut into blocks of kBlockClusters consecutive ones, and the
-// blocks are coloured (greedily, in order) so that no two blocks of one colour name a common
-// partner: the blocks of a colour may run at once, the colours run one after another, and every
-// slot is summed in one order (colour, then entry) on any number of threads.
+// partner. So the clusters are cut into kBlocks blocks of consecutive ones (a number fixed by N
+// alone: the order may not follow the threads), and the blocks are coloured so that no two
+// blocks of one colour name a common partner: the blocks of a colour may run at once, the
+// colours run one after another, and every slot is summed in one order (colour, then entry) on
+// any number of threads. A block's partners lie in it and in the next layer of cells or so (the
+// half stencil looks forward in cell order), so the colours are taken as b mod p for the
+// smallest period p that separates them: few colours of equal size, each a barrier of the
+// threads (p = kBlocks, a colour per block, always separates them).
 #pragma once
 
 #include <cstdint>
@@ -24,8 +28,9 @@ namespace anisogran {
 
 class ClusterPairs {
  public:
-  static constexpr std::size_t kWidth = 4;          // particles per cluster, lanes per register
-  static constexpr std::size_t kBlockClusters = 8;  // fixed: the order may not follow threads
+  static constexpr std::size_t kWidth = 4;    // particles per cluster, lanes per register
+  static constexpr std::size_t kBlocks = 16;  // at most (fewer clusters: one block each);
+                                              // below 64, the colour masks' bits
 
   // The layout of `list` over its `particle_count` particles.
   void build(const NeighborList& list, std::size_t particle_count);
@@ -42,8 +47,9 @@ class ClusterPairs {
   const std::vector<std::int32_t>& partner() const { return partner_; }
   const std::vector<std::uint8_t>& image() const { return image_; }
   const std::vector<std::uint8_t>& lanes() const { return lanes_; }
-  // Blocks of colour k: colour_blocks[colour_first[k] .. colour_first[k + 1]), in increasing
-  // order; block b holds clusters [kBlockClusters b, min(kBlockClusters (b + 1), clusters)).
+  // Block b holds clusters [block_first[b], block_first[b + 1]). Blocks of colour k:
+  // colour_blocks[colour_first[k] .. colour_first[k + 1]), in increasing order.
+  const std::vector<std::int32_t>& block_first() const { return block_first_; }
   const std::vector<std::int32_t>& colour_first() const { return colour_first_; }
   const std::vector<std::int32_t>& colour_blocks() const { return colour_blocks_; }
   std::size_t colour_count() const { return colour_first_.empty() ? 0 : colour_first_.size() - 1; }
@@ -62,13 +68,15 @@ class ClusterPairs {
   // The entries of cluster c appended to part.
   static void add_entries(const NeighborList& list, std::size_t particle_count, std::size_t c,
                           Part& part);
-  void assign_colours(std::size_t block_count, std::size_t particle_count);
+  void assign_colours(std::size_t particle_count);
+  // Whether colour(b) = b mod period gives no two blocks of one colour a common partner.
+  bool separates(std::size_t period, std::vector<std::uint64_t>& used) const;
 
   std::int64_t list_builds_ = -1;
   std::size_t pair_count_ = 0, particle_count_ = 0;
   std::vector<std::int32_t> first_, partner_;
   std::vector<std::uint8_t> image_, lanes_;
-  std::vector<std::int32_t> colour_first_, colour_blocks_;
+  std::vector<std::int32_t> block_first_, colour_first_, colour_blocks_;
   std::vector<Part> parts_;
 };
 

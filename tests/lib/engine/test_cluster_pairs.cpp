@@ -83,17 +83,18 @@ TEST(ClusterPairs, HoldEveryListedPairOnceAndColourBlocksApart) {
     for (std::int32_t m = layout.colour_first()[k]; m < layout.colour_first()[k + 1]; ++m) {
       const std::int32_t b = layout.colour_blocks()[m];
       EXPECT_TRUE(blocks.insert(b).second);
-      const std::size_t begin = ClusterPairs::kBlockClusters * static_cast<std::size_t>(b);
-      const std::size_t end =
-          std::min(layout.cluster_count(), begin + ClusterPairs::kBlockClusters);
+      const std::size_t begin = static_cast<std::size_t>(layout.block_first()[b]);
+      const std::size_t end = static_cast<std::size_t>(layout.block_first()[b + 1]);
       for (std::int32_t e = layout.first()[begin]; e < layout.first()[end]; ++e) {
         const auto [at, fresh] = block_of_partner.insert({layout.partner()[e], b});
         EXPECT_TRUE(fresh || at->second == b) << "partner " << layout.partner()[e];
       }
     }
   }
-  EXPECT_EQ(blocks.size(), (layout.cluster_count() + ClusterPairs::kBlockClusters - 1) /
-                               ClusterPairs::kBlockClusters);
+  EXPECT_EQ(blocks.size(), layout.block_first().size() - 1);
+  EXPECT_EQ(layout.block_first().size() - 1,
+            std::min(ClusterPairs::kBlocks, layout.cluster_count()));
+  EXPECT_EQ(static_cast<std::size_t>(layout.block_first().back()), layout.cluster_count());
 }
 
 TEST(ClusterPass, ChosenOnlyWhereItApplies) {
