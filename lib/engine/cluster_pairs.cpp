@@ -19,16 +19,19 @@ void ClusterPairs::build(const NeighborList& list, std::size_t particle_count) {
   // order afterwards: the layout does not depend on the partition.
   const int threads =
       static_cast<std::int64_t>(particle_count) > kParallelMinimum ? omp_get_max_threads() : 1;
+  // Cleared before, so that a share no thread takes (a region given fewer threads) is empty.
   parts_.resize(static_cast<std::size_t>(threads));
+  for (Part& part : parts_) {
+    part.partner.clear();
+    part.image.clear();
+    part.lanes.clear();
+    part.entries.clear();
+  }
 #pragma omp parallel num_threads(threads)
   {
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t count = static_cast<std::size_t>(omp_get_num_threads());
     Part& part = parts_[t];
-    part.partner.clear();
-    part.image.clear();
-    part.lanes.clear();
-    part.entries.clear();
     for (std::size_t c = clusters * t / count; c < clusters * (t + 1) / count; ++c)
       add_entries(list, particle_count, c, part);
   }
@@ -43,8 +46,7 @@ void ClusterPairs::build(const NeighborList& list, std::size_t particle_count) {
     lanes_.insert(lanes_.end(), part.lanes.begin(), part.lanes.end());
   }
   assign_colours(particle_count);
-  list_builds_ = list.builds();
-  pair_count_ = list.pair_count();
+  list_revision_ = list.revision();
   particle_count_ = particle_count;
 }
 

@@ -34,10 +34,9 @@ class ClusterPairs {
 
   // The layout of `list` over its `particle_count` particles.
   void build(const NeighborList& list, std::size_t particle_count);
-  // Whether build() was last called for this build of `list`.
+  // Whether build() was last called for this build (or restore) of `list`.
   bool made_for(const NeighborList& list) const {
-    return list_builds_ == list.builds() && pair_count_ == list.pair_count() &&
-           particle_count_ + 1 == list.first().size();
+    return list.revision() != 0 && list_revision_ == list.revision();
   }
 
   std::size_t particle_count() const { return particle_count_; }
@@ -72,8 +71,8 @@ class ClusterPairs {
   // Whether colour(b) = b mod period gives no two blocks of one colour a common partner.
   bool separates(std::size_t period, std::vector<std::uint64_t>& used) const;
 
-  std::int64_t list_builds_ = -1;
-  std::size_t pair_count_ = 0, particle_count_ = 0;
+  std::uint64_t list_revision_ = 0;
+  std::size_t particle_count_ = 0;
   std::vector<std::int32_t> first_, partner_;
   std::vector<std::uint8_t> image_, lanes_;
   std::vector<std::int32_t> block_first_, colour_first_, colour_blocks_;

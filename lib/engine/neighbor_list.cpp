@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -116,6 +117,12 @@ void NeighborList::restore(const Saved& saved, std::size_t particle_count) {
   partner_first_ = saved.partner_first;
   partner_pairs_ = saved.partner_pairs;
   image_ = saved.image;
+  revision_ = next_revision();
+}
+
+std::uint64_t NeighborList::next_revision() {
+  static std::atomic<std::uint64_t> revisions{0};
+  return ++revisions;
 }
 
 bool NeighborList::valid(double max_displacement_squared, const Vec3& lengths) const {
@@ -141,6 +148,7 @@ void NeighborList::build(ParticleArrays& particles, const Vec3& lengths, bool re
   find_pairs(particles, lengths, cells, max_radius);
   transpose(n);
   ++builds_;
+  revision_ = next_revision();
 }
 
 void NeighborList::sort_into_cells(ParticleArrays& particles, const Vec3& lengths,

@@ -40,6 +40,10 @@ class NeighborList {
   double skin() const { return skin_; }
   double range() const { return range_; }  // 2 r_max + skin, m
   std::int64_t builds() const { return builds_; }
+  // A number that no other build or restore of any list in this process has had: what a layout
+  // made from the list (engine/cluster_pairs.hpp) compares to know it is still this list's (the
+  // build count does not: a restored earlier list may have the count of a later build).
+  std::uint64_t revision() const { return revision_; }
   const Vec3& reference_lengths() const { return reference_lengths_; }
   // Positions at the build, 3N, m (in the internal order after the build).
   const std::vector<double>& reference_position() const { return reference_position_; }
@@ -100,9 +104,12 @@ class NeighborList {
   // increasing pair order (partner_first, partner_pairs).
   void transpose(std::size_t n);
 
+  static std::uint64_t next_revision();
+
   double skin_;
   double range_ = 0;
   std::int64_t builds_ = 0;
+  std::uint64_t revision_ = 0;  // 0: never built
   Vec3 reference_lengths_ = Vec3::Ones();
   std::vector<double> reference_position_;
   std::vector<std::int32_t> first_, partner_;

@@ -97,6 +97,25 @@ TEST(ClusterPairs, HoldEveryListedPairOnceAndColourBlocksApart) {
   EXPECT_EQ(static_cast<std::size_t>(layout.block_first().back()), layout.cluster_count());
 }
 
+// A layout belongs to one build or restore of its list: a restored earlier list (which may
+// carry the build count of a later one) is made again.
+TEST(ClusterPairs, AreMadeAgainForEveryBuildAndRestoreOfTheList) {
+  Listed listed(dense(3.0));
+  ClusterPairs layout;
+  layout.build(listed.list, listed.particles.size());
+  EXPECT_TRUE(layout.made_for(listed.list));
+  const NeighborList::Saved saved = listed.list.saved();
+  listed.list.build(listed.particles, listed.lengths, /*reorder=*/false);
+  EXPECT_FALSE(layout.made_for(listed.list));
+  listed.list.restore(saved, listed.particles.size());
+  EXPECT_EQ(listed.list.builds(), saved.builds);
+  EXPECT_FALSE(layout.made_for(listed.list));
+  layout.build(listed.list, listed.particles.size());
+  EXPECT_TRUE(layout.made_for(listed.list));
+  EXPECT_FALSE(ClusterPairs().made_for(listed.list));
+  EXPECT_FALSE(layout.made_for(NeighborList(1e-4)));  // never built
+}
+
 TEST(ClusterPass, ChosenOnlyWhereItApplies) {
   const bool supported = cluster_kernel_supported();
   EXPECT_EQ(make_force_loop(paper_scene(), PairLayout::cluster)->clustered(), supported);
