@@ -217,5 +217,25 @@ TEST(ClusterPass, FollowsTheListThroughARun) {
   EXPECT_LT(largest, 1e-9);  // m: round-off grown over 2000 steps, far below a radius (1e-3)
 }
 
+// A run on the cluster layout resumed from its engine state (a checkpoint) continues bit for bit:
+// the layout is made again from the restored list, and is the same.
+TEST(ClusterPass, ResumesBitForBitFromItsEngineState) {
+  if (!cluster_kernel_supported()) GTEST_SKIP() << "skipped: no AVX-512 here";
+  SimulationOptions options;
+  options.pair_layout = PairLayout::cluster;
+  Simulation whole(dense(3.0), paper_scene(), options);
+  whole.set_strain_path(StrainPath::undrained_shear(100.0, 1000 * whole.time_step()));
+  whole.advance(400);
+  const EngineState saved = whole.engine_state();
+  whole.advance(600);
+  Simulation resumed(dense(3.0), paper_scene(), options);
+  resumed.restore(saved);
+  resumed.advance(600);
+  const PackingState a = whole.state(), b = resumed.state();
+  EXPECT_GT(whole.neighbor_list_builds(), saved.list.builds);  // rebuilt after the save
+  EXPECT_EQ(a.particles.position, b.particles.position);
+  EXPECT_EQ(a.particles.velocity, b.particles.velocity);
+}
+
 }  // namespace
 }  // namespace anisogran::testing
