@@ -2,8 +2,8 @@
 // cluster-pair layout, measured") against the list, on bench_engine's dense paper packing
 // (N = 9261, nu = 0.70), one thread, everything in cache:
 //   BM_ScalarNormalForces  the normal forces as the list layout computes them: the pair pass
-//                          (PairPassOf<LinearSpringDashpot>) and each particle's reactions summed
-//                          from the per-pair forces (the body pass's part)
+//                          (PairPassOf<LinearSpringDashpot>) and the body pass of no effect
+//                          (each particle's reactions summed from the per-pair forces)
 //   BM_ClusterNormalForces the same forces from the cluster layout (ClusterPassOf, AVX-512),
 //                          with the entries per listed pair and the share of the lanes that list
 //                          a pair; checked against the list's on every run (it fails beyond the
@@ -35,20 +35,18 @@ const LinearSpringDashpot& paper_law() {
   return law;
 }
 
+// The body pass of no body effect: pass 2 alone, each particle's reactions subtracted.
+const force_passes::BodyPassOf<>& reactions_only() {
+  static const force_passes::BodyPassOf<> pass{Scene{}};
+  return pass;
+}
+
 // particles.force = the normal forces on both particles of every listed pair, the list's way.
 void scalar_normal_forces(ListedPacking& packing, std::vector<double>& pair_force) {
   static const force_passes::PairPassOf<LinearSpringDashpot> pass(paper_law());
   ParticleArrays& particles = packing.particles;
   pass.compute(packing.input, particles.velocity, particles, pair_force);
-  const std::int32_t* partner_first = packing.list.partner_first().data();
-  const std::int32_t* partner_pairs = packing.list.partner_pairs().data();
-  double* f = particles.force.data();
-  for (std::size_t j = 0; j < particles.size(); ++j) {
-    double reaction[3];
-    force_passes::sum_over_partner_pairs(partner_first, partner_pairs, j, pair_force.data(),
-                                         reaction);
-    for (int a = 0; a < 3; ++a) f[3 * j + a] -= reaction[a];
-  }
+  reactions_only().compute(packing.input, particles.velocity, particles, pair_force);
 }
 
 // The same from the cluster layout: its own forces, then the reaction sums subtracted.
@@ -56,9 +54,7 @@ void cluster_normal_forces(ListedPacking& packing, ClusterScratch& scratch) {
   static const force_passes::ClusterPassOf<LinearSpringDashpot> pass(paper_law());
   ParticleArrays& particles = packing.particles;
   pass.compute(packing.input, particles.velocity, particles, scratch);
-  double* f = particles.force.data();
-  for (std::size_t j = 0; j < particles.size(); ++j)
-    for (std::size_t a = 0; a < 3; ++a) f[3 * j + a] -= scratch.reaction[4 * j + a];
+  reactions_only().apply(particles.velocity, particles, scratch.reaction);
 }
 
 void BM_ScalarNormalForces(benchmark::State& bench) {

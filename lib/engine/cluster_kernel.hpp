@@ -1,8 +1,8 @@
 // The normal-force pass on the cluster-pair layout (engine/cluster_pairs.hpp; docs/engine.md,
-// "Cluster pairs"): for a normal law with a lane form (Law::kClusterKernel, Law::force_of on a
-// register), a frictionless scene, a processor with AVX-512 (cluster_kernel_supported()).
-// Include it only in engine/force_passes.hpp: its functions are compiled for AVX-512 through
-// the target attribute, and called only where the processor has it.
+// "Cluster pairs"): for a normal law with a lane form (Law::force_of on a register,
+// force_passes::kHasLaneForm), a frictionless scene, a processor with AVX-512
+// (cluster_kernel_supported()). Include it only in engine/force_passes.hpp: its functions are
+// compiled for AVX-512 through the target attribute, and called only where the processor has it.
 //
 // A cluster's four particles are the four lanes of a 256-bit register; every entry (partner j
 // and image) broadcasts j's operands to the lanes, masks the lanes that list it, and evaluates
@@ -59,7 +59,7 @@ struct Lanes {
 };
 
 constexpr std::size_t kWidth = ClusterPairs::kWidth;
-static_assert(kWidth == 4, "Lanes holds four doubles");
+static_assert(kWidth == 4 && ClusterScratch::kSlot == 4, "Lanes holds four doubles");
 constexpr std::size_t kQuantities = 7;  // x, y, z, v_x, v_y, v_z, r per lane
 
 // The clusters' operands from the particles (ClusterScratch::operands), and the reaction slots
@@ -69,7 +69,8 @@ inline void prepare(const ParticleArrays& particles, const std::vector<double>& 
   const std::size_t n = particles.size();
   if (scratch.operands.size() != kQuantities * kWidth * cluster_count)
     scratch.operands.assign(kQuantities * kWidth * cluster_count, 0.0);  // padding lanes: zero
-  scratch.reaction.resize(4 * n);
+  constexpr std::size_t slot = ClusterScratch::kSlot;
+  scratch.reaction.resize(slot * n);
   const double* __restrict x = particles.position.data();
   const double* __restrict v = velocity.data();
   const double* __restrict r = particles.radius.data();
@@ -82,7 +83,7 @@ inline void prepare(const ParticleArrays& particles, const std::vector<double>& 
       lane[(3 + a) * kWidth] = v[3 * i + a];
     }
     lane[6 * kWidth] = r[i];
-    for (std::size_t a = 0; a < 4; ++a) reaction[4 * i + a] = 0.0;
+    for (std::size_t a = 0; a < slot; ++a) reaction[slot * i + a] = 0.0;
   });
 }
 
@@ -140,7 +141,7 @@ ANISOGRAN_CLUSTER_TARGET void run_clusters(const Law& law, const ClusterPairs& l
         component[a] = unit_scale * l[a];
         fi[a] = fi[a] + component[a];
       }
-      L::add_sums(component, reaction + 4 * j);
+      L::add_sums(component, reaction + ClusterScratch::kSlot * j);
     }
     double lanes[3][kWidth];
     for (std::size_t a = 0; a < 3; ++a) L::store(lanes[a], fi[a]);

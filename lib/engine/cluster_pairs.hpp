@@ -83,6 +83,7 @@ class ClusterPairs {
 // list, the clusters' operands (7 quantities x kWidth lanes per cluster: x, y, z, v_x, v_y, v_z,
 // r; zeros past N) and the partners' reaction sums (4 doubles per particle, the last 0).
 struct ClusterScratch {
+  static constexpr std::size_t kSlot = 4;  // doubles per particle in `reaction`: one register
   ClusterPairs layout;
   std::vector<double> operands;
   std::vector<double> reaction;

@@ -375,7 +375,7 @@ class BodyPass {
   virtual void compute(const ForceInput& input, const std::vector<double>& velocity,
                        ParticleArrays& particles, const std::vector<double>& pair_force) const = 0;
   // The same after the cluster kernel (engine/cluster_kernel.hpp): each particle's reactions
-  // already summed, reaction[4 j .. 4 j + 2].
+  // already summed, in its slot of `reaction` (ClusterScratch::kSlot doubles, the first three).
   virtual void apply(const std::vector<double>& velocity, ParticleArrays& particles,
                      const std::vector<double>& reaction) const = 0;
   virtual std::string names() const = 0;  // " + background_damping + gravity"
@@ -411,7 +411,7 @@ class BodyPassOf final : public BodyPass {
     double* __restrict f = particles.force.data();
     const double* __restrict sums = reaction.data();
     for_each_particle(n, [=, this](std::size_t j) {
-      add_reaction_and_effects(sums + 4 * j, mass[j], v + 3 * j, f + 3 * j);
+      add_reaction_and_effects(sums + ClusterScratch::kSlot * j, mass[j], v + 3 * j, f + 3 * j);
     });
   }
 
@@ -555,8 +555,13 @@ std::unique_ptr<BodyPass> select_body(const Scene& scene, EffectList<Next, Rest.
   return select_body<Chosen...>(scene, EffectList<Rest...>{});
 }
 
-// The cluster pass of the scene's normal law, if the law has a lane form (Law::kClusterKernel);
-// none otherwise.
+// Whether Law has a lane form: its force_of taken on a register of doubles (the cluster kernel's).
+template <class Law>
+constexpr bool kHasLaneForm = requires(const Law& law, cluster_kernel::Lanes::V lanes) {
+  law.force_of(lanes, lanes);
+};
+
+// The cluster pass of the scene's normal law, if the law has a lane form; none otherwise.
 template <class Interface>
 std::unique_ptr<ClusterPass> select_cluster_pass(const Interface&, LawList<>) {
   return nullptr;
@@ -564,7 +569,7 @@ std::unique_ptr<ClusterPass> select_cluster_pass(const Interface&, LawList<>) {
 template <class Interface, class Next, class... Rest>
 std::unique_ptr<ClusterPass> select_cluster_pass(const Interface& law, LawList<Next, Rest...>) {
   if (const auto* concrete = dynamic_cast<const Next*>(&law)) {
-    if constexpr (requires { Next::kClusterKernel; })
+    if constexpr (kHasLaneForm<Next>)
       return std::make_unique<ClusterPassOf<Next>>(*concrete);
     else
       return nullptr;

@@ -39,13 +39,12 @@ class LinearSpringDashpot final : public NormalLaw {
   double force(double overlap, double overlap_rate, const ContactPair& /*pair*/) const final {
     return force_of(overlap, overlap_rate);
   }
-  // The same on a double or on a SIMD register of doubles, one pair per lane (the cluster
-  // kernel, engine/cluster_kernel.hpp: kClusterKernel below): one expression for both.
+  // The same on a double or on a SIMD register of doubles, one pair per lane (its lane form,
+  // for the cluster kernel, engine/cluster_kernel.hpp): one expression for both.
   template <class Value>
   Value force_of(const Value& overlap, const Value& overlap_rate) const {
     return stiffness * overlap + damping * overlap_rate;
   }
-  static constexpr bool kClusterKernel = true;
   // The spring alone: f = k delta.
   double elastic_force(double overlap, double /*effective_radius*/) const final {
     return stiffness * overlap;
