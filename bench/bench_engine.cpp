@@ -82,6 +82,13 @@ void BM_PaperShearSkin(benchmark::State& bench) {
   options.skin_in_mean_radii = static_cast<double>(bench.range(1)) / 100.0;
   shear(bench, paper_scene(true, false), options);
 }
+// The same scan on the cluster layout, whose pair pass costs less per listed pair.
+void BM_PaperShearClusterSkin(benchmark::State& bench) {
+  SimulationOptions options;
+  options.skin_in_mean_radii = static_cast<double>(bench.range(1)) / 100.0;
+  options.pair_layout = PairLayout::cluster;
+  shear(bench, paper_scene(true, false), options);
+}
 
 // One neighbour-list build of the dense packing at the default skin, in cell order (the first
 // build reorders, the timed ones find the particles already sorted, as most builds of a run do).
@@ -89,7 +96,7 @@ void BM_NeighborListBuild(benchmark::State& bench) {
   omp_set_num_threads(static_cast<int>(bench.range(0)));
   const PackingState& state = dense_state();
   ParticleArrays particles = ParticleArrays::from(state.particles);
-  NeighborList list(SimulationOptions{}.skin_in_mean_radii * mean_radius(state.particles));
+  NeighborList list(SimulationOptions{}.skin() * mean_radius(state.particles));
   list.build(particles, state.box.lengths, /*reorder=*/true);
   for (auto _ : bench) list.build(particles, state.box.lengths, /*reorder=*/false);
   bench.counters["pairs_per_particle"] =
@@ -120,6 +127,20 @@ BENCHMARK(BM_PaperShearSkin)
     ->Args({1, 30})
     ->Args({1, 50})
     ->Args({1, 80})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK(BM_PaperShearClusterSkin)
+    ->Args({1, 15})
+    ->Args({1, 30})
+    ->Args({1, 40})
+    ->Args({1, 50})
+    ->Args({1, 60})
+    ->Args({2, 15})
+    ->Args({2, 30})
+    ->Args({2, 40})
+    ->Args({2, 50})
+    ->Args({2, 60})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);

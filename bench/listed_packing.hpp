@@ -20,7 +20,7 @@ struct ListedPacking {
 
   explicit ListedPacking(const PackingState& state)
       : particles(ParticleArrays::from(state.particles)),
-        list(SimulationOptions{}.skin_in_mean_radii * mean_radius(state.particles)),
+        list(SimulationOptions{}.skin() * mean_radius(state.particles)),
         input{list, NeighborList::image_shifts(state.box.lengths),
               Vec3(-0.5 * kShearRate, 0.5 * kShearRate, 0.0)} {
     list.build(particles, state.box.lengths, /*reorder=*/true);

@@ -70,10 +70,12 @@ void PerturbationCommandLine::apply(PackingState& state, const std::string& file
 }
 
 void add_simulation_options(CLI::App& app, SimulationOptions& simulation) {
-  app.add_option("--skin", simulation.skin_in_mean_radii,
-                 "Verlet skin of the neighbour list in mean radii <r> (speed only)")
+  app.add_option_function<double>(
+         "--skin", [&simulation](double skin) { simulation.skin_in_mean_radii = skin; },
+         "Verlet skin of the neighbour list in mean radii <r> (speed only)")
       ->check(positive_number())
-      ->capture_default_str();
+      ->default_str(exact_number(SimulationOptions::kListSkin) + " (list), " +
+                    exact_number(SimulationOptions::kClusterSkin) + " (cluster)");
   app.add_option_function<std::string>(
          "--pair-layout",
          [&simulation](const std::string& layout) {

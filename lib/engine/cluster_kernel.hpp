@@ -60,91 +60,120 @@ struct Lanes {
 
 constexpr std::size_t kWidth = ClusterPairs::kWidth;
 static_assert(kWidth == 4 && ClusterScratch::kSlot == 4, "Lanes holds four doubles");
-constexpr std::size_t kQuantities = 7;  // x, y, z, v_x, v_y, v_z, r per lane
+constexpr std::size_t kQuantities = ClusterScratch::kQuantities;
+constexpr std::size_t kRadius = ClusterScratch::kRadius, kVelocity = ClusterScratch::kVelocity;
 
-// The clusters' operands from the particles (ClusterScratch::operands), and the reaction slots
-// zeroed (ClusterScratch::reaction), in one parallel pass.
+// The clusters' operands from the particles (ClusterScratch::operands), in one parallel pass
+// (where the integrator has not staged them, Simulation::step_once);
+// the reaction slots (ClusterScratch::reaction) zeroed where they are new (BodyPass::apply zeroes
+// them as it reads them).
 inline void prepare(const ParticleArrays& particles, const std::vector<double>& velocity,
                     std::size_t cluster_count, ClusterScratch& scratch) {
   const std::size_t n = particles.size();
   if (scratch.operands.size() != kQuantities * kWidth * cluster_count)
     scratch.operands.assign(kQuantities * kWidth * cluster_count, 0.0);  // padding lanes: zero
   constexpr std::size_t slot = ClusterScratch::kSlot;
-  scratch.reaction.resize(slot * n);
+  if (scratch.reaction.size() != slot * n) scratch.reaction.assign(slot * n, 0.0);
   const double* __restrict x = particles.position.data();
   const double* __restrict v = velocity.data();
   const double* __restrict r = particles.radius.data();
   double* __restrict out = scratch.operands.data();
-  double* __restrict reaction = scratch.reaction.data();
   for_each_particle(static_cast<std::int64_t>(n), [=](std::size_t i) {
-    double* lane = out + kQuantities * kWidth * (i / kWidth) + i % kWidth;
+    double* lane = out + ClusterScratch::operand(i, 0);
     for (std::size_t a = 0; a < 3; ++a) {
       lane[a * kWidth] = x[3 * i + a];
-      lane[(3 + a) * kWidth] = v[3 * i + a];
+      lane[(kVelocity + a) * kWidth] = v[3 * i + a];
     }
-    lane[6 * kWidth] = r[i];
-    for (std::size_t a = 0; a < slot; ++a) reaction[slot * i + a] = 0.0;
+    lane[kRadius * kWidth] = r[i];
   });
 }
 
-// The clusters [begin, end): their particles' own pair forces into force (3 per particle,
-// assigned), their partners' reactions added into reaction (4 per particle).
-template <class Law>
-ANISOGRAN_CLUSTER_TARGET void run_clusters(const Law& law, const ClusterPairs& layout,
-                                           const ForceInput& input, const double* x,
-                                           const double* v, const double* r, const double* operands,
-                                           std::size_t begin, std::size_t end, double* force,
-                                           double* reaction) {
+// A cluster's operands and its own force sums, in registers.
+struct ClusterRegisters {
+  Lanes::V x[3], v[3], r, f[3];
+};
+
+// The entries [from, to) of one cluster, its force sums into cluster.f, the reactions into
+// their partners' slots. kShifted: the entries of a periodic image (the shift s added to x_j);
+// without, x_j is taken as it is (the same arithmetic, six instructions fewer an entry).
+template <bool kShifted, class Law>
+ANISOGRAN_CLUSTER_TARGET inline void run_entries(const Law& law, const ClusterPairs& layout,
+                                                 const ForceInput& input, const double* operands,
+                                                 std::int32_t from, std::int32_t to,
+                                                 ClusterRegisters& cluster, double* reaction) {
   using L = Lanes;
   using V = L::V;
-  const std::size_t n = layout.particle_count();
   const double* shift = input.image_shift.data();
-  const std::int32_t* first = layout.first().data();
   const std::int32_t* partner = layout.partner().data();
   const std::uint8_t* image = layout.image().data();
   const std::uint8_t* listed = layout.lanes().data();
   const V rate[3] = {L::broadcast(input.strain_rate[0]), L::broadcast(input.strain_rate[1]),
                      L::broadcast(input.strain_rate[2])};
   const V one = L::broadcast(1.0);
-  for (std::size_t c = begin; c < end; ++c) {
-    const double* cluster = operands + kQuantities * kWidth * c;
-    V xi[3], vi[3];
-    for (std::size_t a = 0; a < 3; ++a) {
-      xi[a] = L::load(cluster + a * kWidth);
-      vi[a] = L::load(cluster + (3 + a) * kWidth);
-    }
-    const V ri = L::load(cluster + 6 * kWidth);
-    V fi[3] = {L::zero(), L::zero(), L::zero()};
-    for (std::int32_t e = first[c]; e < first[c + 1]; ++e) {
-      const std::size_t k = static_cast<std::size_t>(e);
-      const std::size_t j = static_cast<std::size_t>(partner[k]);
+  for (std::int32_t e = from; e < to; ++e) {
+    const std::size_t k = static_cast<std::size_t>(e);
+    const std::size_t j = static_cast<std::size_t>(partner[k]);
+    // j's operands from its cluster's lane: the kernel reads no other copy of the particles.
+    const double* pj = operands + ClusterScratch::operand(j, 0);
+    V l[3];
+    if constexpr (kShifted) {
       const double* s = shift + 3 * image[k];
-      V l[3];
-      for (std::size_t a = 0; a < 3; ++a) l[a] = xi[a] - L::broadcast(x[3 * j + a] + s[a]);
-      const V contact_distance = ri + L::broadcast(r[j]);
-      const V distance2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2];
-      const unsigned touching = L::less(distance2, contact_distance * contact_distance) & listed[k];
-      if (touching == 0) continue;
-      const V distance = L::sqrt(distance2);
-      const V inverse_distance = one / distance;
-      // Relative velocity with the affine streaming, -rate o l (PairKernel::evaluate).
-      V g[3];
-      for (std::size_t a = 0; a < 3; ++a)
-        g[a] = vi[a] - L::broadcast(v[3 * j + a]) - rate[a] * l[a];
-      const V overlap_rate = -(g[0] * l[0] + g[1] * l[1] + g[2] * l[2]) * inverse_distance;
-      const V normal_force = law.force_of(contact_distance - distance, overlap_rate);
-      // Lanes that do not touch (or are not listed, or lie past N) are zero, so the sums need
-      // no mask: their unit scale may be infinite (a padding lane at distance 0).
-      const V unit_scale = L::keep(touching, normal_force * inverse_distance);
-      V component[3];
-      for (std::size_t a = 0; a < 3; ++a) {
-        component[a] = unit_scale * l[a];
-        fi[a] = fi[a] + component[a];
-      }
-      L::add_sums(component, reaction + ClusterScratch::kSlot * j);
+      for (std::size_t a = 0; a < 3; ++a) l[a] = cluster.x[a] - L::broadcast(pj[a * kWidth] + s[a]);
+    } else {
+      for (std::size_t a = 0; a < 3; ++a) l[a] = cluster.x[a] - L::broadcast(pj[a * kWidth]);
     }
+    const V contact_distance = cluster.r + L::broadcast(pj[kRadius * kWidth]);
+    const V distance2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2];
+    const unsigned touching = L::less(distance2, contact_distance * contact_distance) & listed[k];
+    // Skipping the entries that touch in no lane measured 1.1x faster than computing them
+    // masked (docs/performance.md).
+    if (touching == 0) continue;
+    const V distance = L::sqrt(distance2);
+    const V inverse_distance = one / distance;
+    // Relative velocity with the affine streaming, -rate o l (PairKernel::evaluate).
+    V g[3];
+    for (std::size_t a = 0; a < 3; ++a)
+      g[a] = cluster.v[a] - L::broadcast(pj[(kVelocity + a) * kWidth]) - rate[a] * l[a];
+    const V overlap_rate = -(g[0] * l[0] + g[1] * l[1] + g[2] * l[2]) * inverse_distance;
+    const V normal_force = law.force_of(contact_distance - distance, overlap_rate);
+    // Lanes that do not touch (or are not listed, or lie past N) are zero, so the sums need
+    // no mask: their unit scale may be infinite (a padding lane at distance 0).
+    const V unit_scale = L::keep(touching, normal_force * inverse_distance);
+    V component[3];
+    for (std::size_t a = 0; a < 3; ++a) {
+      component[a] = unit_scale * l[a];
+      cluster.f[a] = cluster.f[a] + component[a];
+    }
+    L::add_sums(component, reaction + ClusterScratch::kSlot * j);
+  }
+}
+
+// The clusters [begin, end): their particles' own pair forces into force (3 per particle,
+// assigned), their partners' reactions added into reaction (4 per particle). A cluster's
+// entries in the box come first, then those of an image (ClusterPairs::shifted_first).
+template <class Law>
+ANISOGRAN_CLUSTER_TARGET void run_clusters(const Law& law, const ClusterPairs& layout,
+                                           const ForceInput& input, const double* operands,
+                                           std::size_t begin, std::size_t end, double* force,
+                                           double* reaction) {
+  using L = Lanes;
+  const std::size_t n = layout.particle_count();
+  const std::int32_t* first = layout.first().data();
+  const std::int32_t* shifted_first = layout.shifted_first().data();
+  for (std::size_t c = begin; c < end; ++c) {
+    const double* lanes_of = operands + kQuantities * kWidth * c;
+    ClusterRegisters cluster;
+    for (std::size_t a = 0; a < 3; ++a) {
+      cluster.x[a] = L::load(lanes_of + a * kWidth);
+      cluster.v[a] = L::load(lanes_of + (kVelocity + a) * kWidth);
+      cluster.f[a] = L::zero();
+    }
+    cluster.r = L::load(lanes_of + kRadius * kWidth);
+    run_entries<false>(law, layout, input, operands, first[c], shifted_first[c], cluster, reaction);
+    run_entries<true>(law, layout, input, operands, shifted_first[c], first[c + 1], cluster,
+                      reaction);
     double lanes[3][kWidth];
-    for (std::size_t a = 0; a < 3; ++a) L::store(lanes[a], fi[a]);
+    for (std::size_t a = 0; a < 3; ++a) L::store(lanes[a], cluster.f[a]);
     for (std::size_t lane = 0; lane < kWidth && kWidth * c + lane < n; ++lane)
       for (std::size_t a = 0; a < 3; ++a) force[3 * (kWidth * c + lane) + a] = lanes[a][lane];
   }
@@ -160,10 +189,13 @@ void normal_forces(const Law& law, const ForceInput& input, const std::vector<do
   const std::size_t n = particles.size();
   ClusterPairs& layout = scratch.layout;
   if (!layout.made_for(input.list)) layout.build(input.list, n);
-  prepare(particles, velocity, layout.cluster_count(), scratch);
-  const double* x = particles.position.data();
-  const double* v = velocity.data();
-  const double* r = particles.radius.data();
+  // The integrator's staged operands are taken where they are of this list's order (no rebuild
+  // since); otherwise (another caller, a rebuild in between) they are made here.
+  if (!scratch.staged || !scratch.can_stage(input.list)) {
+    prepare(particles, velocity, layout.cluster_count(), scratch);
+    scratch.operands_for = input.list.revision();
+  }
+  scratch.staged = false;
   const double* operands = scratch.operands.data();
   double* force = particles.force.data();
   double* reaction = scratch.reaction.data();
@@ -172,7 +204,7 @@ void normal_forces(const Law& law, const ForceInput& input, const std::vector<do
   const std::size_t colours = layout.colour_count();
   const std::int32_t* block_first = layout.block_first().data();
   const auto run_block = [&](std::int32_t b) {
-    run_clusters(law, layout, input, x, v, r, operands, static_cast<std::size_t>(block_first[b]),
+    run_clusters(law, layout, input, operands, static_cast<std::size_t>(block_first[b]),
                  static_cast<std::size_t>(block_first[b + 1]), force, reaction);
   };
 #pragma omp parallel if (static_cast <std::int64_t>(n) > kParallelMinimum)

@@ -26,6 +26,7 @@ void ClusterPairs::build(const NeighborList& list, std::size_t particle_count) {
     part.image.clear();
     part.lanes.clear();
     part.entries.clear();
+    part.unshifted.clear();
   }
 #pragma omp parallel num_threads(threads)
   {
@@ -36,11 +37,15 @@ void ClusterPairs::build(const NeighborList& list, std::size_t particle_count) {
       add_entries(list, particle_count, c, part);
   }
   first_.assign(1, 0);
+  shifted_first_.clear();
   partner_.clear();
   image_.clear();
   lanes_.clear();
   for (const Part& part : parts_) {
-    for (const std::int32_t entries : part.entries) first_.push_back(first_.back() + entries);
+    for (std::size_t c = 0; c < part.entries.size(); ++c) {
+      shifted_first_.push_back(first_.back() + part.unshifted[c]);
+      first_.push_back(first_.back() + part.entries[c]);
+    }
     partner_.insert(partner_.end(), part.partner.begin(), part.partner.end());
     image_.insert(image_.end(), part.image.begin(), part.image.end());
     lanes_.insert(lanes_.end(), part.lanes.begin(), part.lanes.end());
@@ -61,7 +66,10 @@ void ClusterPairs::add_entries(const NeighborList& list, std::size_t particle_co
       listed.push_back({list.partner()[p], list.image()[p], static_cast<std::uint8_t>(lane)});
     }
   }
-  std::sort(listed.begin(), listed.end(), [](const Listed& a, const Listed& b) {
+  // In the box first (NeighborList::kNoImage), then the images; each by partner.
+  const auto shifted = [](const Listed& a) { return a.image != NeighborList::kNoImage; };
+  std::sort(listed.begin(), listed.end(), [&](const Listed& a, const Listed& b) {
+    if (shifted(a) != shifted(b)) return shifted(b);
     return a.partner != b.partner ? a.partner < b.partner : a.image < b.image;
   });
   const std::size_t before = part.partner.size();
@@ -75,6 +83,9 @@ void ClusterPairs::add_entries(const NeighborList& list, std::size_t particle_co
     part.lanes.back() = static_cast<std::uint8_t>(part.lanes.back() | (1u << listed[k].lane));
   }
   part.entries.push_back(static_cast<std::int32_t>(part.partner.size() - before));
+  part.unshifted.push_back(static_cast<std::int32_t>(
+      std::count_if(part.image.begin() + static_cast<std::ptrdiff_t>(before), part.image.end(),
+                    [](std::uint8_t image) { return image == NeighborList::kNoImage; })));
 }
 
 bool ClusterPairs::separates(std::size_t period, std::vector<std::uint64_t>& used) const {
@@ -96,9 +107,20 @@ bool ClusterPairs::separates(std::size_t period, std::vector<std::uint64_t>& use
 void ClusterPairs::assign_colours(std::size_t particle_count) {
   const std::size_t clusters = first_.size() - 1;
   const std::size_t blocks = std::min(kBlocks, clusters);
-  block_first_.resize(blocks + 1);
-  for (std::size_t b = 0; b <= blocks; ++b)
-    block_first_[b] = static_cast<std::int32_t>(blocks == 0 ? 0 : clusters * b / blocks);
+  // Blocks of equal work: cut where the entries (not the clusters) pass b / blocks of their sum,
+  // so that the threads of a colour wait for each other as little as possible.
+  block_first_.assign(blocks + 1, 0);
+  const std::int64_t entries = first_.back();
+  for (std::size_t b = 1; b < blocks; ++b) {
+    const std::int64_t target =
+        entries * static_cast<std::int64_t>(b) / static_cast<std::int64_t>(blocks);
+    const auto at = std::lower_bound(first_.begin(), first_.end(), target);
+    // At least one cluster a block, so that a cut never repeats.
+    block_first_[b] =
+        std::clamp(static_cast<std::int32_t>(at - first_.begin()), block_first_[b - 1] + 1,
+                   static_cast<std::int32_t>(clusters - (blocks - b)));
+  }
+  block_first_[blocks] = static_cast<std::int32_t>(clusters);
   // The smallest period that separates the blocks; period = blocks (one colour each) always does.
   std::vector<std::uint64_t> used(particle_count, 0);
   std::size_t period = 1;

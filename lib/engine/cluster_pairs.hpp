@@ -5,8 +5,9 @@
 //
 // A cluster is kWidth consecutive particles (a compact group after a reordering build, the
 // particles being in cell order). An entry of a cluster is one (partner j, image) of its
-// particles' listed pairs, with the lanes (bit l: particle kWidth c + l) that list it, in
-// increasing partner order; each listed pair is in exactly one entry, at one lane.
+// particles' listed pairs, with the lanes (bit l: particle kWidth c + l) that list it: those in
+// the box first, then those of an image, each in increasing partner order; each listed pair is
+// in exactly one entry, at one lane.
 //
 // The partners' reactions are summed into per-particle slots, and two clusters may name one
 // partner. So the clusters are cut into kBlocks blocks of consecutive ones (a number fixed by N
@@ -43,6 +44,9 @@ class ClusterPairs {
   std::size_t cluster_count() const { return first_.empty() ? 0 : first_.size() - 1; }
   // Entries of cluster c: [first[c], first[c + 1]).
   const std::vector<std::int32_t>& first() const { return first_; }
+  // Cluster c's entries in the box (image NeighborList::kNoImage) are [first[c],
+  // shifted_first[c]), those of a periodic image [shifted_first[c], first[c + 1]).
+  const std::vector<std::int32_t>& shifted_first() const { return shifted_first_; }
   const std::vector<std::int32_t>& partner() const { return partner_; }
   const std::vector<std::uint8_t>& image() const { return image_; }
   const std::vector<std::uint8_t>& lanes() const { return lanes_; }
@@ -60,8 +64,8 @@ class ClusterPairs {
     std::uint8_t image, lane;
   };
   struct Part {
-    std::vector<Listed> listed;                  // scratch: one cluster's listed pairs
-    std::vector<std::int32_t> partner, entries;  // entries: per cluster of the share
+    std::vector<Listed> listed;                             // scratch: one cluster's listed pairs
+    std::vector<std::int32_t> partner, entries, unshifted;  // the last two per cluster
     std::vector<std::uint8_t> image, lanes;
   };
   // The entries of cluster c appended to part.
@@ -73,20 +77,41 @@ class ClusterPairs {
 
   std::uint64_t list_revision_ = 0;
   std::size_t particle_count_ = 0;
-  std::vector<std::int32_t> first_, partner_;
+  std::vector<std::int32_t> first_, shifted_first_, partner_;
   std::vector<std::uint8_t> image_, lanes_;
   std::vector<std::int32_t> block_first_, colour_first_, colour_blocks_;
   std::vector<Part> parts_;
 };
 
 // What the cluster kernel keeps between steps (PairArrays::cluster): the layout of the current
-// list, the clusters' operands (7 quantities x kWidth lanes per cluster: x, y, z, v_x, v_y, v_z,
-// r; zeros past N) and the partners' reaction sums (4 doubles per particle, the last 0).
+// list, the clusters' operands and the partners' reaction sums (4 doubles per particle, the last
+// 0; zero between force evaluations).
 struct ClusterScratch {
   static constexpr std::size_t kSlot = 4;  // doubles per particle in `reaction`: one register
+  // Operands, per cluster and quantity kWidth lanes: x, y, z, r (the distance test's, in the
+  // cluster's first two cache lines), v_x, v_y, v_z and a zero (the next two); 256 bytes a
+  // cluster, zeros past N.
+  static constexpr std::size_t kQuantities = 8;
+  static constexpr std::size_t kRadius = 3, kVelocity = 4;  // quantity indices
+  static std::size_t operand(std::size_t particle, std::size_t quantity) {
+    return ClusterPairs::kWidth * (kQuantities * (particle / ClusterPairs::kWidth) + quantity) +
+           particle % ClusterPairs::kWidth;
+  }
+
+  // Whether the integrator may write this step's positions and velocities into `operands`
+  // (stage): they hold the particles in the order of this build (or restore) of the list.
+  bool can_stage(const NeighborList& list) const {
+    return list.revision() != 0 && operands_for == list.revision();
+  }
+
   ClusterPairs layout;
   std::vector<double> operands;
   std::vector<double> reaction;
+  // The list revision whose particle order `operands` holds (the radii with it); and whether
+  // the positions and velocities of the coming force evaluation are staged there already (the
+  // kernel then takes them as they are, and clears it).
+  std::uint64_t operands_for = 0;
+  bool staged = false;
 };
 
 // Whether this processor runs engine/cluster_kernel.hpp's registers (AVX-512 F, DQ and VL).

@@ -44,6 +44,11 @@ struct ForceInput {
   // the slip of this step (engine/simulation.cpp).
   const std::vector<double>* tangential_displacement = nullptr;
   double history_time_step = 0;
+  // > 0: as soon as a particle's force is complete, compute() also kicks its velocity,
+  // particles.velocity += kick_time_step f / m (velocity Verlet's second half kick, in the last
+  // pass instead of a pass of its own: the same sums); compute()'s `velocity` must then be
+  // another array (the predicted velocities). 0: the velocities are left alone.
+  double kick_time_step = 0;
 };
 
 // Per-pair arrays of the force loop, in the list's pair order, owned by the engine.

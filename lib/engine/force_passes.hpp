@@ -375,9 +375,10 @@ class BodyPass {
   virtual void compute(const ForceInput& input, const std::vector<double>& velocity,
                        ParticleArrays& particles, const std::vector<double>& pair_force) const = 0;
   // The same after the cluster kernel (engine/cluster_kernel.hpp): each particle's reactions
-  // already summed, in its slot of `reaction` (ClusterScratch::kSlot doubles, the first three).
-  virtual void apply(const std::vector<double>& velocity, ParticleArrays& particles,
-                     const std::vector<double>& reaction) const = 0;
+  // already summed, in its slot of `reaction` (ClusterScratch::kSlot doubles, the first three),
+  // which it zeroes as it reads it (the kernel's next run adds into zeroed slots).
+  virtual void apply(const ForceInput& input, const std::vector<double>& velocity,
+                     ParticleArrays& particles, std::vector<double>& reaction) const = 0;
   virtual std::string names() const = 0;  // " + background_damping + gravity"
 };
 
@@ -388,30 +389,21 @@ class BodyPassOf final : public BodyPass {
 
   void compute(const ForceInput& input, const std::vector<double>& velocity,
                ParticleArrays& particles, const std::vector<double>& pair_force) const override {
-    const NeighborList& list = input.list;
-    const std::int64_t n = static_cast<std::int64_t>(particles.size());
-    const double* __restrict v = velocity.data();
-    const double* __restrict mass = particles.mass.data();
-    double* __restrict f = particles.force.data();
     const double* __restrict fp = pair_force.data();
-    const std::int32_t* __restrict partner_first = list.partner_first().data();
-    const std::int32_t* __restrict partner_pairs = list.partner_pairs().data();
-    for_each_particle(n, [=, this](std::size_t j) {
-      double reaction[3];
+    const std::int32_t* __restrict partner_first = input.list.partner_first().data();
+    const std::int32_t* __restrict partner_pairs = input.list.partner_pairs().data();
+    finish(input, velocity, particles, [=](std::size_t j, double reaction[3]) {
       sum_over_partner_pairs(partner_first, partner_pairs, j, fp, reaction);
-      add_reaction_and_effects(reaction, mass[j], v + 3 * j, f + 3 * j);
     });
   }
 
-  void apply(const std::vector<double>& velocity, ParticleArrays& particles,
-             const std::vector<double>& reaction) const override {
-    const std::int64_t n = static_cast<std::int64_t>(particles.size());
-    const double* __restrict v = velocity.data();
-    const double* __restrict mass = particles.mass.data();
-    double* __restrict f = particles.force.data();
-    const double* __restrict sums = reaction.data();
-    for_each_particle(n, [=, this](std::size_t j) {
-      add_reaction_and_effects(sums + ClusterScratch::kSlot * j, mass[j], v + 3 * j, f + 3 * j);
+  void apply(const ForceInput& input, const std::vector<double>& velocity,
+             ParticleArrays& particles, std::vector<double>& reaction) const override {
+    double* __restrict sums = reaction.data();
+    finish(input, velocity, particles, [=](std::size_t j, double out[3]) {
+      double* slot = sums + ClusterScratch::kSlot * j;
+      for (std::size_t a = 0; a < 3; ++a) out[a] = slot[a];
+      for (std::size_t a = 0; a < ClusterScratch::kSlot; ++a) slot[a] = 0.0;
     });
   }
 
@@ -422,6 +414,36 @@ class BodyPassOf final : public BodyPass {
   }
 
  private:
+  // Each particle's force completed from its reactions (reaction_of(j, out)) and the effects,
+  // and its velocity kicked where input.kick_time_step > 0.
+  template <class ReactionOf>
+  void finish(const ForceInput& input, const std::vector<double>& velocity,
+              ParticleArrays& particles, ReactionOf reaction_of) const {
+    const double kick = input.kick_time_step;
+    if (kick > 0 && &velocity == &particles.velocity)
+      throw Error("force loop: a kick needs the force's velocities in an array of their own");
+    const std::int64_t n = static_cast<std::int64_t>(particles.size());
+    const double* __restrict v = velocity.data();
+    const double* __restrict mass = particles.mass.data();
+    const double* __restrict inverse_mass = particles.inverse_mass.data();
+    double* __restrict kicked = particles.velocity.data();
+    double* __restrict f = particles.force.data();
+    const auto run = [&]<bool kKick>() {
+      for_each_particle(n, [=, this](std::size_t j) {
+        double reaction[3];
+        reaction_of(j, reaction);
+        add_reaction_and_effects(reaction, mass[j], v + 3 * j, f + 3 * j);
+        if constexpr (kKick)
+          for (std::size_t a = 0; a < 3; ++a)
+            kicked[3 * j + a] += kick * f[3 * j + a] * inverse_mass[j];
+      });
+    };
+    if (kick > 0)
+      run.template operator()<true>();
+    else
+      run.template operator()<false>();
+  }
+
   // f_j -= its reactions, then the listed effects' forces.
   void add_reaction_and_effects(const double* reaction, double mass, const double* v,
                                 double* fj) const {
@@ -475,7 +497,7 @@ class ComposedForceLoop final : public ForceLoop {
                ParticleArrays& particles, PairArrays& pairs) const override {
     if (cluster_) {
       cluster_->compute(input, velocity, particles, pairs.cluster);
-      body_->apply(velocity, particles, pairs.cluster.reaction);
+      body_->apply(input, velocity, particles, pairs.cluster.reaction);
       return;
     }
     pair_->compute(input, velocity, particles, pairs.force);

@@ -14,7 +14,9 @@ namespace anisogran {
 namespace {
 
 // Image code of n in {-1, 0, 1}^3.
-int image_code(const int n[3]) { return (n[0] + 1) * 9 + (n[1] + 1) * 3 + (n[2] + 1); }
+constexpr int image_code(const int n[3]) { return (n[0] + 1) * 9 + (n[1] + 1) * 3 + (n[2] + 1); }
+constexpr int kInTheBox[3] = {0, 0, 0};
+static_assert(image_code(kInTheBox) == NeighborList::kNoImage);
 
 // Offsets to visit along one axis of n cells without visiting a cell twice (with fewer than three
 // cells, -1 and +1 name the same or the own cell; the minimum image picks the near copy).

@@ -26,6 +26,9 @@ namespace anisogran {
 
 class NeighborList {
  public:
+  // The image code of a pair within the box, whose shift is zero (image_shifts).
+  static constexpr std::uint8_t kNoImage = 13;
+
   explicit NeighborList(double skin);
 
   // Wraps the positions into [0, L), sorts the particles into cells (permuting `particles`

@@ -72,7 +72,7 @@ Simulation::Simulation(const PackingState& state, const Scene& scene,
       options_(options),
       force_loop_(make_force_loop(scene, options.pair_layout)),
       particles_(ParticleArrays::from(state.particles)),
-      list_(options.skin_in_mean_radii * mean_radius_of(state.particles.radius)),
+      list_(options.skin() * mean_radius_of(state.particles.radius)),
       box_(state.box),
       run_(run_at(state)),
       scene_yaml_(state.scene_yaml.empty() ? scene.yaml : state.scene_yaml),
@@ -190,6 +190,10 @@ void Simulation::step_once() {
   const double* __restrict f = particles_.force.data();
   const double* __restrict inverse_mass = particles_.inverse_mass.data();
   const double* __restrict x_build = list_.reference_position().data();
+  // On the cluster layout the new positions and predicted velocities also go straight into the
+  // kernel's operands, sparing it a pass over the particles (a rebuild below makes them anew).
+  ClusterScratch& cluster = pairs_.cluster;
+  double* __restrict staged = cluster.can_stage(list_) ? cluster.operands.data() : nullptr;
   // Kick, peculiar drift, affine map, and the non-affine displacement since the list build.
   const double max_displacement2 = max_over_particles(n, [=](std::size_t i) {
     double u2 = 0;
@@ -202,8 +206,16 @@ void Simulation::step_once() {
       const double u = x[c] - stretch[a] * x_build[c];
       u2 += u * u;
     }
+    if (staged) {
+      double* lane = staged + ClusterScratch::operand(i, 0);
+      for (std::size_t a = 0; a < 3; ++a) {
+        lane[a * ClusterPairs::kWidth] = x[3 * i + a];
+        lane[(ClusterScratch::kVelocity + a) * ClusterPairs::kWidth] = v_predicted[3 * i + a];
+      }
+    }
     return u2;
   });
+  cluster.staged = staged != nullptr;
   box_.lengths = lengths;
   box_.strain = strain;
   run_.rate = rate;
@@ -212,18 +224,9 @@ void Simulation::step_once() {
   if (particles_.rotates()) kick_rotations(particles_, half_dt, /*predict=*/true);
   if (!list_.valid(max_displacement2, box_.lengths)) rebuild();
   ForceInput input = force_input();
-  input.history_time_step = dt;  // this step's slip joins the contact history
+  input.history_time_step = dt;    // this step's slip joins the contact history
+  input.kick_time_step = half_dt;  // the second kick, in the force loop's last pass
   force_loop_->compute(input, particles_.predicted_velocity, particles_, pairs_);
-  // Second kick; arrays taken afresh, since a rebuild may have reordered them.
-  double* __restrict v_new = particles_.velocity.data();
-  const double* __restrict f_new = particles_.force.data();
-  const double* __restrict inverse_mass_new = particles_.inverse_mass.data();
-  for_each_particle(n, [=](std::size_t i) {
-    for (int a = 0; a < 3; ++a) {
-      const std::size_t c = 3 * i + static_cast<std::size_t>(a);
-      v_new[c] += half_dt * f_new[c] * inverse_mass_new[i];
-    }
-  });
   if (particles_.rotates()) kick_rotations(particles_, half_dt, /*predict=*/false);
   if (run_.step % options_.check_interval == 0) check_blow_up();
   if (observer_every_ > 0 && observer_ && run_.step % observer_every_ == 0) observer_(*this);

@@ -51,9 +51,8 @@ namespace anisogran {
 
 struct SimulationOptions {
   // Verlet skin in mean radii <r> (speed only: the rebuild criterion keeps every contact; the
-  // results change at round-off, summation order). Measured in docs/engine.md ("Skin"): 0.15 is
-  // 12-35 % faster than 0.3 for a dense N = 9261 packing, 1-5 % for N <= 2000.
-  double skin_in_mean_radii = 0.15;
+  // results change at round-off, summation order); absent: the pair layout's (skin()).
+  std::optional<double> skin_in_mean_radii;
   // Reorder particles into cell order at every this many neighbour-list builds (0: never).
   int reorder_interval = 1;
   // Time step, s; absent: scene.time_step_fraction * t_c of the smallest pair (scene/scene.hpp).
@@ -74,6 +73,15 @@ struct SimulationOptions {
   // where it applies (speed only: the layouts differ in the order of the sums and in the
   // round-off of the overlaps; docs/engine.md "Cluster pairs").
   PairLayout pair_layout = PairLayout::list;
+
+  // Measured in docs/engine.md ("Skin"), dense N = 9261 packing: on the list 0.15 is 12-35 %
+  // faster than 0.3 (1-5 % for N <= 2000); the cluster layout's pair pass costs less per listed
+  // pair, so it gains from rebuilding less: 0.4 is ~8 % faster than 0.15 there.
+  static constexpr double kListSkin = 0.15, kClusterSkin = 0.4;
+  double skin() const {
+    return skin_in_mean_radii.value_or(pair_layout == PairLayout::cluster ? kClusterSkin
+                                                                          : kListSkin);
+  }
 };
 
 // The run's clock, its strain rate, the strain path with where it started, and the blow-up

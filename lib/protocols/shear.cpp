@@ -81,8 +81,7 @@ void check_box_reach(const PackingState& initial, double start, const ShearOptio
     largest = std::max(largest, r);
     sum += r;
   }
-  const double skin =
-      options.simulation.skin_in_mean_radii * sum / static_cast<double>(radius.size());
+  const double skin = options.simulation.skin() * sum / static_cast<double>(radius.size());
   const double limit = 2.0 * (2.0 * largest + skin);
   const Vec3& lengths = initial.box.lengths;
   if (!(lengths.x() > limit) || !(lengths.y() > limit)) return;  // the neighbour list reports it

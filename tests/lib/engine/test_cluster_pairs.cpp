@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <tuple>
 
@@ -30,7 +31,7 @@ struct Listed {
 
   explicit Listed(const PackingState& state)
       : particles(ParticleArrays::from(state.particles)),
-        list(SimulationOptions{}.skin_in_mean_radii * mean_radius(state.particles)),
+        list(SimulationOptions{}.skin() * mean_radius(state.particles)),
         lengths(state.box.lengths) {
     list.build(particles, lengths, /*reorder=*/true);
   }
@@ -95,6 +96,71 @@ TEST(ClusterPairs, HoldEveryListedPairOnceAndColourBlocksApart) {
   EXPECT_EQ(layout.block_first().size() - 1,
             std::min(ClusterPairs::kBlocks, layout.cluster_count()));
   EXPECT_EQ(static_cast<std::size_t>(layout.block_first().back()), layout.cluster_count());
+}
+
+// A cluster's entries in the box come first (the kernel adds no shift to them), and the blocks
+// are cut where the entries pass equal shares: no block holds more than a share and a cluster.
+TEST(ClusterPairs, PutEntriesInTheBoxFirstAndCutBlocksOfEqualWork) {
+  Listed listed(dense(3.0));
+  ClusterPairs layout;
+  layout.build(listed.list, listed.particles.size());
+  ASSERT_EQ(layout.shifted_first().size(), layout.cluster_count());
+  std::int32_t shifted = 0, largest_cluster = 0;
+  for (std::size_t c = 0; c < layout.cluster_count(); ++c) {
+    const std::int32_t from = layout.first()[c], split = layout.shifted_first()[c],
+                       to = layout.first()[c + 1];
+    ASSERT_LE(from, split);
+    ASSERT_LE(split, to);
+    for (std::int32_t e = from; e < to; ++e)
+      EXPECT_EQ(layout.image()[e] == NeighborList::kNoImage, e < split) << "cluster " << c;
+    shifted += to - split;
+    largest_cluster = std::max(largest_cluster, to - from);
+  }
+  EXPECT_GT(shifted, 100);  // a periodic packing: many pairs through a face
+  const std::size_t blocks = layout.block_first().size() - 1;
+  const double share = static_cast<double>(layout.first().back()) / static_cast<double>(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::int32_t entries =
+        layout.first()[layout.block_first()[b + 1]] - layout.first()[layout.block_first()[b]];
+    EXPECT_LE(entries, share + largest_cluster) << "block " << b;
+    EXPECT_GE(entries, share - largest_cluster) << "block " << b;
+  }
+}
+
+// The default skin is the pair layout's (measured, docs/engine.md "Skin"); a given one is kept.
+TEST(ClusterPass, TakesTheSkinOfItsLayoutUnlessOneIsGiven) {
+  SimulationOptions options;
+  EXPECT_EQ(options.skin(), SimulationOptions::kListSkin);
+  options.pair_layout = PairLayout::cluster;
+  EXPECT_EQ(options.skin(), SimulationOptions::kClusterSkin);
+  EXPECT_NE(SimulationOptions::kClusterSkin, SimulationOptions::kListSkin);
+  options.skin_in_mean_radii = 0.05;
+  EXPECT_EQ(options.skin(), 0.05);
+}
+
+// With ForceInput::kick_time_step, the last pass kicks each particle's velocity by h f / m as a
+// pass of its own after the forces would: the same bits, on both layouts. The forces' velocities
+// must be another array than the kicked ones.
+TEST(ForceLoop, KicksTheVelocitiesInItsLastPassAsAPassOfItsOwnWould) {
+  for (const PairLayout layout : {PairLayout::list, PairLayout::cluster}) {
+    Listed listed(dense(3.0));
+    ParticleArrays& p = listed.particles;
+    const double h = 1e-7;  // s
+    ForceInput input{listed.list, NeighborList::image_shifts(listed.lengths),
+                     Vec3(-30.0, 30.0, 0.0)};
+    const std::unique_ptr<ForceLoop> loop = make_force_loop(paper_scene(), layout);
+    const std::vector<double> before = p.velocity;
+    std::vector<double> expected = before;
+    PairArrays pairs;
+    loop->compute(input, before, p, pairs);
+    for (std::size_t k = 0; k < expected.size(); ++k)
+      expected[k] += h * p.force[k] * p.inverse_mass[k / 3];
+    input.kick_time_step = h;
+    loop->compute(input, before, p, pairs);
+    EXPECT_EQ(p.velocity, expected) << (loop->clustered() ? "cluster" : "list");
+    EXPECT_NE(p.velocity, before);
+    EXPECT_THROW(loop->compute(input, p.velocity, p, pairs), Error);
+  }
 }
 
 // A layout belongs to one build or restore of its list: a restored earlier list (which may
