@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "engine/neighbor_list.hpp"
+#include "engine/verlet.hpp"
 
 namespace anisogran {
 
@@ -116,5 +117,12 @@ struct ClusterScratch {
 
 // Whether this processor runs engine/cluster_kernel.hpp's registers (AVX-512 F, DQ and VL).
 bool cluster_kernel_supported();
+
+// The first half of a time step (engine/verlet.hpp) of every particle, a cluster's four at a
+// time in AVX-512 registers (engine/cluster_step.cpp), each particle's new position and
+// predicted velocity also written into `operands` (ClusterScratch::can_stage); returns
+// max_i |u_i|^2. The same numbers as first_half_step particle by particle. Only where
+// cluster_kernel_supported().
+double first_half_step_staged(const FirstHalfStep& step, double* operands);
 
 }  // namespace anisogran

@@ -184,37 +184,25 @@ void Simulation::step_once() {
                            lengths[2] / box_.lengths[2]};
   const Vec3 stretch = lengths.array() / list_.reference_lengths().array();
   const double half_dt = 0.5 * run_.time_step, dt = run_.time_step;
-  double* __restrict x = particles_.position.data();
-  double* __restrict v = particles_.velocity.data();
-  double* __restrict v_predicted = particles_.predicted_velocity.data();
-  const double* __restrict f = particles_.force.data();
-  const double* __restrict inverse_mass = particles_.inverse_mass.data();
-  const double* __restrict x_build = list_.reference_position().data();
-  // On the cluster layout the new positions and predicted velocities also go straight into the
-  // kernel's operands, sparing it a pass over the particles (a rebuild below makes them anew).
+  const FirstHalfStep step{static_cast<std::size_t>(n),
+                           half_dt,
+                           dt,
+                           {scale[0], scale[1], scale[2]},
+                           {stretch[0], stretch[1], stretch[2]},
+                           particles_.position.data(),
+                           particles_.velocity.data(),
+                           particles_.predicted_velocity.data(),
+                           particles_.force.data(),
+                           particles_.inverse_mass.data(),
+                           list_.reference_position().data()};
+  // On the cluster layout the first half step runs in the kernel's registers and writes the new
+  // positions and predicted velocities into its operands too, sparing it a pass over the
+  // particles (a rebuild below makes them anew).
   ClusterScratch& cluster = pairs_.cluster;
-  double* __restrict staged = cluster.can_stage(list_) ? cluster.operands.data() : nullptr;
-  // Kick, peculiar drift, affine map, and the non-affine displacement since the list build.
-  const double max_displacement2 = max_over_particles(n, [=](std::size_t i) {
-    double u2 = 0;
-    for (int a = 0; a < 3; ++a) {
-      const std::size_t c = 3 * i + static_cast<std::size_t>(a);
-      const double kick = half_dt * f[c] * inverse_mass[i];
-      v_predicted[c] = v[c] + 2.0 * kick;
-      v[c] += kick;
-      x[c] = (x[c] + dt * v[c]) * scale[a];
-      const double u = x[c] - stretch[a] * x_build[c];
-      u2 += u * u;
-    }
-    if (staged) {
-      double* lane = staged + ClusterScratch::operand(i, 0);
-      for (std::size_t a = 0; a < 3; ++a) {
-        lane[a * ClusterPairs::kWidth] = x[3 * i + a];
-        lane[(ClusterScratch::kVelocity + a) * ClusterPairs::kWidth] = v_predicted[3 * i + a];
-      }
-    }
-    return u2;
-  });
+  double* staged = cluster.can_stage(list_) ? cluster.operands.data() : nullptr;
+  const double max_displacement2 =
+      staged ? first_half_step_staged(step, staged)
+             : max_over_particles(n, [&step](std::size_t i) { return first_half_step(step, i); });
   cluster.staged = staged != nullptr;
   box_.lengths = lengths;
   box_.strain = strain;

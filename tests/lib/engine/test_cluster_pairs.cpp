@@ -138,6 +138,60 @@ TEST(ClusterPass, TakesTheSkinOfItsLayoutUnlessOneIsGiven) {
   EXPECT_EQ(options.skin(), 0.05);
 }
 
+// The first half step in registers, four particles at a time, gives first_half_step's numbers
+// bit for bit (N = 1003: parallel, and three particles past the last whole cluster), and stages
+// each particle's new position and predicted velocity into its operand lanes.
+TEST(ClusterPass, FirstHalfStepInRegistersIsTheScalarOneAndStagesTheOperands) {
+  if (!cluster_kernel_supported()) GTEST_SKIP() << "skipped: no AVX-512 here";
+  const std::size_t n = 1003;
+  std::vector<double> x(3 * n), v(3 * n), f(3 * n), x_build(3 * n), inverse_mass(n);
+  for (std::size_t k = 0; k < 3 * n; ++k) {
+    x[k] = 1e-3 * std::sin(0.37 * static_cast<double>(k) + 0.1);
+    v[k] = 0.05 * std::cos(1.3 * static_cast<double>(k));
+    f[k] = 20.0 * std::sin(2.9 * static_cast<double>(k) + 1.0);
+    x_build[k] = x[k] + 1e-6 * std::cos(5.1 * static_cast<double>(k));
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    inverse_mass[i] = 1e5 * (1.0 + 0.5 * std::sin(static_cast<double>(i)));
+  const auto run = [&](bool in_registers, std::vector<double>& operands) {
+    std::vector<double> xs = x, vs = v, predicted(3 * n, 0.0);
+    const FirstHalfStep step{n,
+                             2.5e-7,
+                             5e-7,
+                             {1.0 - 1e-6, 1.0 + 1e-6, 1.0},
+                             {0.999, 1.001, 1.0},
+                             xs.data(),
+                             vs.data(),
+                             predicted.data(),
+                             f.data(),
+                             inverse_mass.data(),
+                             x_build.data()};
+    double largest = 0.0;
+    if (in_registers)
+      largest = first_half_step_staged(step, operands.data());
+    else
+      for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, first_half_step(step, i));
+    return std::tuple{xs, vs, predicted, largest};
+  };
+  std::vector<double> operands(ClusterScratch::operand(n + ClusterPairs::kWidth, 0), -1.0);
+  std::vector<double> unused;
+  const auto [x1, v1, p1, u1] = run(true, operands);
+  const auto [x0, v0, p0, u0] = run(false, unused);
+  EXPECT_EQ(x1, x0);
+  EXPECT_EQ(v1, v0);
+  EXPECT_EQ(p1, p0);
+  EXPECT_EQ(u1, u0);
+  EXPECT_GT(u0, 0.0);
+  EXPECT_NE(x0, x);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t a = 0; a < 3; ++a) {
+      EXPECT_EQ(operands[ClusterScratch::operand(i, a)], x0[3 * i + a]) << i;
+      EXPECT_EQ(operands[ClusterScratch::operand(i, ClusterScratch::kVelocity + a)], p0[3 * i + a])
+          << i;
+    }
+  EXPECT_EQ(operands[ClusterScratch::operand(0, ClusterScratch::kRadius)], -1.0);  // untouched
+}
+
 // With ForceInput::kick_time_step, the last pass kicks each particle's velocity by h f / m as a
 // pass of its own after the forces would: the same bits, on both layouts. The forces' velocities
 // must be another array than the kicked ones.
