@@ -13,6 +13,8 @@ realizations' scatter).
 
     /usr/bin/python3 bench/engine_statistics.py --bin-a old/bin --bin-b build/bin \\
         --realizations 4 --out results/engine_statistics
+    /usr/bin/python3 bench/engine_statistics.py --bin-a build/bin --bin-b build/bin \\
+        --options-b "--pair-layout cluster" --realizations 4 --out results/layouts
 
 Writes <out>/runs.csv (every run's values) and <out>/engine_statistics.md (the comparison) as
 it goes; finished runs are kept, so a cut study resumes.
@@ -63,21 +65,22 @@ def one_realization(args, seed, work):
     values = {}
     for build, binaries in (("a", args.bin_a), ("b", args.bin_b)):
         prefix = os.path.join(work, build)
+        simulating = common_options + (args.options_b.split() if build == "b" else [])
         dense, sheared, series = prefix + ".dense.h5", prefix + ".shear.h5", prefix + ".series.h5"
         relaxed, moduli = prefix + ".relaxed.h5", prefix + ".moduli.h5"
         if not os.path.exists(dense):
             run([os.path.join(binaries, "compress"), "--in", gas, "--nu", str(args.nu), "--rate",
-                 str(args.compression_rate), "--relax", "--out", dense] + common_options,
+                 str(args.compression_rate), "--relax", "--out", dense] + simulating,
                 dense + ".log")
         if not os.path.exists(sheared):
             run([os.path.join(binaries, "shear"), "--in", dense, "--to", str(args.to), "--rate",
-                 str(args.rate), "--series", series, "--out", sheared] + common_options,
+                 str(args.rate), "--series", series, "--out", sheared] + simulating,
                 sheared + ".log")
         if not os.path.exists(moduli):
             run([os.path.join(binaries, "relax"), "--in", sheared, "--out", relaxed]
-                + common_options, relaxed + ".log")
+                + simulating, relaxed + ".log")
             run([os.path.join(binaries, "probe"), "--in", relaxed, "--moduli", "--amplitude",
-                 "1e-6", "--out", moduli] + common_options, moduli + ".log")
+                 "1e-6", "--out", moduli] + simulating, moduli + ".log")
         row = {}
         path = common.read(series)
         strain = path.col(COL.deviatoric_strain)
@@ -107,7 +110,8 @@ def report(rows, args):
              f"{args.compression_rate} 1/s and relax; shear at {args.rate} 1/s to eps_dev = "
              f"{args.to}; relax and `probe --moduli --amplitude 1e-6` at the end. Mean ± "
              "standard error over the realizations; z = (b − a) / sqrt(se_a² + se_b²); "
-             "spread: the realizations' standard deviation (build a).", "",
+             "spread: the realizations' standard deviation (build a)."
+             + (f" Build b's tools ran with `{args.options_b}`." if args.options_b else ""), "",
              "| quantity | a | b | b − a | z | spread |", "|---|---|---|---|---|---|"]
     worst = 0.0
     for key in keys:
@@ -128,6 +132,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--bin-a", required=True, help="the reference build's bin folder")
     parser.add_argument("--bin-b", required=True, help="the build compared with it")
+    parser.add_argument("--options-b", default="",
+                        help="options added to build b's compress, shear, relax and probe, e.g. "
+                             "\"--pair-layout cluster\" (one build against itself)")
     parser.add_argument("--realizations", type=int, default=4)
     parser.add_argument("--first-seed", type=int, default=1)
     parser.add_argument("--particles", type=int, default=1000)
