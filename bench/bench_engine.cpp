@@ -77,17 +77,16 @@ void BM_NormalForceOnly(benchmark::State& bench) { shear(bench, paper_scene(fals
 void BM_PaperShearWithGravity(benchmark::State& bench) { shear(bench, paper_scene(true, true)); }
 void BM_FrictionalShear(benchmark::State& bench) { shear(bench, frictional_scene()); }
 // Skin scan: second argument is the skin in percent of <r> (the default, 15, is BM_PaperShear).
-void BM_PaperShearSkin(benchmark::State& bench) {
+void shear_with_skin(benchmark::State& bench, PairLayout layout) {
   SimulationOptions options;
   options.skin_in_mean_radii = static_cast<double>(bench.range(1)) / 100.0;
+  options.pair_layout = layout;
   shear(bench, paper_scene(true, false), options);
 }
+void BM_PaperShearSkin(benchmark::State& bench) { shear_with_skin(bench, PairLayout::list); }
 // The same scan on the cluster layout, whose pair pass costs less per listed pair.
 void BM_PaperShearClusterSkin(benchmark::State& bench) {
-  SimulationOptions options;
-  options.skin_in_mean_radii = static_cast<double>(bench.range(1)) / 100.0;
-  options.pair_layout = PairLayout::cluster;
-  shear(bench, paper_scene(true, false), options);
+  shear_with_skin(bench, PairLayout::cluster);
 }
 
 // One neighbour-list build of the dense packing at the default skin, in cell order (the first

@@ -29,8 +29,6 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wpsabi"
 
-#define ANISOGRAN_CLUSTER_TARGET __attribute__((target("avx512f,avx512dq,avx512vl")))
-
 namespace anisogran::cluster_kernel {
 
 // The four lanes of a cluster in a 256-bit register; a lane mask is its low four bits.
@@ -79,12 +77,8 @@ inline void prepare(const ParticleArrays& particles, const std::vector<double>& 
   const double* __restrict r = particles.radius.data();
   double* __restrict out = scratch.operands.data();
   for_each_particle(static_cast<std::int64_t>(n), [=](std::size_t i) {
-    double* lane = out + ClusterScratch::operand(i, 0);
-    for (std::size_t a = 0; a < 3; ++a) {
-      lane[a * kWidth] = x[3 * i + a];
-      lane[(kVelocity + a) * kWidth] = v[3 * i + a];
-    }
-    lane[kRadius * kWidth] = r[i];
+    ClusterScratch::stage(out, i, x, v);
+    out[ClusterScratch::operand(i, kRadius)] = r[i];
   });
 }
 

@@ -98,6 +98,14 @@ struct ClusterScratch {
     return ClusterPairs::kWidth * (kQuantities * (particle / ClusterPairs::kWidth) + quantity) +
            particle % ClusterPairs::kWidth;
   }
+  // Particle i's position and velocity (3 each, at x + 3 i and v + 3 i) into its lanes.
+  static void stage(double* operands, std::size_t i, const double* x, const double* v) {
+    double* lane = operands + operand(i, 0);
+    for (std::size_t a = 0; a < 3; ++a) {
+      lane[a * ClusterPairs::kWidth] = x[3 * i + a];
+      lane[(kVelocity + a) * ClusterPairs::kWidth] = v[3 * i + a];
+    }
+  }
 
   // Whether the integrator may write this step's positions and velocities into `operands`
   // (stage): they hold the particles in the order of this build (or restore) of the list.
@@ -115,8 +123,10 @@ struct ClusterScratch {
   bool staged = false;
 };
 
-// Whether this processor runs engine/cluster_kernel.hpp's registers (AVX-512 F, DQ and VL).
+// Whether this processor runs engine/cluster_kernel.hpp's registers (AVX-512 F, DQ and VL), and
+// the function attribute that compiles a function for them (the build's flags stay portable).
 bool cluster_kernel_supported();
+#define ANISOGRAN_CLUSTER_TARGET __attribute__((target("avx512f,avx512dq,avx512vl")))
 
 // The first half of a time step (engine/verlet.hpp) of every particle, a cluster's four at a
 // time in AVX-512 registers (engine/cluster_step.cpp), each particle's new position and

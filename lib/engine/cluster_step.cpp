@@ -9,32 +9,39 @@
 #include "engine/parallel.hpp"
 #include "engine/verlet.hpp"
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace anisogran {
 namespace {
 
-#define ANISOGRAN_STEP_TARGET __attribute__((target("avx512f,avx512dq,avx512vl")))
-
 constexpr std::size_t kWidth = ClusterPairs::kWidth;
 
-// Particle i's new position and predicted velocity into its lane of the operands.
-void stage(const FirstHalfStep& step, std::size_t i, double* operands) {
-  double* lane = operands + ClusterScratch::operand(i, 0);
-  for (std::size_t a = 0; a < 3; ++a) {
-    lane[a * kWidth] = step.x[3 * i + a];
-    lane[(ClusterScratch::kVelocity + a) * kWidth] = step.v_predicted[3 * i + a];
+// The step's constants in registers, made once a step: the time steps, and the per-axis factors
+// in the pattern of the stored coordinates (x y z x | y z x y | z x y z).
+struct StepRegisters {
+  __m256d half_dt, dt, two;
+  __m256d scale[3], stretch[3];
+};
+
+ANISOGRAN_CLUSTER_TARGET StepRegisters registers_of(const FirstHalfStep& step) {
+  StepRegisters out;
+  out.half_dt = _mm256_set1_pd(step.half_dt);
+  out.dt = _mm256_set1_pd(step.dt);
+  out.two = _mm256_set1_pd(2.0);
+  const double* factor[2] = {step.scale, step.stretch};
+  __m256d* to[2] = {out.scale, out.stretch};
+  for (std::size_t q = 0; q < 2; ++q) {  // a loop, not a lambda: a lambda has no target
+    const double* s = factor[q];
+    to[q][0] = _mm256_setr_pd(s[0], s[1], s[2], s[0]);
+    to[q][1] = _mm256_setr_pd(s[1], s[2], s[0], s[1]);
+    to[q][2] = _mm256_setr_pd(s[2], s[0], s[1], s[2]);
   }
+  return out;
 }
 
 // Cluster c (particles 4c .. 4c + 3); returns the largest |u_i|^2 of its particles.
-ANISOGRAN_STEP_TARGET double first_half_of_a_cluster(const FirstHalfStep& step, std::size_t c,
-                                                     const __m256d pattern[2][3],
-                                                     double* operands) {
+ANISOGRAN_CLUSTER_TARGET double first_half_of_a_cluster(const FirstHalfStep& step,
+                                                        const StepRegisters& constants,
+                                                        std::size_t c, double* operands) {
   const std::size_t at = 3 * kWidth * c;  // its first coordinate
-  const __m256d half_dt = _mm256_set1_pd(step.half_dt), dt = _mm256_set1_pd(step.dt),
-                two = _mm256_set1_pd(2.0);
   // 1/m of the four particles, spread over their coordinates: m0 m0 m0 m1 | m1 m1 m2 m2 | ...
   const __m256d inverse_mass = _mm256_loadu_pd(step.inverse_mass + kWidth * c);
   const __m256d spread[3] = {_mm256_permute4x64_pd(inverse_mass, 0x40),   // 0 0 0 1
@@ -44,9 +51,9 @@ ANISOGRAN_STEP_TARGET double first_half_of_a_cluster(const FirstHalfStep& step, 
   for (std::size_t r = 0; r < 3; ++r) {
     const std::size_t k = at + 4 * r;
     __m256d v = _mm256_loadu_pd(step.v + k), x = _mm256_loadu_pd(step.x + k), v_predicted;
-    const __m256d u = first_half_of_a_coordinate(_mm256_loadu_pd(step.f + k), spread[r], v, x,
-                                                 v_predicted, half_dt, two, dt, pattern[0][r],
-                                                 pattern[1][r], _mm256_loadu_pd(step.x_build + k));
+    const __m256d u = first_half_of_a_coordinate(
+        _mm256_loadu_pd(step.f + k), spread[r], v, x, v_predicted, constants.half_dt, constants.two,
+        constants.dt, constants.scale[r], constants.stretch[r], _mm256_loadu_pd(step.x_build + k));
     _mm256_storeu_pd(step.v + k, v);
     _mm256_storeu_pd(step.x + k, x);
     _mm256_storeu_pd(step.v_predicted + k, v_predicted);
@@ -57,23 +64,16 @@ ANISOGRAN_STEP_TARGET double first_half_of_a_cluster(const FirstHalfStep& step, 
     // first_half_step's sum, 0 + u_x^2 + u_y^2 + u_z^2 in that order; std::max's comparison.
     const double sum = ((0.0 + u2[3 * p]) + u2[3 * p + 1]) + u2[3 * p + 2];
     largest = std::max(largest, sum);
-    stage(step, kWidth * c + p, operands);
+    ClusterScratch::stage(operands, kWidth * c + p, step.x, step.v_predicted);
   }
   return largest;
 }
 
 }  // namespace
 
-ANISOGRAN_STEP_TARGET double first_half_step_staged(const FirstHalfStep& step, double* operands) {
-  // The per-axis factors in the pattern of the stored coordinates: x y z x | y z x y | z x y z.
-  __m256d pattern[2][3];
-  const double* factor[2] = {step.scale, step.stretch};
-  for (std::size_t q = 0; q < 2; ++q) {
-    const double* s = factor[q];
-    pattern[q][0] = _mm256_setr_pd(s[0], s[1], s[2], s[0]);
-    pattern[q][1] = _mm256_setr_pd(s[1], s[2], s[0], s[1]);
-    pattern[q][2] = _mm256_setr_pd(s[2], s[0], s[1], s[2]);
-  }
+ANISOGRAN_CLUSTER_TARGET double first_half_step_staged(const FirstHalfStep& step,
+                                                       double* operands) {
+  const StepRegisters constants = registers_of(step);
   const std::int64_t clusters = static_cast<std::int64_t>(step.particles / kWidth);
   double largest = 0.0;
 #pragma omp parallel for schedule(static) \
@@ -81,14 +81,12 @@ ANISOGRAN_STEP_TARGET double first_half_step_staged(const FirstHalfStep& step, d
               : largest) if (static_cast <std::int64_t>(step.particles) > kParallelMinimum)
   for (std::int64_t c = 0; c < clusters; ++c)
     largest = std::max(
-        largest, first_half_of_a_cluster(step, static_cast<std::size_t>(c), pattern, operands));
+        largest, first_half_of_a_cluster(step, constants, static_cast<std::size_t>(c), operands));
   for (std::size_t i = kWidth * static_cast<std::size_t>(clusters); i < step.particles; ++i) {
     largest = std::max(largest, first_half_step(step, i));
-    stage(step, i, operands);
+    ClusterScratch::stage(operands, i, step.x, step.v_predicted);
   }
   return largest;
 }
 
 }  // namespace anisogran
-
-#pragma GCC diagnostic pop
