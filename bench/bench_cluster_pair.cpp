@@ -54,7 +54,7 @@ void cluster_normal_forces(ListedPacking& packing, ClusterScratch& scratch) {
   static const force_passes::ClusterPassOf<LinearSpringDashpot> pass(paper_law());
   ParticleArrays& particles = packing.particles;
   pass.compute(packing.input, particles.velocity, particles, scratch);
-  reactions_only().apply(packing.input, particles.velocity, particles, scratch.reaction);
+  reactions_only().apply(packing.input, particles.velocity, particles, scratch);
 }
 
 void BM_ScalarNormalForces(benchmark::State& bench) {

@@ -121,6 +121,11 @@ struct ClusterScratch {
   // kernel then takes them as they are, and clears it).
   std::uint64_t operands_for = 0;
   bool staged = false;
+  // Whether the last force evaluation also ran the next step's first half
+  // (ForceInput::next_first_half; the positions and velocities staged), and its largest |u|^2.
+  // The integrator takes it and clears it.
+  bool next_first_half_done = false;
+  double next_first_half_largest_displacement2 = 0;
 };
 
 // Whether this processor runs engine/cluster_kernel.hpp's registers (AVX-512 F, DQ and VL), and
@@ -134,5 +139,16 @@ bool cluster_kernel_supported();
 // max_i |u_i|^2. The same numbers as first_half_step particle by particle. Only where
 // cluster_kernel_supported().
 double first_half_step_staged(const FirstHalfStep& step, double* operands);
+// The same for clusters [begin, end) on the calling thread (end past the last cluster: up to
+// it). Work is handed out in chunks of kClusterChunk clusters, cluster_chunks() of them: the
+// same cut for the first half on its own and for the pass that runs it after the forces
+// (BodyPass::apply), so that a thread keeps its particles.
+double first_half_of_clusters(const FirstHalfStep& step, std::size_t begin, std::size_t end,
+                              double* operands);
+inline constexpr std::size_t kClusterChunk = 8;  // clusters: 32 particles, about 6 KB of arrays
+inline std::size_t cluster_chunks(std::size_t particles) {
+  const std::size_t clusters = (particles + ClusterPairs::kWidth - 1) / ClusterPairs::kWidth;
+  return (clusters + kClusterChunk - 1) / kClusterChunk;
+}
 
 }  // namespace anisogran

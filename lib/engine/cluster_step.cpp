@@ -71,20 +71,31 @@ ANISOGRAN_CLUSTER_TARGET double first_half_of_a_cluster(const FirstHalfStep& ste
 
 }  // namespace
 
-ANISOGRAN_CLUSTER_TARGET double first_half_step_staged(const FirstHalfStep& step,
-                                                       double* operands) {
+ANISOGRAN_CLUSTER_TARGET double first_half_of_clusters(const FirstHalfStep& step, std::size_t begin,
+                                                       std::size_t end, double* operands) {
   const StepRegisters constants = registers_of(step);
-  const std::int64_t clusters = static_cast<std::int64_t>(step.particles / kWidth);
+  const std::size_t whole = step.particles / kWidth;  // clusters of four particles
+  double largest = 0.0;
+  for (std::size_t c = begin; c < std::min(end, whole); ++c)
+    largest = std::max(largest, first_half_of_a_cluster(step, constants, c, operands));
+  if (end > whole)  // the last, partial cluster: particle by particle
+    for (std::size_t i = kWidth * whole; i < step.particles; ++i) {
+      largest = std::max(largest, first_half_step(step, i));
+      ClusterScratch::stage(operands, i, step.x, step.v_predicted);
+    }
+  return largest;
+}
+
+double first_half_step_staged(const FirstHalfStep& step, double* operands) {
+  const std::int64_t chunks = static_cast<std::int64_t>(cluster_chunks(step.particles));
   double largest = 0.0;
 #pragma omp parallel for schedule(static) \
     reduction(max                         \
               : largest) if (static_cast <std::int64_t>(step.particles) > kParallelMinimum)
-  for (std::int64_t c = 0; c < clusters; ++c)
-    largest = std::max(
-        largest, first_half_of_a_cluster(step, constants, static_cast<std::size_t>(c), operands));
-  for (std::size_t i = kWidth * static_cast<std::size_t>(clusters); i < step.particles; ++i) {
-    largest = std::max(largest, first_half_step(step, i));
-    ClusterScratch::stage(operands, i, step.x, step.v_predicted);
+  for (std::int64_t k = 0; k < chunks; ++k) {
+    const std::size_t begin = kClusterChunk * static_cast<std::size_t>(k);
+    largest =
+        std::max(largest, first_half_of_clusters(step, begin, begin + kClusterChunk, operands));
   }
   return largest;
 }

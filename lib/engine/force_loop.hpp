@@ -49,6 +49,11 @@ struct ForceInput {
   // pass instead of a pass of its own: the same sums); compute()'s `velocity` must then be
   // another array (the predicted velocities). 0: the velocities are left alone.
   double kick_time_step = 0;
+  // With kick_time_step > 0: the next step's first half (engine/verlet.hpp), which compute() may
+  // run in the same last pass, a chunk of particles right after their kick (one pass over the
+  // particles where there were two, the same numbers). The cluster layout does, and says so in
+  // ClusterScratch::next_first_half_done; the list layout leaves it to the integrator.
+  const FirstHalfStep* next_first_half = nullptr;
 };
 
 // Per-pair arrays of the force loop, in the list's pair order, owned by the engine.

@@ -375,10 +375,12 @@ class BodyPass {
   virtual void compute(const ForceInput& input, const std::vector<double>& velocity,
                        ParticleArrays& particles, const std::vector<double>& pair_force) const = 0;
   // The same after the cluster kernel (engine/cluster_kernel.hpp): each particle's reactions
-  // already summed, in its slot of `reaction` (ClusterScratch::kSlot doubles, the first three),
-  // which it zeroes as it reads it (the kernel's next run adds into zeroed slots).
+  // already summed, in its slot of scratch.reaction (ClusterScratch::kSlot doubles, the first
+  // three), which it zeroes as it reads it (the kernel's next run adds into zeroed slots). With
+  // input.next_first_half, each chunk of clusters then takes the next step's first half, staged
+  // into scratch.operands (first_half_of_clusters).
   virtual void apply(const ForceInput& input, const std::vector<double>& velocity,
-                     ParticleArrays& particles, std::vector<double>& reaction) const = 0;
+                     ParticleArrays& particles, ClusterScratch& scratch) const = 0;
   virtual std::string names() const = 0;  // " + background_damping + gravity"
 };
 
@@ -398,13 +400,41 @@ class BodyPassOf final : public BodyPass {
   }
 
   void apply(const ForceInput& input, const std::vector<double>& velocity,
-             ParticleArrays& particles, std::vector<double>& reaction) const override {
-    double* __restrict sums = reaction.data();
-    finish(input, velocity, particles, [=](std::size_t j, double out[3]) {
+             ParticleArrays& particles, ClusterScratch& scratch) const override {
+    double* __restrict sums = scratch.reaction.data();
+    const auto reaction_of = [=](std::size_t j, double out[3]) {
       double* slot = sums + ClusterScratch::kSlot * j;
       for (std::size_t a = 0; a < 3; ++a) out[a] = slot[a];
       for (std::size_t a = 0; a < ClusterScratch::kSlot; ++a) slot[a] = 0.0;
-    });
+    };
+    if (!input.next_first_half) {
+      finish(input, velocity, particles, reaction_of);
+      return;
+    }
+    if (input.kick_time_step <= 0 || !scratch.can_stage(input.list))
+      throw Error("force loop: the next first half needs this step's kick and staged operands");
+    const Completion c = completion_of(input, velocity, particles);
+    const FirstHalfStep& next = *input.next_first_half;
+    double* operands = scratch.operands.data();
+    const std::size_t n = particles.size();
+    const std::int64_t chunks = static_cast<std::int64_t>(cluster_chunks(n));
+    constexpr std::size_t kChunkParticles = kClusterChunk * ClusterPairs::kWidth;
+    double largest = 0.0;
+    // first_half_step_staged's cut, so each thread finds its particles where it left them.
+#pragma omp parallel for schedule(static) \
+    reduction(max                         \
+              : largest) if (static_cast <std::int64_t>(n) > kParallelMinimum)
+    for (std::int64_t k = 0; k < chunks; ++k) {
+      const std::size_t begin = kChunkParticles * static_cast<std::size_t>(k);
+      for (std::size_t j = begin; j < std::min(n, begin + kChunkParticles); ++j)
+        complete<true>(c, reaction_of, j);
+      largest = std::max(largest, first_half_of_clusters(
+                                      next, kClusterChunk * static_cast<std::size_t>(k),
+                                      kClusterChunk * static_cast<std::size_t>(k + 1), operands));
+    }
+    scratch.staged = true;
+    scratch.next_first_half_done = true;
+    scratch.next_first_half_largest_displacement2 = largest;
   }
 
   std::string names() const override {
@@ -414,34 +444,48 @@ class BodyPassOf final : public BodyPass {
   }
 
  private:
+  // The arrays a force completion reads and writes (restrict: they do not overlap).
+  struct Completion {
+    const double* __restrict v;  // the force's velocities
+    const double* __restrict mass;
+    const double* __restrict inverse_mass;
+    double* __restrict kicked;  // particles.velocity
+    double* __restrict f;
+    double kick;  // s
+  };
+  static Completion completion_of(const ForceInput& input, const std::vector<double>& velocity,
+                                  ParticleArrays& particles) {
+    if (input.kick_time_step > 0 && &velocity == &particles.velocity)
+      throw Error("force loop: a kick needs the force's velocities in an array of their own");
+    return {velocity.data(),           particles.mass.data(),  particles.inverse_mass.data(),
+            particles.velocity.data(), particles.force.data(), input.kick_time_step};
+  }
+
   // Each particle's force completed from its reactions (reaction_of(j, out)) and the effects,
   // and its velocity kicked where input.kick_time_step > 0.
   template <class ReactionOf>
   void finish(const ForceInput& input, const std::vector<double>& velocity,
               ParticleArrays& particles, ReactionOf reaction_of) const {
-    const double kick = input.kick_time_step;
-    if (kick > 0 && &velocity == &particles.velocity)
-      throw Error("force loop: a kick needs the force's velocities in an array of their own");
+    const Completion c = completion_of(input, velocity, particles);
     const std::int64_t n = static_cast<std::int64_t>(particles.size());
-    const double* __restrict v = velocity.data();
-    const double* __restrict mass = particles.mass.data();
-    const double* __restrict inverse_mass = particles.inverse_mass.data();
-    double* __restrict kicked = particles.velocity.data();
-    double* __restrict f = particles.force.data();
     const auto run = [&]<bool kKick>() {
-      for_each_particle(n, [=, this](std::size_t j) {
-        double reaction[3];
-        reaction_of(j, reaction);
-        add_reaction_and_effects(reaction, mass[j], v + 3 * j, f + 3 * j);
-        if constexpr (kKick)
-          for (std::size_t a = 0; a < 3; ++a)
-            kicked[3 * j + a] += kick * f[3 * j + a] * inverse_mass[j];
-      });
+      for_each_particle(n, [=, this](std::size_t j) { complete<kKick>(c, reaction_of, j); });
     };
-    if (kick > 0)
+    if (c.kick > 0)
       run.template operator()<true>();
     else
       run.template operator()<false>();
+  }
+
+  // Particle j's force completed, and with kKick its velocity kicked by c.kick f / m.
+  template <bool kKick, class ReactionOf>
+  void complete(const Completion& c, ReactionOf reaction_of, std::size_t j) const {
+    double reaction[3];
+    reaction_of(j, reaction);
+    add_reaction_and_effects(reaction, c.mass[j], c.v + 3 * j, c.f + 3 * j);
+    if constexpr (kKick)
+      for (std::size_t a = 0; a < 3; ++a)
+        c.kicked[3 * j + a] += c.kick * c.f[3 * j + a] * c.inverse_mass[j];
   }
 
   // f_j -= its reactions, then the listed effects' forces.
@@ -497,7 +541,7 @@ class ComposedForceLoop final : public ForceLoop {
                ParticleArrays& particles, PairArrays& pairs) const override {
     if (cluster_) {
       cluster_->compute(input, velocity, particles, pairs.cluster);
-      body_->apply(input, velocity, particles, pairs.cluster.reaction);
+      body_->apply(input, velocity, particles, pairs.cluster);
       return;
     }
     pair_->compute(input, velocity, particles, pairs.force);

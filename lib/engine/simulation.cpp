@@ -144,7 +144,7 @@ void Simulation::set_observer(std::int64_t every, std::function<void(const Simul
 }
 
 void Simulation::advance(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s) step_once();
+  for (std::int64_t s = 0; s < steps; ++s) step_once(/*another_follows=*/s + 1 < steps);
 }
 
 std::int64_t Simulation::advance_until(const std::function<bool(const Simulation&)>& stop,
@@ -176,37 +176,49 @@ Vec3 Simulation::lengths_at(std::int64_t step, Vec3& strain, Vec3& rate) const {
   return run_.path_start_lengths.array() * (-eps.array()).exp();
 }
 
-void Simulation::step_once() {
+Simulation::StepStart Simulation::step_start(std::int64_t step) {
+  StepStart start;
+  start.lengths = lengths_at(step, start.strain, start.rate);
+  const Vec3 stretch = start.lengths.array() / list_.reference_lengths().array();
+  start.first_half = {particles_.size(),
+                      0.5 * run_.time_step,
+                      run_.time_step,
+                      {start.lengths[0] / box_.lengths[0], start.lengths[1] / box_.lengths[1],
+                       start.lengths[2] / box_.lengths[2]},
+                      {stretch[0], stretch[1], stretch[2]},
+                      particles_.position.data(),
+                      particles_.velocity.data(),
+                      particles_.predicted_velocity.data(),
+                      particles_.force.data(),
+                      particles_.inverse_mass.data(),
+                      list_.reference_position().data()};
+  return start;
+}
+
+void Simulation::step_once(bool another_follows) {
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
-  Vec3 strain, rate;
-  const Vec3 lengths = lengths_at(run_.step + 1, strain, rate);
-  const double scale[3] = {lengths[0] / box_.lengths[0], lengths[1] / box_.lengths[1],
-                           lengths[2] / box_.lengths[2]};
-  const Vec3 stretch = lengths.array() / list_.reference_lengths().array();
+  const StepStart start = step_start(run_.step + 1);
   const double half_dt = 0.5 * run_.time_step, dt = run_.time_step;
-  const FirstHalfStep step{static_cast<std::size_t>(n),
-                           half_dt,
-                           dt,
-                           {scale[0], scale[1], scale[2]},
-                           {stretch[0], stretch[1], stretch[2]},
-                           particles_.position.data(),
-                           particles_.velocity.data(),
-                           particles_.predicted_velocity.data(),
-                           particles_.force.data(),
-                           particles_.inverse_mass.data(),
-                           list_.reference_position().data()};
   // On the cluster layout the first half step runs in the kernel's registers and writes the new
   // positions and predicted velocities into its operands too, sparing it a pass over the
-  // particles (a rebuild below makes them anew).
+  // particles (a rebuild below makes them anew); the last step's force loop may have run it
+  // already (below).
   ClusterScratch& cluster = pairs_.cluster;
-  double* staged = cluster.can_stage(list_) ? cluster.operands.data() : nullptr;
-  const double max_displacement2 =
-      staged ? first_half_step_staged(step, staged)
-             : max_over_particles(n, [&step](std::size_t i) { return first_half_step(step, i); });
-  cluster.staged = staged != nullptr;
-  box_.lengths = lengths;
-  box_.strain = strain;
-  run_.rate = rate;
+  double max_displacement2;
+  if (cluster.next_first_half_done) {
+    max_displacement2 = cluster.next_first_half_largest_displacement2;
+    cluster.next_first_half_done = false;
+  } else {
+    const FirstHalfStep& step = start.first_half;
+    double* staged = cluster.can_stage(list_) ? cluster.operands.data() : nullptr;
+    max_displacement2 =
+        staged ? first_half_step_staged(step, staged)
+               : max_over_particles(n, [&step](std::size_t i) { return first_half_step(step, i); });
+    cluster.staged = staged != nullptr;
+  }
+  box_.lengths = start.lengths;
+  box_.strain = start.strain;
+  run_.rate = start.rate;
   ++run_.step;
   run_.time = run_.time_base + static_cast<double>(run_.step - run_.step_base) * run_.time_step;
   if (particles_.rotates()) kick_rotations(particles_, half_dt, /*predict=*/true);
@@ -214,10 +226,20 @@ void Simulation::step_once() {
   ForceInput input = force_input();
   input.history_time_step = dt;    // this step's slip joins the contact history
   input.kick_time_step = half_dt;  // the second kick, in the force loop's last pass
+  const bool checked = run_.step % options_.check_interval == 0;
+  const bool observed = observer_every_ > 0 && observer_ && run_.step % observer_every_ == 0;
+  // The next step's first half in the same last pass (one pass over the particles less), where
+  // nothing between the two steps reads the state: not the blow-up check, an observer, a
+  // caller after advance(), nor the rotations' kick.
+  StepStart next;
+  if (another_follows && !checked && !observed && !particles_.rotates()) {
+    next = step_start(run_.step + 1);
+    input.next_first_half = &next.first_half;
+  }
   force_loop_->compute(input, particles_.predicted_velocity, particles_, pairs_);
   if (particles_.rotates()) kick_rotations(particles_, half_dt, /*predict=*/false);
-  if (run_.step % options_.check_interval == 0) check_blow_up();
-  if (observer_every_ > 0 && observer_ && run_.step % observer_every_ == 0) observer_(*this);
+  if (checked) check_blow_up();
+  if (observed) observer_(*this);
 }
 
 void Simulation::rebuild(const ContactHistory* initial) {

@@ -222,7 +222,15 @@ class Simulation {
   void zero_velocities();
 
  private:
-  void step_once();
+  // What a step starts from: the box at its end and the first half of its velocity Verlet
+  // step (engine/verlet.hpp) from the current state, on this simulation's arrays.
+  struct StepStart {
+    Vec3 lengths, strain, rate;
+    FirstHalfStep first_half;
+  };
+  StepStart step_start(std::int64_t step);
+  // One step; `another_follows` in this advance(), so that nothing reads the state in between.
+  void step_once(bool another_follows);
   void rebuild(const ContactHistory* initial = nullptr);
   void compute_forces();
   ForceInput force_input() const;

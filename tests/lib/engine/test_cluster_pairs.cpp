@@ -217,6 +217,72 @@ TEST(ForceLoop, KicksTheVelocitiesInItsLastPassAsAPassOfItsOwnWould) {
   }
 }
 
+// With ForceInput::next_first_half, the cluster layout's last pass also runs the next step's
+// first half, chunk by chunk right after the kick: the same bits as the force evaluation and
+// then first_half_step_staged, with the staged operands and the largest |u|^2 handed over.
+TEST(ForceLoop, RunsTheNextFirstHalfInItsLastPassAsThePassOfItsOwnWould) {
+  if (!cluster_kernel_supported()) GTEST_SKIP() << "skipped: no AVX-512 here";
+  const auto evaluate = [](bool fused) {
+    Listed listed(dense(3.0));
+    ParticleArrays& p = listed.particles;
+    ForceInput input{listed.list, NeighborList::image_shifts(listed.lengths),
+                     Vec3(-30.0, 30.0, 0.0)};
+    input.kick_time_step = 1e-7;  // s
+    const std::unique_ptr<ForceLoop> loop = make_force_loop(paper_scene(), PairLayout::cluster);
+    PairArrays pairs;
+    const std::vector<double> velocity = p.velocity;
+    std::vector<double> x_build = p.position;
+    for (double& x : x_build) x -= 1e-6;
+    const FirstHalfStep next{p.size(),
+                             1e-7,
+                             2e-7,
+                             {1.0 - 1e-6, 1.0 + 1e-6, 1.0},
+                             {1.0 - 2e-6, 1.0 + 2e-6, 1.0},
+                             p.position.data(),
+                             p.velocity.data(),
+                             p.predicted_velocity.data(),
+                             p.force.data(),
+                             p.inverse_mass.data(),
+                             x_build.data()};
+    if (fused) input.next_first_half = &next;
+    loop->compute(input, velocity, p, pairs);
+    ClusterScratch& scratch = pairs.cluster;
+    EXPECT_EQ(scratch.next_first_half_done, fused);
+    const double largest = fused ? scratch.next_first_half_largest_displacement2
+                                 : first_half_step_staged(next, scratch.operands.data());
+    return std::tuple{p.position, p.velocity, p.predicted_velocity, scratch.operands, largest};
+  };
+  const auto [x1, v1, p1, operands1, u1] = evaluate(true);
+  const auto [x0, v0, p0, operands0, u0] = evaluate(false);
+  EXPECT_EQ(x1, x0);
+  EXPECT_EQ(v1, v0);
+  EXPECT_EQ(p1, p0);
+  EXPECT_EQ(operands1, operands0);
+  EXPECT_EQ(u1, u0);
+  EXPECT_GT(u0, 0.0);
+}
+
+// In a run the pass of the next first half is taken between the steps of one advance() where
+// nothing reads the state in between: step by step (no step followed within its call) the run
+// is the same to the bit.
+TEST(ClusterPass, RunsTheSameWithTheNextFirstHalfInTheForcePass) {
+  if (!cluster_kernel_supported()) GTEST_SKIP() << "skipped: no AVX-512 here";
+  SimulationOptions options;
+  options.pair_layout = PairLayout::cluster;
+  options.check_interval = 150;  // checked steps run their first half on its own
+  const auto sheared = [&](std::int64_t steps_per_call) {
+    Simulation simulation(dense(3.0), paper_scene(), options);
+    simulation.set_strain_path(StrainPath::undrained_shear(100.0, 1000 * simulation.time_step()));
+    for (std::int64_t done = 0; done < 600; done += steps_per_call)
+      simulation.advance(steps_per_call);
+    EXPECT_GT(simulation.neighbor_list_builds(), 1);
+    return simulation.state();
+  };
+  const PackingState together = sheared(600), step_by_step = sheared(1);
+  EXPECT_EQ(together.particles.position, step_by_step.particles.position);
+  EXPECT_EQ(together.particles.velocity, step_by_step.particles.velocity);
+}
+
 // A layout belongs to one build or restore of its list: a restored earlier list (which may
 // carry the build count of a later one) is made again.
 TEST(ClusterPairs, AreMadeAgainForEveryBuildAndRestoreOfTheList) {
