@@ -20,10 +20,12 @@
 // threads (p = kBlocks, a colour per block, always separates them).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "engine/neighbor_list.hpp"
+#include "engine/parallel.hpp"
 #include "engine/verlet.hpp"
 
 namespace anisogran {
@@ -140,15 +142,29 @@ bool cluster_kernel_supported();
 // cluster_kernel_supported().
 double first_half_step_staged(const FirstHalfStep& step, double* operands);
 // The same for clusters [begin, end) on the calling thread (end past the last cluster: up to
-// it). Work is handed out in chunks of kClusterChunk clusters, cluster_chunks() of them: the
-// same cut for the first half on its own and for the pass that runs it after the forces
-// (BodyPass::apply), so that a thread keeps its particles.
+// it).
 double first_half_of_clusters(const FirstHalfStep& step, std::size_t begin, std::size_t end,
                               double* operands);
+
+// max over the chunks of kClusterChunk clusters of `particles` of chunk(begin, end) (clusters
+// [begin, end), end possibly past the last), on the threads with a static partition: the one
+// cut of the first half on its own and of the pass that runs it after the forces
+// (BodyPass::apply), so that a thread keeps its particles from one to the other.
 inline constexpr std::size_t kClusterChunk = 8;  // clusters: 32 particles, about 6 KB of arrays
-inline std::size_t cluster_chunks(std::size_t particles) {
+template <class Chunk>
+double max_over_cluster_chunks(std::size_t particles, const Chunk& chunk) {
   const std::size_t clusters = (particles + ClusterPairs::kWidth - 1) / ClusterPairs::kWidth;
-  return (clusters + kClusterChunk - 1) / kClusterChunk;
+  const std::int64_t chunks =
+      static_cast<std::int64_t>((clusters + kClusterChunk - 1) / kClusterChunk);
+  double largest = 0.0;
+#pragma omp parallel for schedule(static) \
+    reduction(max                         \
+              : largest) if (static_cast <std::int64_t>(particles) > kParallelMinimum)
+  for (std::int64_t k = 0; k < chunks; ++k) {
+    const std::size_t begin = kClusterChunk * static_cast<std::size_t>(k);
+    largest = std::max(largest, chunk(begin, begin + kClusterChunk));
+  }
+  return largest;
 }
 
 }  // namespace anisogran

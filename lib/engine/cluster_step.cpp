@@ -6,7 +6,6 @@
 #include <algorithm>
 
 #include "engine/cluster_pairs.hpp"
-#include "engine/parallel.hpp"
 #include "engine/verlet.hpp"
 
 namespace anisogran {
@@ -87,17 +86,9 @@ ANISOGRAN_CLUSTER_TARGET double first_half_of_clusters(const FirstHalfStep& step
 }
 
 double first_half_step_staged(const FirstHalfStep& step, double* operands) {
-  const std::int64_t chunks = static_cast<std::int64_t>(cluster_chunks(step.particles));
-  double largest = 0.0;
-#pragma omp parallel for schedule(static) \
-    reduction(max                         \
-              : largest) if (static_cast <std::int64_t>(step.particles) > kParallelMinimum)
-  for (std::int64_t k = 0; k < chunks; ++k) {
-    const std::size_t begin = kClusterChunk * static_cast<std::size_t>(k);
-    largest =
-        std::max(largest, first_half_of_clusters(step, begin, begin + kClusterChunk, operands));
-  }
-  return largest;
+  return max_over_cluster_chunks(step.particles, [&](std::size_t begin, std::size_t end) {
+    return first_half_of_clusters(step, begin, end, operands);
+  });
 }
 
 }  // namespace anisogran

@@ -417,21 +417,12 @@ class BodyPassOf final : public BodyPass {
     const FirstHalfStep& next = *input.next_first_half;
     double* operands = scratch.operands.data();
     const std::size_t n = particles.size();
-    const std::int64_t chunks = static_cast<std::int64_t>(cluster_chunks(n));
-    constexpr std::size_t kChunkParticles = kClusterChunk * ClusterPairs::kWidth;
-    double largest = 0.0;
-    // first_half_step_staged's cut, so each thread finds its particles where it left them.
-#pragma omp parallel for schedule(static) \
-    reduction(max                         \
-              : largest) if (static_cast <std::int64_t>(n) > kParallelMinimum)
-    for (std::int64_t k = 0; k < chunks; ++k) {
-      const std::size_t begin = kChunkParticles * static_cast<std::size_t>(k);
-      for (std::size_t j = begin; j < std::min(n, begin + kChunkParticles); ++j)
+    const double largest = max_over_cluster_chunks(n, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t j = ClusterPairs::kWidth * begin;
+           j < std::min(n, ClusterPairs::kWidth * end); ++j)
         complete<true>(c, reaction_of, j);
-      largest = std::max(largest, first_half_of_clusters(
-                                      next, kClusterChunk * static_cast<std::size_t>(k),
-                                      kClusterChunk * static_cast<std::size_t>(k + 1), operands));
-    }
+      return first_half_of_clusters(next, begin, end, operands);
+    });
     scratch.staged = true;
     scratch.next_first_half_done = true;
     scratch.next_first_half_largest_displacement2 = largest;
